@@ -21,7 +21,15 @@ fn instance(identifier: &str) -> (*mut std::ffi::c_void, Box<CallbackFunctions>)
     });
     let guid = CString::new(info.guid).unwrap();
     unsafe {
-        let c = fmi2Instantiate(c"bench".as_ptr(), 1, guid.as_ptr(), std::ptr::null(), &*f, 0, 0);
+        let c = fmi2Instantiate(
+            c"bench".as_ptr(),
+            1,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &*f,
+            0,
+            0,
+        );
         assert!(!c.is_null());
         fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);
         fmi2EnterInitializationMode(c);
@@ -58,10 +66,19 @@ fn plant(c: &mut Criterion) {
 fn controller(c: &mut Criterion) {
     let (inst, _f) = instance("RegionTrackingController");
     let info = model("RegionTrackingController").unwrap();
-    let vr = |n: &str| odin_fmu::fmi::variables::find(&info.variables, n).unwrap().vr;
-    let meas: Vec<u32> = (1..=6).map(|i| vr(&format!("eta_meas[{i}]"))).chain((1..=6).map(|i| vr(&format!("nu_meas[{i}]")))).collect();
+    let vr = |n: &str| {
+        odin_fmu::fmi::variables::find(&info.variables, n)
+            .unwrap()
+            .vr
+    };
+    let meas: Vec<u32> = (1..=6)
+        .map(|i| vr(&format!("eta_meas[{i}]")))
+        .chain((1..=6).map(|i| vr(&format!("nu_meas[{i}]"))))
+        .collect();
     let u: Vec<u32> = (1..=8).map(|i| vr(&format!("u[{i}]"))).collect();
-    let m0 = [1.0, 1.0, -1.0, 0.17, 0.17, 0.35, 0.04, 0.04, 0.04, 0.02, 0.02, 0.02];
+    let m0 = [
+        1.0, 1.0, -1.0, 0.17, 0.17, 0.35, 0.04, 0.04, 0.04, 0.02, 0.02, 0.02,
+    ];
     let mut out = [0.0; 8];
     let mut k = 0u64;
     c.bench_function("controller fmi2DoStep (h = 10 ms, 10 inner steps)", |b| {
@@ -87,10 +104,21 @@ fn controller(c: &mut Criterion) {
 
 fn closed_loop(c: &mut Criterion) {
     use odin_fmu::controller::{ControllerParams, closed_loop};
-    for (name, params) in [("Case 1", ControllerParams::case1()), ("Case 2", ControllerParams::case2())] {
-        c.bench_function(&format!("closed loop 100 s in-process, {name} (no FMI)"), |b| {
-            b.iter(|| black_box(closed_loop::run(&PlantParams::default(), &params, 100.0, 0.01).map(|t| t.metrics.sscs)))
-        });
+    for (name, params) in [
+        ("Case 1", ControllerParams::case1()),
+        ("Case 2", ControllerParams::case2()),
+    ] {
+        c.bench_function(
+            &format!("closed loop 100 s in-process, {name} (no FMI)"),
+            |b| {
+                b.iter(|| {
+                    black_box(
+                        closed_loop::run(&PlantParams::default(), &params, 100.0, 0.01)
+                            .map(|t| t.metrics.sscs),
+                    )
+                })
+            },
+        );
     }
 }
 

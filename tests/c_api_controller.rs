@@ -4,7 +4,14 @@ mod common;
 use common::*;
 use odin_fmu::fmi::exports::*;
 
-const ETA0: [f64; 6] = [1.0, 1.0, -1.0, 0.17453292519943295, 0.17453292519943295, 0.3490658503988659];
+const ETA0: [f64; 6] = [
+    1.0,
+    1.0,
+    -1.0,
+    0.17453292519943295,
+    0.17453292519943295,
+    0.3490658503988659,
+];
 
 fn ready() -> Host {
     let h = Host::new("RegionTrackingController");
@@ -14,7 +21,11 @@ fn ready() -> Host {
 
 /// Steps the controller with a measurement that moves slowly towards the path; returns u.
 fn run(h: &Host, k0: usize, steps: usize) -> Vec<Vec<f64>> {
-    let meas: Vec<u32> = h.vrs("eta_meas", 6).into_iter().chain(h.vrs("nu_meas", 6)).collect();
+    let meas: Vec<u32> = h
+        .vrs("eta_meas", 6)
+        .into_iter()
+        .chain(h.vrs("nu_meas", 6))
+        .collect();
     let u = h.vrs("u", 8);
     (k0..k0 + steps)
         .map(|k| {
@@ -46,11 +57,18 @@ fn invalid_parameters_fail_at_exit_initialization_naming_them() {
         ("inner_step", 0.0, "inner_step = 0"),
     ] {
         let h = Host::new("RegionTrackingController");
-        assert_eq!(h.init(|h| assert_eq!(h.set(name, value), OK)), ERROR, "{name} = {value}");
+        assert_eq!(
+            h.init(|h| assert_eq!(h.set(name, value), OK)),
+            ERROR,
+            "{name} = {value}"
+        );
         assert!(h.logged(needle), "{name}: {}", h.last_message());
     }
     let h = Host::new("RegionTrackingController");
-    assert_eq!(h.init(|h| assert_eq!(h.set_integer("method", 9), OK)), ERROR);
+    assert_eq!(
+        h.init(|h| assert_eq!(h.set_integer("method", 9), OK)),
+        ERROR
+    );
     assert!(h.logged("method = 9"));
 }
 
@@ -62,12 +80,20 @@ fn non_finite_inputs_are_rejected_and_the_state_is_kept() {
     assert_eq!(unsafe { fmi2GetFMUstate(h.c, &mut snap) }, OK);
     let outputs = h.all_reals();
     assert_eq!(h.set("nu_meas[3]", f64::NAN), ERROR);
-    assert!(h.last_message().contains("nu_meas[3] = NaN"), "{}", h.last_message());
+    assert!(
+        h.last_message().contains("nu_meas[3] = NaN"),
+        "{}",
+        h.last_message()
+    );
     assert_eq!(h.all_reals(), outputs, "nothing already computed is lost");
     assert_eq!(unsafe { fmi2SetFMUstate(h.c, snap) }, OK);
     let after = run(&h, 20, 20);
     let fresh = ready();
-    assert_eq!([before, after].concat(), run(&fresh, 0, 40), "the rejected call changed nothing");
+    assert_eq!(
+        [before, after].concat(),
+        run(&fresh, 0, 40),
+        "the rejected call changed nothing"
+    );
     unsafe { fmi2FreeFMUstate(h.c, &mut snap) };
 }
 
@@ -77,7 +103,11 @@ fn a_start_outside_the_funnel_is_reported_at_the_first_measurement() {
     assert_eq!(h.init(|h| assert_eq!(h.set("rho_init", 0.8), OK)), OK);
     assert_eq!(h.set_real(&h.vrs("eta_meas", 6), &ETA0), OK);
     assert_eq!(h.step(0.0, 0.01), WARNING);
-    assert!(h.logged("first measurement is outside the funnel"), "{}", h.last_message());
+    assert!(
+        h.logged("first measurement is outside the funnel"),
+        "{}",
+        h.last_message()
+    );
     assert!(h.get_boolean("constraint_violated").1);
 }
 
@@ -108,15 +138,26 @@ fn state_round_trips_and_reset_are_bitwise() {
     let mut snap: *mut std::ffi::c_void = std::ptr::null_mut();
     assert_eq!(unsafe { fmi2GetFMUstate(h.c, &mut snap) }, OK);
     let mut size = 0;
-    assert_eq!(unsafe { fmi2SerializedFMUstateSize(h.c, snap, &mut size) }, OK);
+    assert_eq!(
+        unsafe { fmi2SerializedFMUstateSize(h.c, snap, &mut size) },
+        OK
+    );
     let mut bytes = vec![0 as std::ffi::c_char; size];
-    assert_eq!(unsafe { fmi2SerializeFMUstate(h.c, snap, bytes.as_mut_ptr(), size) }, OK);
+    assert_eq!(
+        unsafe { fmi2SerializeFMUstate(h.c, snap, bytes.as_mut_ptr(), size) },
+        OK
+    );
     let first = run(&h, 30, 70);
     assert_eq!(unsafe { fmi2SetFMUstate(h.c, snap) }, OK);
     assert_eq!(run(&h, 30, 70), first);
     let other = Host::new("RegionTrackingController");
     let mut st: *mut std::ffi::c_void = std::ptr::null_mut();
-    assert_eq!(unsafe { fmi2DeSerializeFMUstate(other.c, bytes.as_ptr(), size, &mut st) }, OK, "{}", other.last_message());
+    assert_eq!(
+        unsafe { fmi2DeSerializeFMUstate(other.c, bytes.as_ptr(), size, &mut st) },
+        OK,
+        "{}",
+        other.last_message()
+    );
     assert_eq!(unsafe { fmi2SetFMUstate(other.c, st) }, OK);
     assert_eq!(run(&other, 30, 70), first);
     assert_eq!(unsafe { fmi2Reset(h.c) }, OK);

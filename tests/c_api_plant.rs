@@ -74,9 +74,21 @@ fn call(h: &Host, which: Call) -> c_int {
                 }
                 s
             }
-            Call::GetDirectionalDerivative => fmi2GetDirectionalDerivative(h.c, vr.as_ptr(), 1, vr.as_ptr(), 1, x.as_ptr(), x.as_mut_ptr()),
-            Call::SetRealInputDerivatives => fmi2SetRealInputDerivatives(h.c, vr.as_ptr(), 1, &1, x.as_ptr()),
-            Call::GetRealOutputDerivatives => fmi2GetRealOutputDerivatives(h.c, vr.as_ptr(), 1, &1, x.as_mut_ptr()),
+            Call::GetDirectionalDerivative => fmi2GetDirectionalDerivative(
+                h.c,
+                vr.as_ptr(),
+                1,
+                vr.as_ptr(),
+                1,
+                x.as_ptr(),
+                x.as_mut_ptr(),
+            ),
+            Call::SetRealInputDerivatives => {
+                fmi2SetRealInputDerivatives(h.c, vr.as_ptr(), 1, &1, x.as_ptr())
+            }
+            Call::GetRealOutputDerivatives => {
+                fmi2GetRealOutputDerivatives(h.c, vr.as_ptr(), 1, &1, x.as_mut_ptr())
+            }
             Call::DoStep => fmi2DoStep(h.c, h_time(h), 0.01, 1),
             Call::CancelStep => fmi2CancelStep(h.c),
             Call::GetStatus => fmi2GetRealStatus(h.c, 2, x.as_mut_ptr()),
@@ -119,7 +131,11 @@ fn every_illegal_call_returns_error_and_says_why() {
             }
             let Some(h) = in_state(state) else { continue };
             assert_eq!(call(&h, which), ERROR, "{which:?} in {state:?}");
-            assert!(h.logged(&format!("illegal call sequence in state {}", state.name())), "{which:?} in {state:?}: {}", h.last_message());
+            assert!(
+                h.logged(&format!("illegal call sequence in state {}", state.name())),
+                "{which:?} in {state:?}: {}",
+                h.last_message()
+            );
             checked += 1;
         }
     }
@@ -130,16 +146,56 @@ fn every_illegal_call_returns_error_and_says_why() {
 fn wrong_guid_or_type_gives_null_and_a_message() {
     let log: Log = std::sync::Mutex::new(Vec::new());
     let f = callbacks(&log);
-    let c = unsafe { fmi2Instantiate(c"x".as_ptr(), 1, c"{not-a-guid}".as_ptr(), std::ptr::null(), &f, 0, 0) };
+    let c = unsafe {
+        fmi2Instantiate(
+            c"x".as_ptr(),
+            1,
+            c"{not-a-guid}".as_ptr(),
+            std::ptr::null(),
+            &f,
+            0,
+            0,
+        )
+    };
     assert!(c.is_null());
-    assert!(log.lock().unwrap().iter().any(|m| m.2.contains("unknown GUID {not-a-guid}")));
+    assert!(
+        log.lock()
+            .unwrap()
+            .iter()
+            .any(|m| m.2.contains("unknown GUID {not-a-guid}"))
+    );
     let guid = std::ffi::CString::new(odin_fmu::fmi::model("OdinAuv").unwrap().guid).unwrap();
     let c = unsafe { fmi2Instantiate(c"x".as_ptr(), 0, guid.as_ptr(), std::ptr::null(), &f, 0, 0) };
     assert!(c.is_null());
-    assert!(log.lock().unwrap().iter().any(|m| m.2.contains("Co-Simulation only")));
-    let c = unsafe { fmi2Instantiate(std::ptr::null(), 1, guid.as_ptr(), std::ptr::null(), &f, 0, 0) };
+    assert!(
+        log.lock()
+            .unwrap()
+            .iter()
+            .any(|m| m.2.contains("Co-Simulation only"))
+    );
+    let c = unsafe {
+        fmi2Instantiate(
+            std::ptr::null(),
+            1,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &f,
+            0,
+            0,
+        )
+    };
     assert!(c.is_null());
-    let c = unsafe { fmi2Instantiate(c"x".as_ptr(), 1, guid.as_ptr(), std::ptr::null(), std::ptr::null(), 0, 0) };
+    let c = unsafe {
+        fmi2Instantiate(
+            c"x".as_ptr(),
+            1,
+            guid.as_ptr(),
+            std::ptr::null(),
+            std::ptr::null(),
+            0,
+            0,
+        )
+    };
     assert!(c.is_null());
 }
 
@@ -155,11 +211,19 @@ fn non_finite_input_is_rejected_and_nothing_is_lost() {
         let mut vals = [1.0; 8];
         vals[3] = bad;
         assert_eq!(h.set_real(&u, &vals), ERROR);
-        assert!(h.last_message().contains("u[4]") && h.last_message().contains("not finite"), "{}", h.last_message());
+        assert!(
+            h.last_message().contains("u[4]") && h.last_message().contains("not finite"),
+            "{}",
+            h.last_message()
+        );
         // The outputs computed before are still there, untouched (u[1..3] were not written).
         assert_eq!(h.all_reals(), before);
         assert_eq!(h.step(0.1, 0.01), ERROR, "no stepping after an error");
-        assert_eq!(unsafe { fmi2SetFMUstate(h.c, snap) }, OK, "recover from the saved state");
+        assert_eq!(
+            unsafe { fmi2SetFMUstate(h.c, snap) },
+            OK,
+            "recover from the saved state"
+        );
     }
     assert_eq!(run(&h, 10, 1).len(), 1);
     unsafe { fmi2FreeFMUstate(h.c, &mut snap) };
@@ -190,7 +254,12 @@ fn do_step_checks_its_arguments() {
 
 #[test]
 fn invalid_parameters_fail_at_exit_initialization_naming_them() {
-    for (name, value, needle) in [("m", -1.0, "m = -1"), ("noise_eta_variance", -0.5, "noise_eta_variance = -0.5"), ("solver_step", 0.0, "solver_step = 0"), ("noise_nu_cutoff", 0.0, "noise_nu_cutoff = 0")] {
+    for (name, value, needle) in [
+        ("m", -1.0, "m = -1"),
+        ("noise_eta_variance", -0.5, "noise_eta_variance = -0.5"),
+        ("solver_step", 0.0, "solver_step = 0"),
+        ("noise_nu_cutoff", 0.0, "noise_nu_cutoff = 0"),
+    ] {
         let h = Host::new("OdinAuv");
         let status = h.init(|h| assert_eq!(h.set(name, value), OK));
         assert_eq!(status, ERROR, "{name}");
@@ -199,7 +268,11 @@ fn invalid_parameters_fail_at_exit_initialization_naming_them() {
     let h = Host::new("OdinAuv");
     h.setup();
     h.enter();
-    assert_eq!(h.set("m", f64::NAN), ERROR, "a NaN parameter is refused when set");
+    assert_eq!(
+        h.set("m", f64::NAN),
+        ERROR,
+        "a NaN parameter is refused when set"
+    );
     assert!(h.logged("m = NaN is not finite"), "{}", h.last_message());
 }
 
@@ -207,7 +280,10 @@ fn invalid_parameters_fail_at_exit_initialization_naming_them() {
 fn parameters_are_fixed_after_initialization() {
     let h = ready();
     assert_eq!(h.set("m", 100.0), ERROR);
-    assert!(h.last_message().contains("cannot be set in state stepComplete"));
+    assert!(
+        h.last_message()
+            .contains("cannot be set in state stepComplete")
+    );
     let h = ready();
     assert_eq!(h.set("eta[1]", 1.0), ERROR, "outputs are never set");
 }
@@ -230,16 +306,27 @@ fn fmu_state_get_set_and_serialize_give_identical_continuations() {
     let mut snap: *mut std::ffi::c_void = std::ptr::null_mut();
     assert_eq!(unsafe { fmi2GetFMUstate(h.c, &mut snap) }, OK);
     let mut size = 0usize;
-    assert_eq!(unsafe { fmi2SerializedFMUstateSize(h.c, snap, &mut size) }, OK);
+    assert_eq!(
+        unsafe { fmi2SerializedFMUstateSize(h.c, snap, &mut size) },
+        OK
+    );
     let mut bytes = vec![0 as std::ffi::c_char; size];
-    assert_eq!(unsafe { fmi2SerializeFMUstate(h.c, snap, bytes.as_mut_ptr(), size) }, OK);
+    assert_eq!(
+        unsafe { fmi2SerializeFMUstate(h.c, snap, bytes.as_mut_ptr(), size) },
+        OK
+    );
     let first = run(&h, 50, 150);
     assert_eq!(unsafe { fmi2SetFMUstate(h.c, snap) }, OK);
     assert_eq!(run(&h, 50, 150), first, "get/set");
     // A second instance, restored from the bytes.
     let other = Host::new("OdinAuv");
     let mut restored: *mut std::ffi::c_void = std::ptr::null_mut();
-    assert_eq!(unsafe { fmi2DeSerializeFMUstate(other.c, bytes.as_ptr(), size, &mut restored) }, OK, "{}", other.last_message());
+    assert_eq!(
+        unsafe { fmi2DeSerializeFMUstate(other.c, bytes.as_ptr(), size, &mut restored) },
+        OK,
+        "{}",
+        other.last_message()
+    );
     assert_eq!(unsafe { fmi2SetFMUstate(other.c, restored) }, OK);
     assert_eq!(run(&other, 50, 150), first, "serialize/deserialize");
     unsafe {
@@ -252,8 +339,13 @@ fn fmu_state_get_set_and_serialize_give_identical_continuations() {
 fn garbage_states_are_rejected() {
     let h = ready();
     let mut st: *mut std::ffi::c_void = std::ptr::null_mut();
-    let junk: Vec<std::ffi::c_char> = (0..300).map(|i| (i * 7 % 256) as u8 as std::ffi::c_char).collect();
-    assert_eq!(unsafe { fmi2DeSerializeFMUstate(h.c, junk.as_ptr(), junk.len(), &mut st) }, ERROR);
+    let junk: Vec<std::ffi::c_char> = (0..300)
+        .map(|i| (i * 7 % 256) as u8 as std::ffi::c_char)
+        .collect();
+    assert_eq!(
+        unsafe { fmi2DeSerializeFMUstate(h.c, junk.as_ptr(), junk.len(), &mut st) },
+        ERROR
+    );
     assert!(h.logged("not a serialized state"));
     let h = ready();
     let mut fake = 12345usize as *mut std::ffi::c_void;
@@ -265,7 +357,10 @@ fn garbage_states_are_rejected() {
 fn two_seeds_in_two_threads_equal_two_sequential_runs() {
     let job = |seed: i32| {
         let h = Host::new("OdinAuv");
-        assert_eq!(h.init(|h| assert_eq!(h.set_integer("noise_seed", seed), OK)), OK);
+        assert_eq!(
+            h.init(|h| assert_eq!(h.set_integer("noise_seed", seed), OK)),
+            OK
+        );
         run(&h, 0, 300)
     };
     let sequential = (job(1), job(2));
@@ -286,17 +381,29 @@ fn debug_logging_categories() {
     h.setup();
     assert!(h.logged("fmi2SetupExperiment"));
     let bad = [c"logNonsense".as_ptr()];
-    assert_eq!(unsafe { fmi2SetDebugLogging(h.c, 1, 1, bad.as_ptr()) }, ERROR);
+    assert_eq!(
+        unsafe { fmi2SetDebugLogging(h.c, 1, 1, bad.as_ptr()) },
+        ERROR
+    );
     assert!(h.logged("unknown log category"));
 }
 
 #[test]
 fn null_arrays_are_errors_not_crashes() {
     let h = ready();
-    assert_eq!(unsafe { fmi2GetReal(h.c, std::ptr::null(), 3, std::ptr::null_mut()) }, ERROR);
+    assert_eq!(
+        unsafe { fmi2GetReal(h.c, std::ptr::null(), 3, std::ptr::null_mut()) },
+        ERROR
+    );
     let h = ready();
-    assert_eq!(unsafe { fmi2SetReal(h.c, std::ptr::null(), 0, std::ptr::null()) }, OK);
-    assert_eq!(unsafe { fmi2DoStep(std::ptr::null_mut(), 0.0, 0.01, 1) }, ERROR);
+    assert_eq!(
+        unsafe { fmi2SetReal(h.c, std::ptr::null(), 0, std::ptr::null()) },
+        OK
+    );
+    assert_eq!(
+        unsafe { fmi2DoStep(std::ptr::null_mut(), 0.0, 0.01, 1) },
+        ERROR
+    );
     let vr = [100_000u32];
     let mut x = 0.0;
     assert_eq!(unsafe { fmi2GetReal(h.c, vr.as_ptr(), 1, &mut x) }, ERROR);

@@ -40,11 +40,15 @@ fn current_is_the_same_whatever_the_step() {
     let p = CurrentParams::default();
     let visit = |h: f64| {
         let mut c = Current::new(&p, 7);
-        (0..=(30.0 / h).round() as usize).filter_map(|k| {
-            let t = k as f64 * h;
-            let v = c.at(&p, t);
-            ((k as f64 * h / 0.02).fract().abs() < 1e-9 || (k as f64 * h / 0.02).fract() > 1.0 - 1e-9).then_some(v)
-        }).collect::<Vec<_>>()
+        (0..=(30.0 / h).round() as usize)
+            .filter_map(|k| {
+                let t = k as f64 * h;
+                let v = c.at(&p, t);
+                ((k as f64 * h / 0.02).fract().abs() < 1e-9
+                    || (k as f64 * h / 0.02).fract() > 1.0 - 1e-9)
+                    .then_some(v)
+            })
+            .collect::<Vec<_>>()
     };
     assert_eq!(visit(0.005), visit(0.01));
     assert_eq!(visit(0.02), visit(0.01));
@@ -65,22 +69,33 @@ fn worst_difference(a: &closed_loop::Trajectory, b: &closed_loop::Trajectory) ->
 
 #[test]
 fn closed_loop_agrees_across_communication_steps() {
-    for (case, ctrl) in [(1, ControllerParams::case1()), (2, ControllerParams::case2())] {
+    for (case, ctrl) in [
+        (1, ControllerParams::case1()),
+        (2, ControllerParams::case2()),
+    ] {
         let plant = PlantParams::default();
         let run = |h| closed_loop::run(&plant, &ctrl, 100.0, h).expect("run");
         let (fine, base, coarse) = (run(0.005), run(0.01), run(0.02));
         for tr in [&fine, &base, &coarse] {
-            assert!(tr.metrics.first_exit.is_none(), "case {case}: funnel held at every step size");
+            assert!(
+                tr.metrics.first_exit.is_none(),
+                "case {case}: funnel held at every step size"
+            );
         }
         let d_fine = worst_difference(&fine, &base);
         let d_coarse = worst_difference(&coarse, &base);
-        eprintln!("case {case}: max |e(5 ms) - e(10 ms)| = {d_fine:.4?}, max |e(20 ms) - e(10 ms)| = {d_coarse:.4?}");
+        eprintln!(
+            "case {case}: max |e(5 ms) - e(10 ms)| = {d_fine:.4?}, max |e(20 ms) - e(10 ms)| = {d_coarse:.4?}"
+        );
         // Stated bounds, from the measurement printed above (on the 2-core CI machine, seed 1:
         // at most 0.060 m and 0.099 rad over both cases). The path inside the band is driven
         // by noise, so the step changes it by a few centimetres, never the funnel.
         let bound = [0.08, 0.08, 0.08, 0.15, 0.15, 0.15];
         for ax in 0..6 {
-            assert!(d_fine[ax] < bound[ax] && d_coarse[ax] < bound[ax], "case {case} axis {ax}: {d_fine:?} {d_coarse:?}");
+            assert!(
+                d_fine[ax] < bound[ax] && d_coarse[ax] < bound[ax],
+                "case {case} axis {ax}: {d_fine:?} {d_coarse:?}"
+            );
         }
     }
 }

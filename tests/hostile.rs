@@ -10,7 +10,20 @@ use odin_fmu::fmi::exports::*;
 use odin_fmu::rng::Rng;
 use std::ffi::{c_char, c_int, c_void};
 
-const NASTY: [f64; 12] = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e308, -1e308, 0.0, -0.0, 1e-300, 1.0, -1.0, 150.0, 0.01];
+const NASTY: [f64; 12] = [
+    f64::NAN,
+    f64::INFINITY,
+    f64::NEG_INFINITY,
+    1e308,
+    -1e308,
+    0.0,
+    -0.0,
+    1e-300,
+    1.0,
+    -1.0,
+    150.0,
+    0.01,
+];
 
 struct Fuzz {
     rng: Rng,
@@ -26,12 +39,22 @@ impl Fuzz {
         self.rng.uniform() < p
     }
     fn real(&mut self) -> f64 {
-        if self.chance(0.5) { self.pick(&NASTY) } else { 3.0 * self.rng.normal() }
+        if self.chance(0.5) {
+            self.pick(&NASTY)
+        } else {
+            3.0 * self.rng.normal()
+        }
     }
     fn vrs(&mut self, n_vars: usize) -> Vec<u32> {
         let n = (self.rng.next_u64() % 5) as usize;
         (0..n)
-            .map(|_| if self.chance(0.9) { (self.rng.next_u64() % n_vars as u64) as u32 } else { self.rng.next_u64() as u32 })
+            .map(|_| {
+                if self.chance(0.9) {
+                    (self.rng.next_u64() % n_vars as u64) as u32
+                } else {
+                    self.rng.next_u64() as u32
+                }
+            })
             .collect()
     }
 }
@@ -56,11 +79,29 @@ fn sequence(fz: &mut Fuzz, model: &str) -> usize {
         let which = fz.rng.next_u64() % 22;
         let status: c_int = unsafe {
             match which {
-                0 => fmi2SetupExperiment(h.c, 0, 0.0, fz.pick(&[0.0, 0.0, 1.0, -5.0, f64::NAN]), fz.chance(0.3) as c_int, fz.pick(&[100.0, 0.5, -1.0, f64::NAN])),
+                0 => fmi2SetupExperiment(
+                    h.c,
+                    0,
+                    0.0,
+                    fz.pick(&[0.0, 0.0, 1.0, -5.0, f64::NAN]),
+                    fz.chance(0.3) as c_int,
+                    fz.pick(&[100.0, 0.5, -1.0, f64::NAN]),
+                ),
                 1 => fmi2EnterInitializationMode(h.c),
                 2 => fmi2ExitInitializationMode(h.c),
                 3 | 4 | 5 => {
-                    let dt = fz.pick(&[0.01, 0.01, 0.005, 0.02, 0.0, -0.01, f64::NAN, f64::INFINITY, 1e-12, 0.3]);
+                    let dt = fz.pick(&[
+                        0.01,
+                        0.01,
+                        0.005,
+                        0.02,
+                        0.0,
+                        -0.01,
+                        f64::NAN,
+                        f64::INFINITY,
+                        1e-12,
+                        0.3,
+                    ]);
                     let mut now = t;
                     fmi2GetRealStatus(h.c, 2, &mut now);
                     let at = if fz.chance(0.9) { now } else { fz.real() };
@@ -73,29 +114,43 @@ fn sequence(fz: &mut Fuzz, model: &str) -> usize {
                 6 | 7 => {
                     let vrs = fz.vrs(n_vars);
                     let vals: Vec<f64> = (0..vrs.len()).map(|_| fz.real()).collect();
-                    let (pv, pr) = if fz.chance(0.1) { (std::ptr::null(), std::ptr::null()) } else { (vrs.as_ptr(), vals.as_ptr()) };
+                    let (pv, pr) = if fz.chance(0.1) {
+                        (std::ptr::null(), std::ptr::null())
+                    } else {
+                        (vrs.as_ptr(), vals.as_ptr())
+                    };
                     fmi2SetReal(h.c, pv, vrs.len(), pr)
                 }
                 8 => {
                     let vrs = fz.vrs(n_vars);
                     let mut out = vec![0.0; vrs.len()];
-                    let po = if fz.chance(0.1) { std::ptr::null_mut() } else { out.as_mut_ptr() };
+                    let po = if fz.chance(0.1) {
+                        std::ptr::null_mut()
+                    } else {
+                        out.as_mut_ptr()
+                    };
                     fmi2GetReal(h.c, vrs.as_ptr(), vrs.len(), po)
                 }
                 9 => {
                     let vrs = fz.vrs(n_vars);
-                    let vals: Vec<c_int> = (0..vrs.len()).map(|_| fz.rng.next_u64() as c_int).collect();
+                    let vals: Vec<c_int> =
+                        (0..vrs.len()).map(|_| fz.rng.next_u64() as c_int).collect();
                     fmi2SetInteger(h.c, vrs.as_ptr(), vrs.len(), vals.as_ptr())
                 }
                 10 => {
                     let vrs = fz.vrs(n_vars);
-                    let vals: Vec<c_int> = (0..vrs.len()).map(|_| fz.pick(&[0, 1, 2, -1])).collect();
+                    let vals: Vec<c_int> =
+                        (0..vrs.len()).map(|_| fz.pick(&[0, 1, 2, -1])).collect();
                     fmi2SetBoolean(h.c, vrs.as_ptr(), vrs.len(), vals.as_ptr())
                 }
                 11 => {
                     let vrs = fz.vrs(n_vars);
                     let mut out = vec![0 as c_int; vrs.len()];
-                    if fz.chance(0.5) { fmi2GetBoolean(h.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) } else { fmi2GetInteger(h.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) }
+                    if fz.chance(0.5) {
+                        fmi2GetBoolean(h.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
+                    } else {
+                        fmi2GetInteger(h.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
+                    }
                 }
                 12 => {
                     let vrs = fz.vrs(n_vars);
@@ -103,7 +158,11 @@ fn sequence(fz: &mut Fuzz, model: &str) -> usize {
                     fmi2GetString(h.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
                 }
                 13 => {
-                    let mut s: *mut c_void = if !states.is_empty() && fz.chance(0.2) { fz.pick(&states) } else { std::ptr::null_mut() };
+                    let mut s: *mut c_void = if !states.is_empty() && fz.chance(0.2) {
+                        fz.pick(&states)
+                    } else {
+                        std::ptr::null_mut()
+                    };
                     let r = fmi2GetFMUstate(h.c, &mut s);
                     if r <= WARNING && !states.contains(&s) {
                         states.push(s);
@@ -111,7 +170,11 @@ fn sequence(fz: &mut Fuzz, model: &str) -> usize {
                     r
                 }
                 14 => {
-                    let s = if fz.chance(0.8) && !states.is_empty() { fz.pick(&states) } else { fz.rng.next_u64() as usize as *mut c_void };
+                    let s = if fz.chance(0.8) && !states.is_empty() {
+                        fz.pick(&states)
+                    } else {
+                        fz.rng.next_u64() as usize as *mut c_void
+                    };
                     fmi2SetFMUstate(h.c, s)
                 }
                 15 => {
@@ -140,7 +203,13 @@ fn sequence(fz: &mut Fuzz, model: &str) -> usize {
                     }
                 }
                 17 => {
-                    let mut bytes = if !saved.is_empty() && fz.chance(0.6) { fz.pick(&saved) } else { (0..(fz.rng.next_u64() % 200)).map(|_| fz.rng.next_u64() as c_char).collect() };
+                    let mut bytes = if !saved.is_empty() && fz.chance(0.6) {
+                        fz.pick(&saved)
+                    } else {
+                        (0..(fz.rng.next_u64() % 200))
+                            .map(|_| fz.rng.next_u64() as c_char)
+                            .collect()
+                    };
                     if !bytes.is_empty() && fz.chance(0.5) {
                         let i = (fz.rng.next_u64() % bytes.len() as u64) as usize;
                         bytes[i] ^= 1 << (fz.rng.next_u64() % 8);
@@ -159,7 +228,12 @@ fn sequence(fz: &mut Fuzz, model: &str) -> usize {
                 19 => fmi2Reset(h.c),
                 20 => {
                     let cats = [c"logAll".as_ptr(), c"nonsense".as_ptr()];
-                    fmi2SetDebugLogging(h.c, fz.chance(0.5) as c_int, (fz.rng.next_u64() % 3) as usize, cats.as_ptr())
+                    fmi2SetDebugLogging(
+                        h.c,
+                        fz.chance(0.5) as c_int,
+                        (fz.rng.next_u64() % 3) as usize,
+                        cats.as_ptr(),
+                    )
                 }
                 _ => {
                     let mut x = 0.0;
@@ -167,11 +241,20 @@ fn sequence(fz: &mut Fuzz, model: &str) -> usize {
                 }
             }
         };
-        assert!((0..=4).contains(&status), "status {status} from call {which}");
+        assert!(
+            (0..=4).contains(&status),
+            "status {status} from call {which}"
+        );
         fz.seen[which as usize][status as usize] += 1;
         if status >= ERROR {
             let log = h.log.lock().unwrap();
-            assert!(log.len() > before && log[before..].iter().any(|m| m.0 >= ERROR && !m.2.is_empty()), "call {which} returned {status} without saying why");
+            assert!(
+                log.len() > before
+                    && log[before..]
+                        .iter()
+                        .any(|m| m.0 >= ERROR && !m.2.is_empty()),
+                "call {which} returned {status} without saying why"
+            );
         }
         if status >= ERROR && fz.chance(0.7) {
             unsafe { fmi2Reset(h.c) };
@@ -189,18 +272,31 @@ fn sequence(fz: &mut Fuzz, model: &str) -> usize {
     calls
 }
 
-
 fn campaign(model: &str, stream: u64) {
-    let n: usize = std::env::var("HOSTILE_SEQUENCES").ok().and_then(|s| s.parse().ok()).unwrap_or(10_000);
-    let mut fz = Fuzz { rng: Rng::new(20261213, stream), seen: [[0; 5]; 22] };
+    let n: usize = std::env::var("HOSTILE_SEQUENCES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(10_000);
+    let mut fz = Fuzz {
+        rng: Rng::new(20261213, stream),
+        seen: [[0; 5]; 22],
+    };
     let calls: usize = (0..n).map(|_| sequence(&mut fz, model)).sum();
-    eprintln!("{model}: {n} sequences, {calls} calls, no crash; (call kind: [ok, warning, discard, error, fatal])");
+    eprintln!(
+        "{model}: {n} sequences, {calls} calls, no crash; (call kind: [ok, warning, discard, error, fatal])"
+    );
     for (k, s) in fz.seen.iter().enumerate() {
         eprintln!("  {k:2}: {s:?}");
     }
     let steps_ok: usize = fz.seen[3..6].iter().map(|s| s[0] + s[1]).sum();
-    assert!(n < 100 || steps_ok > n / 2, "the campaign must reach stepping: {steps_ok} successful steps");
-    assert!(fz.seen.iter().all(|s| s[4] == 0), "no call may end in fmi2Fatal (a caught panic)");
+    assert!(
+        n < 100 || steps_ok > n / 2,
+        "the campaign must reach stepping: {steps_ok} successful steps"
+    );
+    assert!(
+        fz.seen.iter().all(|s| s[4] == 0),
+        "no call may end in fmi2Fatal (a caught panic)"
+    );
 }
 
 #[test]

@@ -7,8 +7,11 @@ use std::path::Path;
 #[test]
 fn committed_xml_matches_the_variable_tables() {
     for info in models() {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("modelDescription").join(format!("{}.xml", info.identifier));
-        let committed = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("modelDescription")
+            .join(format!("{}.xml", info.identifier));
+        let committed =
+            std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         let generated = xml::model_description(info);
         assert!(
             committed == generated,
@@ -22,20 +25,40 @@ fn committed_xml_matches_the_variable_tables() {
 #[test]
 fn variable_tables_are_sound() {
     for info in models() {
-        assert_eq!(info.guid, guid(info.identifier, &info.variables), "GUID is derived from the table");
+        assert_eq!(
+            info.guid,
+            guid(info.identifier, &info.variables),
+            "GUID is derived from the table"
+        );
         let mut names = std::collections::HashSet::new();
         for (i, v) in info.variables.iter().enumerate() {
             assert_eq!(v.vr as usize, i, "{}: value reference is the index", v.name);
-            assert!(names.insert(v.name.clone()), "{}: duplicate name {}", info.identifier, v.name);
+            assert!(
+                names.insert(v.name.clone()),
+                "{}: duplicate name {}",
+                info.identifier,
+                v.name
+            );
             if let Value::Real(x) = v.start {
-                let unit = v.unit.unwrap_or_else(|| panic!("{}: {} has no unit", info.identifier, v.name));
-                assert!(UNITS.iter().any(|(u, _, _)| *u == unit), "{}: unknown unit {unit}", v.name);
+                let unit = v
+                    .unit
+                    .unwrap_or_else(|| panic!("{}: {} has no unit", info.identifier, v.name));
+                assert!(
+                    UNITS.iter().any(|(u, _, _)| *u == unit),
+                    "{}: unknown unit {unit}",
+                    v.name
+                );
                 assert!(x.is_finite());
             }
             assert!(!v.description.is_empty(), "{} has no description", v.name);
             if v.causality == Causality::Output {
                 for d in v.dependencies.iter().flatten() {
-                    assert_eq!(info.variables[*d as usize].causality, Causality::Input, "{} depends on a non-input", v.name);
+                    assert_eq!(
+                        info.variables[*d as usize].causality,
+                        Causality::Input,
+                        "{} depends on a non-input",
+                        v.name
+                    );
                 }
             }
         }

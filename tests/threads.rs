@@ -7,10 +7,21 @@ use common::*;
 fn closed_loop(seed: i32, steps: usize) -> Vec<Vec<f64>> {
     let plant = Host::new("OdinAuv");
     let ctrl = Host::new("RegionTrackingController");
-    assert_eq!(plant.init(|h| assert_eq!(h.set_integer("noise_seed", seed), OK)), OK);
+    assert_eq!(
+        plant.init(|h| assert_eq!(h.set_integer("noise_seed", seed), OK)),
+        OK
+    );
     assert_eq!(ctrl.init(|_| {}), OK);
-    let p_meas: Vec<u32> = plant.vrs("eta_meas", 6).into_iter().chain(plant.vrs("nu_meas", 6)).collect();
-    let c_meas: Vec<u32> = ctrl.vrs("eta_meas", 6).into_iter().chain(ctrl.vrs("nu_meas", 6)).collect();
+    let p_meas: Vec<u32> = plant
+        .vrs("eta_meas", 6)
+        .into_iter()
+        .chain(plant.vrs("nu_meas", 6))
+        .collect();
+    let c_meas: Vec<u32> = ctrl
+        .vrs("eta_meas", 6)
+        .into_iter()
+        .chain(ctrl.vrs("nu_meas", 6))
+        .collect();
     let (p_u, c_u, p_eta) = (plant.vrs("u", 8), ctrl.vrs("u", 8), plant.vrs("eta", 6));
     (0..steps)
         .map(|k| {
@@ -31,7 +42,9 @@ fn eight_threads_equal_eight_sequential_runs() {
     let steps = 1000;
     let sequential: Vec<_> = (1..=8).map(|s| closed_loop(s, steps)).collect();
     let threaded: Vec<_> = std::thread::scope(|sc| {
-        let handles: Vec<_> = (1..=8).map(|s| sc.spawn(move || closed_loop(s, steps))).collect();
+        let handles: Vec<_> = (1..=8)
+            .map(|s| sc.spawn(move || closed_loop(s, steps)))
+            .collect();
         handles.into_iter().map(|h| h.join().unwrap()).collect()
     });
     assert_eq!(threaded, sequential);

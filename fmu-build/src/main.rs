@@ -16,7 +16,10 @@ type Result<T> = std::result::Result<T, String>;
 
 /// The workspace root (the parent of this crate).
 fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().map(Path::to_path_buf).unwrap_or_default()
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .map(Path::to_path_buf)
+        .unwrap_or_default()
 }
 
 /// The glibc the portable binary is linked against (Rust's own minimum on x86_64 Linux).
@@ -30,7 +33,9 @@ fn zigbuild(root: &Path) -> Option<PathBuf> {
         return Some(venv);
     }
     let path = std::env::var_os("PATH")?;
-    std::env::split_paths(&path).map(|d| d.join("cargo-zigbuild")).find(|p| p.exists())
+    std::env::split_paths(&path)
+        .map(|d| d.join("cargo-zigbuild"))
+        .find(|p| p.exists())
 }
 
 /// Builds the cdylib in release mode and returns its path: with `cargo zigbuild` against
@@ -49,25 +54,41 @@ fn build_library(root: &Path, native: bool) -> Result<PathBuf> {
         if let Some(path) = std::env::var_os("PATH") {
             let mut dirs = vec![root.join(".venv/bin")];
             dirs.extend(std::env::split_paths(&path));
-            c.env("PATH", std::env::join_paths(dirs).map_err(|e| e.to_string())?);
+            c.env(
+                "PATH",
+                std::env::join_paths(dirs).map_err(|e| e.to_string())?,
+            );
         }
         c
     };
     let mut child = cmd
         .current_dir(root)
-        .args(["--release", "--locked", "--lib", "-p", "odin-fmu", "--message-format=json-render-diagnostics"])
+        .args([
+            "--release",
+            "--locked",
+            "--lib",
+            "-p",
+            "odin-fmu",
+            "--message-format=json-render-diagnostics",
+        ])
         .stdout(Stdio::piped())
         .spawn()
         .map_err(|e| format!("cannot run cargo: {e}"))?;
     let mut found = None;
     let stdout = child.stdout.take().ok_or("no cargo output")?;
     for line in BufReader::new(stdout).lines().map_while(|l| l.ok()) {
-        let Ok(msg) = serde_json::from_str::<serde_json::Value>(&line) else { continue };
+        let Ok(msg) = serde_json::from_str::<serde_json::Value>(&line) else {
+            continue;
+        };
         if msg["reason"] != "compiler-artifact" || msg["target"]["name"] != "odin_fmu" {
             continue;
         }
         let files = msg["filenames"].as_array().cloned().unwrap_or_default();
-        if let Some(so) = files.iter().filter_map(|f| f.as_str()).find(|f| f.ends_with(".so")) {
+        if let Some(so) = files
+            .iter()
+            .filter_map(|f| f.as_str())
+            .find(|f| f.ends_with(".so"))
+        {
             found = Some(PathBuf::from(so));
         }
     }
@@ -81,7 +102,9 @@ fn build_library(root: &Path, native: bool) -> Result<PathBuf> {
 /// Checks (or with `write`, updates) `modelDescription/<id>.xml` against the generated XML.
 fn check_xml(root: &Path, info: &ModelInfo, write: bool) -> Result<String> {
     let generated = xml::model_description(info);
-    let path = root.join("modelDescription").join(format!("{}.xml", info.identifier));
+    let path = root
+        .join("modelDescription")
+        .join(format!("{}.xml", info.identifier));
     let committed = fs::read_to_string(&path).unwrap_or_default();
     if committed != generated {
         if !write {
@@ -97,7 +120,12 @@ fn check_xml(root: &Path, info: &ModelInfo, write: bool) -> Result<String> {
 }
 
 /// Writes `<out>/<id>.fmu`.
-fn package(out: &Path, info: &ModelInfo, model_description: &str, library: &[u8]) -> Result<PathBuf> {
+fn package(
+    out: &Path,
+    info: &ModelInfo,
+    model_description: &str,
+    library: &[u8],
+) -> Result<PathBuf> {
     use zip::write::SimpleFileOptions;
     let path = out.join(format!("{}.fmu", info.identifier));
     let mut buffer = std::io::Cursor::new(Vec::new());
@@ -109,12 +137,22 @@ fn package(out: &Path, info: &ModelInfo, model_description: &str, library: &[u8]
             .last_modified_time(zip::DateTime::default())
             .unix_permissions(0o644);
         let entries: [(String, Vec<u8>); 3] = [
-            ("modelDescription.xml".into(), model_description.as_bytes().to_vec()),
-            (format!("binaries/linux64/{}.so", info.identifier), library.to_vec()),
-            ("documentation/index.html".into(), docs::index_html(info).into_bytes()),
+            (
+                "modelDescription.xml".into(),
+                model_description.as_bytes().to_vec(),
+            ),
+            (
+                format!("binaries/linux64/{}.so", info.identifier),
+                library.to_vec(),
+            ),
+            (
+                "documentation/index.html".into(),
+                docs::index_html(info).into_bytes(),
+            ),
         ];
         for (name, data) in entries {
-            zip.start_file(name.as_str(), options).map_err(|e| e.to_string())?;
+            zip.start_file(name.as_str(), options)
+                .map_err(|e| e.to_string())?;
             zip.write_all(&data).map_err(|e| e.to_string())?;
         }
         zip.finish().map_err(|e| e.to_string())?;
@@ -134,12 +172,17 @@ fn run() -> Result<()> {
         .unwrap_or_else(|| root().join("dist"));
     if args.iter().any(|a| a == "--help" || a == "-h") {
         println!("usage: fmu-build [--out DIR] [--write-xml] [--native]");
-        println!("  --native  link with the host toolchain (the binary then needs this machine's glibc)");
+        println!(
+            "  --native  link with the host toolchain (the binary then needs this machine's glibc)"
+        );
         return Ok(());
     }
     let native = args.iter().any(|a| a == "--native");
     let root = root();
-    let xmls = models().iter().map(|m| check_xml(&root, m, write_xml)).collect::<Result<Vec<_>>>()?;
+    let xmls = models()
+        .iter()
+        .map(|m| check_xml(&root, m, write_xml))
+        .collect::<Result<Vec<_>>>()?;
     let lib = build_library(&root, native)?;
     let bytes = fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
     fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;

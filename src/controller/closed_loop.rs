@@ -92,7 +92,10 @@ pub fn run(
             break;
         }
     }
-    tr.metrics = Metrics { first_violation_reported: tr.metrics.first_violation_reported, ..metrics(&tr) };
+    tr.metrics = Metrics {
+        first_violation_reported: tr.metrics.first_violation_reported,
+        ..metrics(&tr)
+    };
     Ok(tr)
 }
 
@@ -127,7 +130,13 @@ mod tests {
 
     #[test]
     fn short_run_is_finite_and_starts_inside_the_funnel() {
-        let tr = run(&PlantParams::default(), &ControllerParams::case1(), 2.0, 0.01).unwrap();
+        let tr = run(
+            &PlantParams::default(),
+            &ControllerParams::case1(),
+            2.0,
+            0.01,
+        )
+        .unwrap();
         assert_eq!(tr.t.len(), 201);
         assert!(tr.stopped.is_none(), "{:?}", tr.stopped);
         assert!(tr.u.iter().all(|u| u.iter().all(|x| x.is_finite())));
@@ -140,8 +149,18 @@ mod tests {
         // Both command filters bypassed (method 4): the funnel holds on the default plant (noise,
         // current, fault on), as in the independent prototype (controller.md s.11).
         for p in [ControllerParams::case1(), ControllerParams::case2()] {
-            let tr = run(&PlantParams::default(), &ControllerParams { method: 4, ..p }, 20.0, 0.01).unwrap();
-            assert!(tr.stopped.is_none() && tr.metrics.first_exit.is_none(), "{:?}", tr.metrics);
+            let tr = run(
+                &PlantParams::default(),
+                &ControllerParams { method: 4, ..p },
+                20.0,
+                0.01,
+            )
+            .unwrap();
+            assert!(
+                tr.stopped.is_none() && tr.metrics.first_exit.is_none(),
+                "{:?}",
+                tr.metrics
+            );
             assert!(tr.metrics.max_ratio < 0.8, "{:?}", tr.metrics);
         }
     }
@@ -152,10 +171,26 @@ mod tests {
     fn defaults_hold(seeds: std::ops::RangeInclusive<i32>) {
         for p in [ControllerParams::case1(), ControllerParams::case2()] {
             for seed in seeds.clone() {
-                let tr = run(&PlantParams { seed, ..PlantParams::default() }, &p, 100.0, 0.01).unwrap();
+                let tr = run(
+                    &PlantParams {
+                        seed,
+                        ..PlantParams::default()
+                    },
+                    &p,
+                    100.0,
+                    0.01,
+                )
+                .unwrap();
                 let m = &tr.metrics;
-                assert!(tr.stopped.is_none() && m.first_exit.is_none(), "seed {seed} {p:?}: {m:?}");
-                assert!(m.max_ratio <= 0.9, "seed {seed}, rho_final {}: {m:?}", p.rho_final);
+                assert!(
+                    tr.stopped.is_none() && m.first_exit.is_none(),
+                    "seed {seed} {p:?}: {m:?}"
+                );
+                assert!(
+                    m.max_ratio <= 0.9,
+                    "seed {seed}, rho_final {}: {m:?}",
+                    p.rho_final
+                );
                 assert!(m.first_violation_reported.is_none(), "seed {seed}: {m:?}");
             }
         }
@@ -179,11 +214,30 @@ mod tests {
         for p in [ControllerParams::case1(), ControllerParams::case2()] {
             let p = ControllerParams { method, ..p };
             for seed in seeds.clone() {
-                let tr = run(&PlantParams { seed, ..PlantParams::default() }, &p, 100.0, 0.01).unwrap();
+                let tr = run(
+                    &PlantParams {
+                        seed,
+                        ..PlantParams::default()
+                    },
+                    &p,
+                    100.0,
+                    0.01,
+                )
+                .unwrap();
                 let m = &tr.metrics;
-                assert!(tr.stopped.is_none() && m.first_exit.is_none(), "method {method} seed {seed}: {m:?}");
-                assert!(m.max_ratio <= bound, "method {method} seed {seed}, rho_final {}: {m:?}", p.rho_final);
-                assert!(m.first_violation_reported.is_none(), "method {method} seed {seed}: {m:?}");
+                assert!(
+                    tr.stopped.is_none() && m.first_exit.is_none(),
+                    "method {method} seed {seed}: {m:?}"
+                );
+                assert!(
+                    m.max_ratio <= bound,
+                    "method {method} seed {seed}, rho_final {}: {m:?}",
+                    p.rho_final
+                );
+                assert!(
+                    m.first_violation_reported.is_none(),
+                    "method {method} seed {seed}: {m:?}"
+                );
             }
         }
     }
@@ -211,7 +265,10 @@ mod tests {
     fn printed_gains_leave_the_funnel_with_finite_outputs() {
         // The paper's r5 = 1, r6 = 10: tau_ac cannot follow tau_c, the heave overshoots out of
         // the funnel within 2 s (issue 3). The controller keeps running: finite, flagged.
-        for p in [ControllerParams::printed_case1(), ControllerParams::printed_case2()] {
+        for p in [
+            ControllerParams::printed_case1(),
+            ControllerParams::printed_case2(),
+        ] {
             let tr = run(&PlantParams::default(), &p, 6.0, 0.01).unwrap();
             let m = &tr.metrics;
             assert!(tr.stopped.is_none(), "{:?}", tr.stopped);
@@ -229,19 +286,65 @@ mod tests {
         let variants: Vec<(&str, ControllerParams)> = vec![
             ("case 1 printed", ControllerParams::case1()),
             ("case 2 printed", ControllerParams::case2()),
-            ("case 1 method 4", ControllerParams { method: 4, ..ControllerParams::case1() }),
-            ("case 2 method 4", ControllerParams { method: 4, ..ControllerParams::case2() }),
-            ("case 1 inner 1e-4", ControllerParams { inner_step: 1e-4, ..ControllerParams::case1() }),
-            ("case 1 filter2 off", ControllerParams { filter2_enabled: false, ..ControllerParams::case1() }),
-            ("case 2 filter2 off", ControllerParams { filter2_enabled: false, ..ControllerParams::case2() }),
-            ("case 1 filter1 off", ControllerParams { filter1_enabled: false, ..ControllerParams::case1() }),
-            ("case 1 r5=10 r6=100", ControllerParams { r5: 10.0, r6: 100.0, ..ControllerParams::case1() }),
+            (
+                "case 1 method 4",
+                ControllerParams {
+                    method: 4,
+                    ..ControllerParams::case1()
+                },
+            ),
+            (
+                "case 2 method 4",
+                ControllerParams {
+                    method: 4,
+                    ..ControllerParams::case2()
+                },
+            ),
+            (
+                "case 1 inner 1e-4",
+                ControllerParams {
+                    inner_step: 1e-4,
+                    ..ControllerParams::case1()
+                },
+            ),
+            (
+                "case 1 filter2 off",
+                ControllerParams {
+                    filter2_enabled: false,
+                    ..ControllerParams::case1()
+                },
+            ),
+            (
+                "case 2 filter2 off",
+                ControllerParams {
+                    filter2_enabled: false,
+                    ..ControllerParams::case2()
+                },
+            ),
+            (
+                "case 1 filter1 off",
+                ControllerParams {
+                    filter1_enabled: false,
+                    ..ControllerParams::case1()
+                },
+            ),
+            (
+                "case 1 r5=10 r6=100",
+                ControllerParams {
+                    r5: 10.0,
+                    r6: 100.0,
+                    ..ControllerParams::case1()
+                },
+            ),
         ];
         for (name, p) in variants {
             let tr = run(&PlantParams::default(), &p, 100.0, 0.01).unwrap();
             let m = &tr.metrics;
-            let margin =
-                if m.first_exit.is_none() { format!("margin {:.3}", 1.0 - m.max_ratio) } else { "exits".into() };
+            let margin = if m.first_exit.is_none() {
+                format!("margin {:.3}", 1.0 - m.max_ratio)
+            } else {
+                "exits".into()
+            };
             println!(
                 "{name}: {margin}, max|e|/rho (t>=1) {:.3} per axis {:?}, first exit {:?} (axis {:?}), reported {:?}, SCIS {:.0}, SSCS {:.2}e7, stopped {:?}",
                 m.max_ratio,

@@ -66,7 +66,13 @@ pub struct CommandFilter {
 impl CommandFilter {
     /// A filter at rest on `x0` (`w = 0`): no start-up jump.
     pub fn new(r_a: f64, r_b: f64, inner_step: f64, x0: &Vector6) -> Self {
-        Self { r_a, r_b, inner_step, x: (*x0).into(), w: [0.0; 6] }
+        Self {
+            r_a,
+            r_b,
+            inner_step,
+            x: (*x0).into(),
+            w: [0.0; 6],
+        }
     }
 
     /// The output `x`.
@@ -78,7 +84,8 @@ impl CommandFilter {
     pub fn rates(&self, input: &Vector6, h: f64) -> (Vector6, Vector6) {
         let (mut xd, mut wd) = (Vector6::zeros(), Vector6::zeros());
         for i in 0..6 {
-            (xd[i], wd[i]) = super_twisting(self.x[i], self.w[i], input[i], 0.0, self.r_a, self.r_b, h);
+            (xd[i], wd[i]) =
+                super_twisting(self.x[i], self.w[i], input[i], 0.0, self.r_a, self.r_b, h);
         }
         (xd, wd)
     }
@@ -101,7 +108,11 @@ impl CommandFilter {
             let (xd, wd) = self.rates(input, h);
             self.apply(&xd, &wd, h);
             x_dot = xd;
-            done = if dt - done - h < 1e-12 * dt { dt } else { done + h };
+            done = if dt - done - h < 1e-12 * dt {
+                dt
+            } else {
+                done + h
+            };
         }
         (self.output(), x_dot)
     }
@@ -117,7 +128,12 @@ mod tests {
         // f = sin 2t + 0.1 sin 6t (|f'| <= 2.6, |f''| <= 7.6 < r4) through the first filter with
         // Case 1's gains, sampled every 1 ms and held (the controller's inner step).
         let (h, r3, r4) = (1e-3, 5.0, 10.0);
-        let f = |t: f64| (1.0 * (2.0 * t).sin() + 0.1 * (6.0 * t).sin(), 2.0 * (2.0 * t).cos() + 0.6 * (6.0 * t).cos());
+        let f = |t: f64| {
+            (
+                1.0 * (2.0 * t).sin() + 0.1 * (6.0 * t).sin(),
+                2.0 * (2.0 * t).cos() + 0.6 * (6.0 * t).cos(),
+            )
+        };
         let mut filt = CommandFilter::new(r3, r4, h, &Vector6::repeat(f(0.0).0));
         let (mut err_held, mut err_x, mut err_d) = (0.0f64, 0.0f64, 0.0f64);
         for k in 0..20_000 {
@@ -170,7 +186,13 @@ mod tests {
 
     #[test]
     fn sign_of_zero_is_zero() {
-        assert_eq!((sign(0.0), sign(-0.0), sign(2.0), sign(-1e-300)), (0.0, 0.0, 1.0, -1.0));
-        assert_eq!(super_twisting(1.0, 0.0, 1.0, 0.0, 5.0, 10.0, 1e-3), (0.0, 0.0));
+        assert_eq!(
+            (sign(0.0), sign(-0.0), sign(2.0), sign(-1e-300)),
+            (0.0, 0.0, 1.0, -1.0)
+        );
+        assert_eq!(
+            super_twisting(1.0, 0.0, 1.0, 0.0, 5.0, 10.0, 1e-3),
+            (0.0, 0.0)
+        );
     }
 }

@@ -53,7 +53,14 @@ pub fn rates(
 
 /// `((A+ - A)/h, (B+ - B)/h)` for `A_dot = f_a + G B`, `B_dot = f_b - G^T A` with `f_a`, `f_b`
 /// explicit and the skew pair trapezoidal: `(I + (h/2)^2 G^T G) B+ = ..`, then `A+`.
-fn skew_step(g: &Matrix3, a: &Vector3, b: &Vector3, f_a: &Vector3, f_b: &Vector3, h: f64) -> (Vector3, Vector3) {
+fn skew_step(
+    g: &Matrix3,
+    a: &Vector3,
+    b: &Vector3,
+    f_a: &Vector3,
+    f_b: &Vector3,
+    h: f64,
+) -> (Vector3, Vector3) {
     let hh = 0.5 * h;
     let a1 = a + h * f_a + hh * (g * b);
     let b1 = b + h * f_b - hh * g.tr_mul(a);
@@ -79,12 +86,24 @@ mod tests {
     fn skew_pair_keeps_its_norm_for_any_stiffness() {
         let j = jacobian(&Vector6::new(0.0, 0.0, 0.0, 0.2, -0.3, 1.0));
         let zero = Vector6::zeros();
-        let (mut a, mut b) = (Vector6::repeat(0.3), Vector6::new(0.1, -0.2, 0.5, 0.0, 0.4, -0.1));
+        let (mut a, mut b) = (
+            Vector6::repeat(0.3),
+            Vector6::new(0.1, -0.2, 0.5, 0.0, 0.4, -0.1),
+        );
         let n0 = a.norm_squared() + b.norm_squared();
         for r2 in [0.1, 10.0, 1e9] {
             for _ in 0..100 {
-                let (ad, bd) =
-                    rates(&j, &Vector6::repeat(r2), &a, &b, &zero, &zero, &-(j.tr_mul(&(r2 * a))), true, 1e-3);
+                let (ad, bd) = rates(
+                    &j,
+                    &Vector6::repeat(r2),
+                    &a,
+                    &b,
+                    &zero,
+                    &zero,
+                    &-(j.tr_mul(&(r2 * a))),
+                    true,
+                    1e-3,
+                );
                 a += 1e-3 * ad;
                 b += 1e-3 * bd;
             }
@@ -96,7 +115,11 @@ mod tests {
     fn small_coupling_matches_explicit_euler() {
         let j = jacobian(&Vector6::new(0.0, 0.0, 0.0, 0.1, 0.2, 0.3));
         let r2 = Vector6::new(0.2, 0.0, 0.5, 0.1, 0.3, 0.0);
-        let (a, b, q) = (Vector6::repeat(0.1), Vector6::repeat(-0.2), Vector6::repeat(0.05));
+        let (a, b, q) = (
+            Vector6::repeat(0.1),
+            Vector6::repeat(-0.2),
+            Vector6::repeat(0.05),
+        );
         let f_a = Vector6::repeat(0.01);
         let f_b = Vector6::repeat(0.02) - j.tr_mul(&r2.component_mul(&a));
         let g = Matrix6::from_fn(|i, l| r2[i] * j[(i, l)]);

@@ -63,18 +63,38 @@ pub const PARAMETERS: &[Param<ControllerParams>] = &[
 
 fn table() -> (Vec<Variable>, Layout) {
     let mut t = VarTable::new();
-    let eta_meas = t.inputs("eta_meas", 6, "m", "Measured pose [x, y, z, phi, theta, psi] (m, rad)");
-    let nu_meas = t.inputs("nu_meas", 6, "m/s", "Measured body velocity [u, v, w, p, q, r] (m/s, rad/s)");
+    let eta_meas = t.inputs(
+        "eta_meas",
+        6,
+        "m",
+        "Measured pose [x, y, z, phi, theta, psi] (m, rad)",
+    );
+    let nu_meas = t.inputs(
+        "nu_meas",
+        6,
+        "m/s",
+        "Measured body velocity [u, v, w, p, q, r] (m/s, rad/s)",
+    );
     let all = |_| None;
     let u = t.outputs("u", 8, "N", "Thrust commands E+ tau_ac of T1..T8", all);
     let eta_d = t.outputs("eta_d", 6, "m", "Desired pose (paper Section 4.1 (6))", all);
-    let e = t.outputs("e", 6, "m", "Tracking error eta - eta_d (angles wrapped)", all);
+    let e = t.outputs(
+        "e",
+        6,
+        "m",
+        "Tracking error eta - eta_d (angles wrapped)",
+        all,
+    );
     let rho = t.outputs("rho", 0, "m", "Funnel width rho(t), Eq. 3", all);
     let sigma_r = t.outputs("sigma_r", 6, "1", "Transformed error, Eq. 8", all);
     let tau_c = t.outputs("tau_c", 6, "N", "Control law, Eq. 21 (N, N m)", all);
     let tau_ac = t.outputs("tau_ac", 6, "N", "Filtered control, Eq. 20 (N, N m)", all);
     let d_hat = t.outputs("d_hat", 6, "N", "Disturbance estimate (N, N m)", all);
-    let constraint_violated = t.boolean_output("constraint_violated", "Latched: an error has left the funnel", None);
+    let constraint_violated = t.boolean_output(
+        "constraint_violated",
+        "Latched: an error has left the funnel",
+        None,
+    );
     let params = params::declare(&mut t, PARAMETERS);
     t.range("method", 1.0, 4.0);
     let mut vars = t.finish();
@@ -91,7 +111,23 @@ fn table() -> (Vec<Variable>, Layout) {
             vars[(base + i) as usize].unit = Some("N.m");
         }
     }
-    (vars, Layout { eta_meas, nu_meas, u, eta_d, e, rho, sigma_r, tau_c, tau_ac, d_hat, constraint_violated, params })
+    (
+        vars,
+        Layout {
+            eta_meas,
+            nu_meas,
+            u,
+            eta_d,
+            e,
+            rho,
+            sigma_r,
+            tau_c,
+            tau_ac,
+            d_hat,
+            constraint_violated,
+            params,
+        },
+    )
 }
 
 /// The layout of the table.
@@ -109,7 +145,12 @@ pub fn info() -> ModelInfo {
         guid: Box::leak(guid("RegionTrackingController", &vars).into_boxed_str()),
         description: "Command-filter-based region-tracking control for the ODIN AUV (J. Mar. Sci. Eng. 2023), with comparison methods",
         variables: vars,
-        new: || Box::new(RegionTrackingController { ctrl: None, layout: layout() }),
+        new: || {
+            Box::new(RegionTrackingController {
+                ctrl: None,
+                layout: layout(),
+            })
+        },
         default_experiment: (0.0, 100.0, 0.01),
         equations: include_str!("equations.html"),
     }
@@ -117,7 +158,10 @@ pub fn info() -> ModelInfo {
 
 /// The warning for a first measurement outside the funnel, if it is.
 fn initial_violation(o: &Outputs) -> Option<String> {
-    let (i, e) = o.e.iter().enumerate().max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))?;
+    let (i, e) =
+        o.e.iter()
+            .enumerate()
+            .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))?;
     (e.abs() >= o.rho).then(|| {
         format!("the first measurement is outside the funnel: |e[{}](0)| = {:.4} >= rho(0) = {:.4}; choose rho_init > |e(0)|", i + 1, e.abs(), o.rho)
     })
@@ -132,11 +176,16 @@ pub struct RegionTrackingController {
 
 impl RegionTrackingController {
     fn inputs(&self, v: &Store) -> (Vector6, Vector6) {
-        (Vector6::from(v.reals::<6>(self.layout.eta_meas)), Vector6::from(v.reals::<6>(self.layout.nu_meas)))
+        (
+            Vector6::from(v.reals::<6>(self.layout.eta_meas)),
+            Vector6::from(v.reals::<6>(self.layout.nu_meas)),
+        )
     }
 
     fn ctrl(&mut self) -> Result<&mut Controller, String> {
-        self.ctrl.as_mut().ok_or_else(|| "the model is not initialized".to_string())
+        self.ctrl
+            .as_mut()
+            .ok_or_else(|| "the model is not initialized".to_string())
     }
 }
 
@@ -152,9 +201,24 @@ impl Model for RegionTrackingController {
         let l = self.layout;
         let (eta, nu) = self.inputs(v);
         let o: Outputs = self.ctrl()?.outputs(t, &eta, &nu);
-        let values = [o.u.as_slice(), o.eta_d.as_slice(), o.e.as_slice(), &[o.rho], o.sigma_r.as_slice(), o.tau_c.as_slice(), o.tau_ac.as_slice(), o.d_hat.as_slice()];
-        if let Some(bad) = values.iter().flat_map(|s| s.iter()).find(|x| !x.is_finite()) {
-            return Err(format!("an output at t = {t} is {bad}; the outputs at the last good instant are kept"));
+        let values = [
+            o.u.as_slice(),
+            o.eta_d.as_slice(),
+            o.e.as_slice(),
+            &[o.rho],
+            o.sigma_r.as_slice(),
+            o.tau_c.as_slice(),
+            o.tau_ac.as_slice(),
+            o.d_hat.as_slice(),
+        ];
+        if let Some(bad) = values
+            .iter()
+            .flat_map(|s| s.iter())
+            .find(|x| !x.is_finite())
+        {
+            return Err(format!(
+                "an output at t = {t} is {bad}; the outputs at the last good instant are kept"
+            ));
         }
         v.set_reals(l.u, o.u.as_slice());
         v.set_reals(l.eta_d, o.eta_d.as_slice());
@@ -172,7 +236,11 @@ impl Model for RegionTrackingController {
         let (eta, nu) = self.inputs(v);
         let ctrl = self.ctrl()?;
         // The first measurement: the paper requires rho(0) > |e(0)| (Section 3.2.1).
-        let start = if ctrl.state().seeded { None } else { initial_violation(&ctrl.clone().outputs(t, &eta, &nu)) };
+        let start = if ctrl.state().seeded {
+            None
+        } else {
+            initial_violation(&ctrl.clone().outputs(t, &eta, &nu))
+        };
         let warning = ctrl.do_step(t, h, &eta, &nu)?;
         Ok(match (start, warning) {
             (Some(a), Some(b)) => Some(format!("{a}; {b}")),

@@ -38,8 +38,8 @@ use super::ppf::PerformanceFunction;
 use super::r28::DeadBand;
 use super::r31::Shrink;
 use super::reference::{eta_d, eta_d_ddot, tracking_error};
-use super::thrust::ThrusterModel;
 pub use super::state::{ControllerState, Outputs};
+use super::thrust::ThrusterModel;
 use super::transform::{Transformation, offset, regularised_reciprocal};
 use super::zeta::Zeta;
 use crate::marine::odin::{OdinModel, OdinParams};
@@ -117,7 +117,11 @@ impl TryFrom<ControllerSnapshot> for Controller {
 
 impl From<Controller> for ControllerSnapshot {
     fn from(c: Controller) -> Self {
-        Self { params: c.params, nominal: c.nominal, state: c.state }
+        Self {
+            params: c.params,
+            nominal: c.nominal,
+            state: c.state,
+        }
     }
 }
 
@@ -197,15 +201,29 @@ impl Controller {
     /// Integrates the states from `t` to `t + h` with the inputs held (inner step
     /// `inner_step`, the last one shortened). `Ok(Some(warning))` the first time the error
     /// leaves the funnel; `Err` (states unchanged) on bad arguments or non-finite results.
-    pub fn do_step(&mut self, t: f64, h: f64, eta_meas: &Vector6, nu_meas: &Vector6) -> Result<Option<String>, String> {
+    pub fn do_step(
+        &mut self,
+        t: f64,
+        h: f64,
+        eta_meas: &Vector6,
+        nu_meas: &Vector6,
+    ) -> Result<Option<String>, String> {
         if !(t.is_finite() && h.is_finite() && h > 0.0) {
-            return Err(format!("do_step: t = {t}, h = {h}: need finite t and h > 0"));
+            return Err(format!(
+                "do_step: t = {t}, h = {h}: need finite t and h > 0"
+            ));
         }
         if !(finite(eta_meas.as_slice()) && finite(nu_meas.as_slice())) {
-            return Err(format!("do_step at t = {t}: non-finite input eta = {eta_meas:?}, nu = {nu_meas:?}"));
+            return Err(format!(
+                "do_step at t = {t}: non-finite input eta = {eta_meas:?}, nu = {nu_meas:?}"
+            ));
         }
         let held = self.held(eta_meas, nu_meas);
-        let mut st = if self.state.seeded { self.state } else { self.seed(t, &held) };
+        let mut st = if self.state.seeded {
+            self.state
+        } else {
+            self.seed(t, &held)
+        };
         let hi = self.params.inner_step;
         let n = ((h / hi) - 1e-9).ceil().max(1.0) as usize;
         let mut first = None;
@@ -225,7 +243,9 @@ impl Controller {
         (st.alpha_prev, st.t_prev) = (alpha_t.into(), t);
         st.seeded = true;
         if !st.is_finite() {
-            return Err(format!("do_step at t = {t}: the controller's states became non-finite: {st:?}"));
+            return Err(format!(
+                "do_step at t = {t}: the controller's states became non-finite: {st:?}"
+            ));
         }
         let warning = first.map(|(tk, i, e, rho)| {
             st.constraint_violated = true;
@@ -243,9 +263,20 @@ impl Controller {
             // The exact J^-1 differentiated along eta_dot by a central difference over 1e-4 s.
             const DT: f64 = 1e-4;
             eta_dot = j * nu;
-            j_inv_dot = (jacobian_inverse(&(eta + DT * eta_dot)) - jacobian_inverse(&(eta - DT * eta_dot))) / (2.0 * DT);
+            j_inv_dot = (jacobian_inverse(&(eta + DT * eta_dot))
+                - jacobian_inverse(&(eta - DT * eta_dot)))
+                / (2.0 * DT);
         }
-        Held { eta: *eta, nu: *nu, j, j_inv: jacobian_inverse(eta), f, m_inv_f: self.model.m_inv * f, eta_dot, j_inv_dot }
+        Held {
+            eta: *eta,
+            nu: *nu,
+            j,
+            j_inv: jacobian_inverse(eta),
+            f,
+            m_inv_f: self.model.m_inv * f,
+            eta_dot,
+            j_inv_dot,
+        }
     }
 
     /// The states seeded from the inputs at `t`: `alpha_f = alpha`, `tau_ac = tau_c`,
@@ -278,7 +309,8 @@ impl Controller {
         let comp = p.compensators_enabled;
         let a = Vector6::from(st.comp_a);
         let b = Vector6::from(st.comp_b);
-        let (mut sigma_r, mut r2, mut k_terms) = (Vector6::zeros(), Vector6::zeros(), Vector6::zeros());
+        let (mut sigma_r, mut r2, mut k_terms) =
+            (Vector6::zeros(), Vector6::zeros(), Vector6::zeros());
         let mut recip = Vector6::zeros();
         let mut outside = None;
         for i in 0..6 {
@@ -301,8 +333,8 @@ impl Controller {
             (alpha, (self.secant(st, t, &alpha), Vector6::zeros()))
         };
         let sigma2 = held.nu - alpha_f;
-        let mut inner =
-            -(held.j.tr_mul(&r2.component_mul(&z1))) - p.k2 * sigma2 + f1.0 - p.k_tau * self.zeta.eval6(&(sigma2 - b));
+        let mut inner = -(held.j.tr_mul(&r2.component_mul(&z1))) - p.k2 * sigma2 + f1.0
+            - p.k_tau * self.zeta.eval6(&(sigma2 - b));
         if p.observer_enabled {
             inner -= Vector6::from(st.observer.s1);
         }
@@ -315,7 +347,11 @@ impl Controller {
             (tau_in, (Vector6::zeros(), Vector6::zeros()))
         };
         // What the plant is taken to receive: tau_ac, or what dead zone and saturation let through.
-        let tau_s = if p.thrust_feedback { self.thrusters.delivered(&tau_ac, p.feedback_dead_zone) } else { tau_ac };
+        let tau_s = if p.thrust_feedback {
+            self.thrusters.delivered(&tau_ac, p.feedback_dead_zone)
+        } else {
+            tau_ac
+        };
         let m_inv_tau_ac = self.model.m_inv * tau_s;
         let (mut a_dot, mut b_dot) = (Vector6::zeros(), Vector6::zeros());
         if comp {
@@ -324,25 +360,58 @@ impl Controller {
             let f_a = -p.k1 * a - p.a1 * self.zeta.eval6(&a);
             let f_b = -p.k2 * b - p.b1 * self.zeta.eval6(&b) + m_inv_q_tau;
             let q_ac = alpha_f - alpha;
-            (a_dot, b_dot) = compensators::rates(&held.j, &r2, &a, &b, &q_ac, &f_a, &f_b, self.q_tau_formed(), h);
+            (a_dot, b_dot) = compensators::rates(
+                &held.j,
+                &r2,
+                &a,
+                &b,
+                &q_ac,
+                &f_a,
+                &f_b,
+                self.q_tau_formed(),
+                h,
+            );
         }
         let obs_rate = m_inv_tau_ac - held.m_inv_f;
         let adapt_rate = Vector6::zeros();
-        Eval { eta_d, e, rho, sigma_r, outside, alpha, tau_c, tau_ac, f1, f2, a_dot, b_dot, obs_rate, adapt_rate }
+        Eval {
+            eta_d,
+            e,
+            rho,
+            sigma_r,
+            outside,
+            alpha,
+            tau_c,
+            tau_ac,
+            f1,
+            f2,
+            a_dot,
+            b_dot,
+            obs_rate,
+            adapt_rate,
+        }
     }
 
     /// `(alpha(t) - alpha(t_prev)) / (t - t_prev)`, the difference over the sample time from the
     /// value kept at the previous communication point (0 at the first point).
     fn secant(&self, st: &ControllerState, t: f64, alpha: &Vector6) -> Vector6 {
         let dt = t - st.t_prev;
-        if dt > 0.5 * self.params.inner_step { (alpha - Vector6::from(st.alpha_prev)) / dt } else { Vector6::zeros() }
+        if dt > 0.5 * self.params.inner_step {
+            (alpha - Vector6::from(st.alpha_prev)) / dt
+        } else {
+            Vector6::zeros()
+        }
     }
 
     /// The unfiltered tail shared by R28 and R31: `tau_ac = tau_c`, and the observer's model
     /// rate `M^-1 (tau_s - F)` with `tau_s` what the plant is taken to receive.
     fn unfiltered(&self, tau_c: &Vector6, held: &Held) -> (Vector6, Vector6) {
         let p = &self.params;
-        let tau_s = if p.thrust_feedback { self.thrusters.delivered(tau_c, p.feedback_dead_zone) } else { *tau_c };
+        let tau_s = if p.thrust_feedback {
+            self.thrusters.delivered(tau_c, p.feedback_dead_zone)
+        } else {
+            *tau_c
+        };
         (*tau_c, self.model.m_inv * tau_s - held.m_inv_f)
     }
 
@@ -417,8 +486,13 @@ impl Controller {
         let e = tracking_error(&held.eta, &eta_d);
         let (rho, rho_dot) = self.ppf.eval(t);
         let rho_ddot = self.ppf.second_derivative(t);
-        let (mut z, mut beta, mut w, mut w_e, mut w_t) =
-            (Vector6::zeros(), Vector6::zeros(), Vector6::zeros(), Vector6::zeros(), Vector6::zeros());
+        let (mut z, mut beta, mut w, mut w_e, mut w_t) = (
+            Vector6::zeros(),
+            Vector6::zeros(),
+            Vector6::zeros(),
+            Vector6::zeros(),
+            Vector6::zeros(),
+        );
         let mut outside = None;
         for i in 0..6 {
             let x = self.shrink.apply(e[i], rho, rho_dot, rho_ddot);
@@ -431,7 +505,8 @@ impl Controller {
         let v = eta_d_dot + w;
         let alpha = held.j_inv * v;
         let e_dot = held.eta_dot - eta_d_dot;
-        let alpha_dot = held.j_inv * (eta_d_ddot(t) + w_e.component_mul(&e_dot) + w_t) + held.j_inv_dot * v;
+        let alpha_dot =
+            held.j_inv * (eta_d_ddot(t) + w_e.component_mul(&e_dot) + w_t) + held.j_inv_dot * v;
         let z2 = held.nu - alpha;
         // (R31.8).
         let mut inner = -(held.j.tr_mul(&beta)) - p.k2 * z2 + alpha_dot;
@@ -444,7 +519,11 @@ impl Controller {
 
     /// The second filter's input: `tau_c`, or its achievable part (Farrell's magnitude limit).
     fn filter2_input(&self, tau_c: &Vector6) -> Vector6 {
-        if self.params.filter2_magnitude_limit { self.thrusters.achievable(tau_c) } else { *tau_c }
+        if self.params.filter2_magnitude_limit {
+            self.thrusters.achievable(tau_c)
+        } else {
+            *tau_c
+        }
     }
 
     /// `q_tau` is formed from `tau_c` (not identically zero): it then holds `-J^T (r2 A)`.
@@ -497,14 +576,22 @@ impl Controller {
             sigma_r[i] = x.sigma_r;
         }
         let z1 = sigma_r - Vector6::from(st.comp_a);
-        let alpha_f = if p.filter1_active() { st.filter1.output() } else { ev.alpha };
+        let alpha_f = if p.filter1_active() {
+            st.filter1.output()
+        } else {
+            ev.alpha
+        };
         let sigma2 = held.nu - alpha_f;
         let m = &self.model.m;
         let t1 = m * -(held.j.tr_mul(&r2.component_mul(&z1)));
         let t2 = m * (-p.k_tau * self.zeta.eval6(&(sigma2 - Vector6::from(st.comp_b))));
         let t3 = m * (-p.k2 * sigma2);
         let t4 = m * ev.f1.0;
-        let t6 = if p.observer_enabled { -(m * Vector6::from(st.observer.s1)) } else { Vector6::zeros() };
+        let t6 = if p.observer_enabled {
+            -(m * Vector6::from(st.observer.s1))
+        } else {
+            Vector6::zeros()
+        };
         [t1, t2, t3, t4, held.f, t6]
     }
 }

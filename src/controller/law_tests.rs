@@ -12,14 +12,22 @@ fn initial() -> (Vector6, Vector6) {
 
 fn finite_outputs(o: &Outputs) -> bool {
     let v = [&o.eta_d, &o.e, &o.sigma_r, &o.tau_c, &o.tau_ac, &o.d_hat];
-    o.u.iter().all(|x| x.is_finite()) && o.rho.is_finite() && v.iter().all(|x| x.iter().all(|y| y.is_finite()))
+    o.u.iter().all(|x| x.is_finite())
+        && o.rho.is_finite()
+        && v.iter().all(|x| x.iter().all(|y| y.is_finite()))
 }
 
 #[test]
 fn allocation_is_a_right_inverse() {
     let c = Controller::new(&ControllerParams::case1()).unwrap();
-    assert_relative_eq!(c.model.e * c.model.e_pinv, Matrix6::identity(), epsilon = 1e-12);
-    let o = Controller::new(&ControllerParams::case1()).unwrap().outputs(0.0, &initial().0, &initial().1);
+    assert_relative_eq!(
+        c.model.e * c.model.e_pinv,
+        Matrix6::identity(),
+        epsilon = 1e-12
+    );
+    let o = Controller::new(&ControllerParams::case1())
+        .unwrap()
+        .outputs(0.0, &initial().0, &initial().1);
     assert_relative_eq!(c.model.e * o.u, o.tau_ac, epsilon = 1e-9);
 }
 
@@ -58,7 +66,10 @@ fn first_step_is_smooth() {
     // (r5 = 58.09) follows tau_c, which moves with t: bound 2.5 N (1 % of a thruster's
     // range; a seeding jump would be hundreds of N).
     let (eta, nu) = initial();
-    for (p, bound) in [(ControllerParams::printed_case1(), 0.5), (ControllerParams::case1(), 2.5)] {
+    for (p, bound) in [
+        (ControllerParams::printed_case1(), 0.5),
+        (ControllerParams::case1(), 2.5),
+    ] {
         let mut c = Controller::new(&p).unwrap();
         let u0 = c.outputs(0.0, &eta, &nu).u;
         c.do_step(0.0, 0.01, &eta, &nu).unwrap();
@@ -90,8 +101,16 @@ fn outside_the_funnel_is_finite_and_latched() {
     // (the stiff compensator coupling is integrated implicitly).
     let worse = eta + Vector6::new(50.0, -50.0, 50.0, 3.0, -1.5, 3.0);
     for k in 50..550 {
-        assert_eq!(c.do_step(k as f64 * 0.01, 0.01, &worse, &nu), Ok(None), "step {k}");
-        assert!(finite_outputs(&c.outputs((k + 1) as f64 * 0.01, &worse, &nu)));
+        assert_eq!(
+            c.do_step(k as f64 * 0.01, 0.01, &worse, &nu),
+            Ok(None),
+            "step {k}"
+        );
+        assert!(finite_outputs(&c.outputs(
+            (k + 1) as f64 * 0.01,
+            &worse,
+            &nu
+        )));
     }
     assert!(c.state.is_finite());
 }
@@ -104,9 +123,15 @@ fn errors_leave_the_state_unchanged() {
     let before = c.state;
     assert!(c.do_step(0.01, 0.0, &eta, &nu).is_err());
     assert!(c.do_step(0.01, f64::NAN, &eta, &nu).is_err());
-    assert!(c.do_step(0.01, 0.01, &Vector6::repeat(f64::NAN), &nu).is_err());
+    assert!(
+        c.do_step(0.01, 0.01, &Vector6::repeat(f64::NAN), &nu)
+            .is_err()
+    );
     // Forces overflow: the states would become non-finite.
-    assert!(c.do_step(0.01, 0.01, &eta, &Vector6::repeat(1e200)).is_err());
+    assert!(
+        c.do_step(0.01, 0.01, &eta, &Vector6::repeat(1e200))
+            .is_err()
+    );
     assert_eq!(c.state, before);
 }
 
@@ -127,7 +152,12 @@ fn shortened_last_inner_step() {
         (sa.comp_b, sb.comp_b),
         (sa.observer.s1, sb.observer.s1),
     ] {
-        assert_relative_eq!(Vector6::from(x), Vector6::from(y), epsilon = 1e-9, max_relative = 1e-9);
+        assert_relative_eq!(
+            Vector6::from(x),
+            Vector6::from(y),
+            epsilon = 1e-9,
+            max_relative = 1e-9
+        );
     }
 }
 
@@ -154,10 +184,22 @@ fn snapshot_round_trip_is_bitwise() {
 #[test]
 fn switches() {
     let (eta, nu) = initial();
-    assert!(Controller::new(&ControllerParams { method: 0, ..Default::default() }).is_err());
+    assert!(
+        Controller::new(&ControllerParams {
+            method: 0,
+            ..Default::default()
+        })
+        .is_err()
+    );
     for p in [
-        ControllerParams { method: 4, ..Default::default() },
-        ControllerParams { filter2_enabled: false, ..Default::default() },
+        ControllerParams {
+            method: 4,
+            ..Default::default()
+        },
+        ControllerParams {
+            filter2_enabled: false,
+            ..Default::default()
+        },
         ControllerParams {
             filter1_enabled: false,
             compensators_enabled: false,
@@ -176,7 +218,8 @@ fn switches() {
             if !p.observer_enabled {
                 assert_eq!(o.d_hat, Vector6::zeros());
             }
-            c.do_step(t, 0.01, &(eta + Vector6::repeat(0.01 * k as f64)), &nu).unwrap();
+            c.do_step(t, 0.01, &(eta + Vector6::repeat(0.01 * k as f64)), &nu)
+                .unwrap();
         }
         if !p.compensators_enabled {
             assert_eq!((c.state.comp_a, c.state.comp_b), ([0.0; 6], [0.0; 6]));
@@ -191,7 +234,10 @@ fn switches() {
 fn comparison_methods_states_and_snapshots() {
     let (eta, nu) = initial();
     for method in [2, 3] {
-        let p = ControllerParams { method, ..ControllerParams::case1() };
+        let p = ControllerParams {
+            method,
+            ..ControllerParams::case1()
+        };
         let mut c = Controller::new(&p).unwrap();
         let s0 = c.outputs(0.0, &eta, &nu);
         assert!(finite_outputs(&s0));
@@ -205,11 +251,18 @@ fn comparison_methods_states_and_snapshots() {
         let st = c.state;
         assert_eq!((st.comp_a, st.comp_b), ([0.0; 6], [0.0; 6]));
         let init = ControllerState::initial(&p);
-        assert_eq!((st.filter1.w, st.filter2.w), (init.filter1.w, init.filter2.w));
+        assert_eq!(
+            (st.filter1.w, st.filter2.w),
+            (init.filter1.w, init.filter2.w)
+        );
         if method == 2 {
             assert!(st.adapt.iter().any(|&x| x != 0.0));
             assert_eq!(st.observer.s1, [0.0; 6]);
-            assert_relative_eq!(c.outputs(0.5, &eta, &nu).d_hat, c.model.m * Vector6::from(st.adapt), epsilon = 1e-9);
+            assert_relative_eq!(
+                c.outputs(0.5, &eta, &nu).d_hat,
+                c.model.m * Vector6::from(st.adapt),
+                epsilon = 1e-9
+            );
             // alpha_dot = (alpha(t) - alpha(t_prev)) / (t - t_prev) from the kept alpha.
             let held = c.held(&eta, &nu);
             let ev = c.eval(&st, 0.5, &held, 0.001);
@@ -225,7 +278,9 @@ fn comparison_methods_states_and_snapshots() {
                     x.g * x.s
                 })
             };
-            let tau = c.model.m * (-(held.j.tr_mul(&gs)) - p.k2 * z2 + expect_dot - Vector6::from(st.adapt)) + held.f;
+            let tau = c.model.m
+                * (-(held.j.tr_mul(&gs)) - p.k2 * z2 + expect_dot - Vector6::from(st.adapt))
+                + held.f;
             assert_relative_eq!(ev.tau_c, tau, epsilon = 1e-9, max_relative = 1e-12);
         } else {
             assert_eq!(st.adapt, [0.0; 6]);
@@ -244,7 +299,11 @@ fn comparison_methods_states_and_snapshots() {
 /// path `eta(t)` with `nu = J^-1 eta_dot` (central differences of `alpha` in `t`).
 #[test]
 fn r31_alpha_dot_is_the_derivative_of_alpha() {
-    let c = Controller::new(&ControllerParams { method: 3, ..ControllerParams::case1() }).unwrap();
+    let c = Controller::new(&ControllerParams {
+        method: 3,
+        ..ControllerParams::case1()
+    })
+    .unwrap();
     let path = |t: f64| {
         let (d, d_dot) = eta_d(t);
         let off = Vector6::new(0.4, -0.35, 0.3, 0.1, -0.12, 0.2);
@@ -265,9 +324,19 @@ fn r31_alpha_dot_is_the_derivative_of_alpha() {
         let held = c.held(&eta, &nu);
         let ev = c.eval(&st, t, &held, 0.001);
         let (rho, rho_dot) = c.ppf.eval(t);
-        let beta = Vector6::from_fn(|i, _| c.shrink.apply(ev.e[i], rho, rho_dot, c.ppf.second_derivative(t)).beta);
-        let alpha_dot = c.model.m_inv * (ev.tau_c - held.f) + held.j.tr_mul(&beta) + c.params.k2 * (nu - ev.alpha);
-        assert!(ev.sigma_r.iter().filter(|&&z| z != 0.0).count() >= 3, "{}", ev.sigma_r);
+        let beta = Vector6::from_fn(|i, _| {
+            c.shrink
+                .apply(ev.e[i], rho, rho_dot, c.ppf.second_derivative(t))
+                .beta
+        });
+        let alpha_dot = c.model.m_inv * (ev.tau_c - held.f)
+            + held.j.tr_mul(&beta)
+            + c.params.k2 * (nu - ev.alpha);
+        assert!(
+            ev.sigma_r.iter().filter(|&&z| z != 0.0).count() >= 3,
+            "{}",
+            ev.sigma_r
+        );
         assert_relative_eq!(alpha_dot, fd, epsilon = 1e-6, max_relative = 1e-5);
     }
 }
@@ -280,7 +349,11 @@ fn holds_the_funnel_on_the_nominal_model() {
     for method in [4, 2, 3] {
         let md = OdinModel::new(&OdinParams::default());
         let (mut eta, mut nu) = initial();
-        let mut c = Controller::new(&ControllerParams { method, ..ControllerParams::case2() }).unwrap();
+        let mut c = Controller::new(&ControllerParams {
+            method,
+            ..ControllerParams::case2()
+        })
+        .unwrap();
         let (h, dt) = (0.01, 0.001);
         let mut worst = 0.0f64;
         for k in 0..6000 {
@@ -295,7 +368,10 @@ fn holds_the_funnel_on_the_nominal_model() {
                 nu += dt * nu_dot;
             }
         }
-        assert!(worst < 1.0 && !c.state.constraint_violated, "method {method}: max |e|/rho = {worst}");
+        assert!(
+            worst < 1.0 && !c.state.constraint_violated,
+            "method {method}: max |e|/rho = {worst}"
+        );
     }
 }
 
@@ -307,13 +383,18 @@ fn cost_of_do_step() {
     // Inputs on a path inside the funnel and outside the band (every term active), time moving on.
     let input = |t: f64| {
         let (eta_d, eta_d_dot) = eta_d(t);
-        let eta = eta_d + Vector6::new(0.3, -0.3, 0.2, 0.1, -0.1, 0.1) * (1.0 + 0.1 * (3.0 * t).sin());
+        let eta =
+            eta_d + Vector6::new(0.3, -0.3, 0.2, 0.1, -0.1, 0.1) * (1.0 + 0.1 * (3.0 * t).sin());
         (eta, jacobian_inverse(&eta) * eta_d_dot)
     };
     let n = 100_000;
     let inputs: Vec<_> = (0..n).map(|k| input(k as f64 * 0.01)).collect();
     for method in [1, 2, 3] {
-        let mut c = Controller::new(&ControllerParams { method, ..ControllerParams::case1() }).unwrap();
+        let mut c = Controller::new(&ControllerParams {
+            method,
+            ..ControllerParams::case1()
+        })
+        .unwrap();
         let start = std::time::Instant::now();
         for (k, (eta, nu)) in inputs.iter().enumerate() {
             let t = k as f64 * 0.01;
@@ -325,6 +406,10 @@ fn cost_of_do_step() {
             std::hint::black_box(c.outputs(k as f64 * 0.01, std::hint::black_box(eta), nu));
         }
         let out = start.elapsed().as_secs_f64() / n as f64;
-        println!("method {method}: do_step: {:.2} us, outputs: {:.2} us", per * 1e6, out * 1e6);
+        println!(
+            "method {method}: do_step: {:.2} us, outputs: {:.2} us",
+            per * 1e6,
+            out * 1e6
+        );
     }
 }

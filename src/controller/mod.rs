@@ -16,13 +16,13 @@ pub mod ppf;
 pub mod r28;
 pub mod r31;
 pub mod reference;
+pub mod state;
 #[cfg(test)]
 mod study;
-pub mod state;
 pub mod thrust;
 pub mod transform;
 pub mod zeta;
 
 pub use law::Controller;
-pub use state::{ControllerState, Outputs};
 pub use params::ControllerParams;
+pub use state::{ControllerState, Outputs};

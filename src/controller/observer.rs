@@ -25,7 +25,10 @@ pub struct ObserverGains {
 impl ObserverGains {
     /// From the Lipschitz constant `L > 0`.
     pub fn new(l: f64) -> Self {
-        Self { k_a: 1.5 * l.sqrt(), k_b: 1.1 * l }
+        Self {
+            k_a: 1.5 * l.sqrt(),
+            k_b: 1.1 * l,
+        }
     }
 }
 
@@ -41,7 +44,10 @@ pub struct Observer {
 impl Observer {
     /// Seeded on the measured velocity with no disturbance estimate.
     pub fn new(nu: &Vector6) -> Self {
-        Self { s0: (*nu).into(), s1: [0.0; 6] }
+        Self {
+            s0: (*nu).into(),
+            s1: [0.0; 6],
+        }
     }
 
     /// `d_hat = M s1`.
@@ -52,7 +58,15 @@ impl Observer {
     /// One step of size `h`: `model_rate = M^-1 (tau - F)`, `nu` the measured velocity.
     pub fn advance(&mut self, g: &ObserverGains, model_rate: &Vector6, nu: &Vector6, h: f64) {
         for i in 0..6 {
-            let (x_dot, w_dot) = super_twisting(self.s0[i], self.s1[i], nu[i], model_rate[i], g.k_a, g.k_b, h);
+            let (x_dot, w_dot) = super_twisting(
+                self.s0[i],
+                self.s1[i],
+                nu[i],
+                model_rate[i],
+                g.k_a,
+                g.k_b,
+                h,
+            );
             self.s0[i] += h * x_dot;
             self.s1[i] += h * w_dot;
         }

@@ -107,7 +107,10 @@ impl ControllerParams {
 
     /// Case 1, working default: paper Section 4.2 except `r5 = 58.09` (printed: 1).
     pub fn case1() -> Self {
-        Self { r5: Self::R5_WORKING, ..Self::printed_case1() }
+        Self {
+            r5: Self::R5_WORKING,
+            ..Self::printed_case1()
+        }
     }
 
     /// Case 1 exactly as printed in paper Section 4.2 (`r5 = 1`, `r6 = 10`, no extras).
@@ -161,7 +164,16 @@ impl ControllerParams {
     }
 
     fn case2_of(c1: Self) -> Self {
-        Self { rho_final: 0.2, rho_init: 1.2, theta_t: 0.1, epsilon: 0.4, k1: 1.5, k2: 5.0, adapt_omega: 2.5, ..c1 }
+        Self {
+            rho_final: 0.2,
+            rho_init: 1.2,
+            theta_t: 0.1,
+            epsilon: 0.4,
+            k1: 1.5,
+            k2: 5.0,
+            adapt_omega: 2.5,
+            ..c1
+        }
     }
 
     /// The first filter is in the loop (only the proposed method, `method` 1, has it).
@@ -219,23 +231,35 @@ impl ControllerParams {
             }
         }
         let open_unit = |name: &str, v: f64| {
-            if v < 1.0 { Ok(()) } else { Err(format!("{name} = {v} must lie in (0, 1)")) }
+            if v < 1.0 {
+                Ok(())
+            } else {
+                Err(format!("{name} = {v} must lie in (0, 1)"))
+            }
         };
         open_unit("theta_t", self.theta_t)?;
         open_unit("p_exp", self.p_exp)?;
         if self.rho_init <= self.rho_final {
-            return Err(format!("rho_init = {} must exceed rho_final = {}", self.rho_init, self.rho_final));
+            return Err(format!(
+                "rho_init = {} must exceed rho_final = {}",
+                self.rho_init, self.rho_final
+            ));
         }
         let kappa = self.q1 / self.q2;
         if kappa >= 1.0 {
-            return Err(format!("q1/q2 = {}/{} = {kappa} must lie in (0, 1)", self.q1, self.q2));
+            return Err(format!(
+                "q1/q2 = {}/{} = {kappa} must lie in (0, 1)",
+                self.q1, self.q2
+            ));
         }
         if self.delta > 1.0 {
             return Err(format!("delta = {} must lie in (0, 1]", self.delta));
         }
         match self.method {
             1..=4 => Ok(()),
-            m => Err(format!("method = {m} must be 1 (proposed), 2 (R28), 3 (R31) or 4 (unfiltered)")),
+            m => Err(format!(
+                "method = {m} must be 1 (proposed), 2 (R28), 3 (R31) or 4 (unfiltered)"
+            )),
         }
     }
 }
@@ -253,13 +277,33 @@ mod tests {
         ControllerParams::printed_case1().validate().unwrap();
         ControllerParams::printed_case2().validate().unwrap();
         // The printed presets differ from the working ones in r5 only.
-        for (w, pr) in [(c1.clone(), ControllerParams::printed_case1()), (c2.clone(), ControllerParams::printed_case2())] {
+        for (w, pr) in [
+            (c1.clone(), ControllerParams::printed_case1()),
+            (c2.clone(), ControllerParams::printed_case2()),
+        ] {
             assert_eq!((pr.r5, pr.r6), (1.0, 10.0));
             assert_eq!((w.r6, w.r5), (10.0, ControllerParams::R5_WORKING));
-            assert_eq!(ControllerParams { r5: 1.0, r6: 10.0, ..w }, pr);
+            assert_eq!(
+                ControllerParams {
+                    r5: 1.0,
+                    r6: 10.0,
+                    ..w
+                },
+                pr
+            );
             assert!(!(pr.filter2_magnitude_limit || pr.thrust_feedback || pr.feedback_dead_zone));
         }
-        assert_eq!((c2.rho_final, c2.rho_init, c2.theta_t, c2.epsilon, c2.k1, c2.k2), (0.2, 1.2, 0.1, 0.4, 1.5, 5.0));
+        assert_eq!(
+            (
+                c2.rho_final,
+                c2.rho_init,
+                c2.theta_t,
+                c2.epsilon,
+                c2.k1,
+                c2.k2
+            ),
+            (0.2, 1.2, 0.1, 0.4, 1.5, 5.0)
+        );
         // R28's adaptation loop is critically damped against k2.
         assert_eq!((c1.adapt_omega, c2.adapt_omega), (c1.k2 / 2.0, c2.k2 / 2.0));
         assert_eq!(
@@ -324,7 +368,12 @@ mod tests {
             assert!(msg.starts_with(expect), "expected {expect:?}, got {msg:?}");
         }
         for method in 1..=4 {
-            ControllerParams { method, ..ControllerParams::case1() }.validate().unwrap();
+            ControllerParams {
+                method,
+                ..ControllerParams::case1()
+            }
+            .validate()
+            .unwrap();
         }
     }
 }

@@ -27,7 +27,13 @@ impl PerformanceFunction {
     pub fn new(rho_init: f64, rho_final: f64, t_converge: f64, q1: f64, q2: f64) -> Self {
         let kappa = q1 / q2;
         let rho0 = rho_init - rho_final;
-        Self { rho0, rho_t: rho_final, t_converge, exponent: 1.0 / kappa - 1.0, rate: rho0 / (kappa * t_converge) }
+        Self {
+            rho0,
+            rho_t: rho_final,
+            t_converge,
+            exponent: 1.0 / kappa - 1.0,
+            rate: rho0 / (kappa * t_converge),
+        }
     }
 
     /// `(rho(t), rho_dot(t))`. For `t < 0` the same formula continues (rho above `rho(0)`).
@@ -37,7 +43,11 @@ impl PerformanceFunction {
         }
         let s = 1.0 - t / self.t_converge;
         // s^(1/kappa - 1): one power gives both; the paper's kappa = 1/2 needs none.
-        let p = if self.exponent == 1.0 { s } else { s.powf(self.exponent) };
+        let p = if self.exponent == 1.0 {
+            s
+        } else {
+            s.powf(self.exponent)
+        };
         (self.rho0 * p * s + self.rho_t, -self.rate * p)
     }
 
@@ -48,7 +58,11 @@ impl PerformanceFunction {
             return 0.0;
         }
         let s = 1.0 - t / self.t_converge;
-        let p = if self.exponent == 1.0 { 1.0 } else { s.powf(self.exponent - 1.0) };
+        let p = if self.exponent == 1.0 {
+            1.0
+        } else {
+            s.powf(self.exponent - 1.0)
+        };
         self.rate * self.exponent * p / self.t_converge
     }
 }
@@ -57,7 +71,11 @@ impl PerformanceFunction {
 /// after, with `T = rho0^kappa / (kappa lambda)`. Only for checking the closed form.
 pub fn eq3(rho0: f64, rho_t: f64, kappa: f64, lambda: f64, t: f64) -> f64 {
     let base = rho0.powf(kappa) - kappa * lambda * t;
-    if base <= 0.0 { rho_t } else { base.powf(1.0 / kappa) + rho_t }
+    if base <= 0.0 {
+        rho_t
+    } else {
+        base.powf(1.0 / kappa) + rho_t
+    }
 }
 
 #[cfg(test)]
@@ -79,7 +97,11 @@ mod tests {
             let lambda = rho0.powf(kappa) / (kappa * t_end);
             for k in 0..=120 {
                 let t = k as f64 * t_end / 100.0;
-                assert_relative_eq!(f.eval(t).0, eq3(rho0, rt, kappa, lambda, t), epsilon = 1e-12);
+                assert_relative_eq!(
+                    f.eval(t).0,
+                    eq3(rho0, rt, kappa, lambda, t),
+                    epsilon = 1e-12
+                );
             }
             assert_relative_eq!(f.eval(0.0).0, r0, epsilon = 1e-14);
             assert_eq!(f.eval(t_end), (rt, 0.0));
@@ -98,7 +120,12 @@ mod tests {
         for k in 0..70 {
             let t = 0.05 + k as f64 * 0.1;
             let fd = (f.eval(t + h).1 - f.eval(t - h).1) / (2.0 * h);
-            assert_relative_eq!(f.second_derivative(t), fd, epsilon = 1e-6, max_relative = 1e-5);
+            assert_relative_eq!(
+                f.second_derivative(t),
+                fd,
+                epsilon = 1e-6,
+                max_relative = 1e-5
+            );
         }
         let g = PerformanceFunction::new(1.5, 0.5, 40.0, 1.0, 2.0);
         for &t in &[0.3, 12.0, 39.0] {

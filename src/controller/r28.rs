@@ -71,10 +71,22 @@ impl DeadBand {
         let eps_abs = 0.5 * (2.0 * a / (1.0 - a)).ln_1p();
         let excess = eps_abs - self.b;
         if excess.is_nan() || excess <= 0.0 {
-            return DeadBandError { xi, g, outside, ..Default::default() };
+            return DeadBandError {
+                xi,
+                g,
+                outside,
+                ..Default::default()
+            };
         }
         let s = excess.copysign(xi);
-        DeadBandError { xi, s, g, ds_de: g, s_over_g: s * rho * one_minus, outside }
+        DeadBandError {
+            xi,
+            s,
+            g,
+            ds_de: g,
+            s_over_g: s * rho * one_minus,
+            outside,
+        }
     }
 }
 
@@ -101,14 +113,23 @@ mod tests {
             let d_t = (s(e, t + ht) - s(e, t - ht)) / (2.0 * ht);
             assert_relative_eq!(x.ds_de, d_e, epsilon = 1e-6, max_relative = 1e-5);
             // (R28.3): d s / d t = -ds_de e rho_dot / rho.
-            assert_relative_eq!(-x.ds_de * e * rho_dot / rho, d_t, epsilon = 1e-6, max_relative = 1e-4);
+            assert_relative_eq!(
+                -x.ds_de * e * rho_dot / rho,
+                d_t,
+                epsilon = 1e-6,
+                max_relative = 1e-4
+            );
             if x.s != 0.0 {
                 n_out += 1;
                 assert_relative_eq!(x.s_over_g, x.s / x.g, max_relative = 1e-12);
                 // With e_dot of (R28.5) and z2 = 0: s_dot = -k1 s.
                 let k1 = 1.5;
                 let e_dot = e * rho_dot / rho - k1 * x.s_over_g;
-                assert_relative_eq!(x.ds_de * (e_dot - e * rho_dot / rho), -k1 * x.s, max_relative = 1e-12);
+                assert_relative_eq!(
+                    x.ds_de * (e_dot - e * rho_dot / rho),
+                    -k1 * x.s,
+                    max_relative = 1e-12
+                );
             } else {
                 n_in += 1;
             }

@@ -85,7 +85,14 @@ impl Shrink {
         let w_t = e * (rho_ddot * rho - rho_dot * rho_dot) / (rho * rho);
         let a = e.abs() - self.theta_t * rho;
         if a.is_nan() || a <= 0.0 {
-            return Shrunk { kb, w, w_e, w_t, outside, ..Default::default() };
+            return Shrunk {
+                kb,
+                w,
+                w_e,
+                w_t,
+                outside,
+                ..Default::default()
+            };
         }
         let sigma = e.signum();
         let z = sigma * a * a / (2.0 * rho);
@@ -116,7 +123,13 @@ mod tests {
 
     #[test]
     fn barrier_derivatives_by_finite_differences() {
-        for &(z, kb) in &[(0.0, 0.2), (0.05, 0.16), (-0.12, 0.16), (0.159, 0.16), (-0.3, 1.0)] {
+        for &(z, kb) in &[
+            (0.0, 0.2),
+            (0.05, 0.16),
+            (-0.12, 0.16),
+            (0.159, 0.16),
+            (-0.3, 1.0),
+        ] {
             let (v, v_z, v_k) = barrier(z, kb);
             let h = 1e-8;
             assert_relative_eq!(
@@ -187,7 +200,10 @@ mod tests {
         assert!(b.outside && b.beta.is_finite() && b.beta > 0.0);
         assert_relative_eq!(b.z, b.kb, max_relative = 1e-12);
         // w is continuous at the band edge.
-        let (lo, hi) = (sh.apply(0.1 - 1e-9, 0.5, -0.02, 0.001), sh.apply(0.1 + 1e-9, 0.5, -0.02, 0.001));
+        let (lo, hi) = (
+            sh.apply(0.1 - 1e-9, 0.5, -0.02, 0.001),
+            sh.apply(0.1 + 1e-9, 0.5, -0.02, 0.001),
+        );
         assert_relative_eq!(lo.w, hi.w, epsilon = 1e-8);
     }
 }

@@ -13,8 +13,22 @@ const HEAVE_D: f64 = -0.2;
 /// `(eta_d(t), eta_d_dot(t))`.
 pub fn eta_d(t: f64) -> (Vector6, Vector6) {
     let (s, c) = (OMEGA_D * t).sin_cos();
-    let pos = Vector6::new(RADIUS_D * (1.0 - c), RADIUS_D * s, HEAVE_D * t, 0.0, 0.0, 0.0);
-    let vel = Vector6::new(RADIUS_D * OMEGA_D * s, RADIUS_D * OMEGA_D * c, HEAVE_D, 0.0, 0.0, 0.0);
+    let pos = Vector6::new(
+        RADIUS_D * (1.0 - c),
+        RADIUS_D * s,
+        HEAVE_D * t,
+        0.0,
+        0.0,
+        0.0,
+    );
+    let vel = Vector6::new(
+        RADIUS_D * OMEGA_D * s,
+        RADIUS_D * OMEGA_D * c,
+        HEAVE_D,
+        0.0,
+        0.0,
+        0.0,
+    );
     (pos, vel)
 }
 

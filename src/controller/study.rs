@@ -7,7 +7,10 @@ use super::reference::{eta_d, tracking_error};
 use crate::plant::{PlantParams, Simulation};
 
 fn trace(p: &ControllerParams, seed: i32, t_end: f64, every: usize) {
-    let pp = PlantParams { seed, ..PlantParams::default() };
+    let pp = PlantParams {
+        seed,
+        ..PlantParams::default()
+    };
     let mut plant = Simulation::new(&pp);
     let mut c = Controller::new(p).unwrap();
     let h = 0.01;
@@ -22,14 +25,46 @@ fn trace(p: &ControllerParams, seed: i32, t_end: f64, every: usize) {
             let s = c.state();
             println!(
                 "t {t:5.2} e/rho {:6.2} {:6.2} {:6.2} {:6.2} {:6.2} {:6.2} | tc {:7.0} {:7.0} {:7.0} {:6.0} | tac {:7.0} {:7.0} {:7.0} {:6.0} | dh {:6.0} {:6.0} {:6.0} {:6.0} | B {:6.2} {:6.2} {:6.2} A {:6.3} {:6.3} {:6.3} | us {:4.0} {:4.0} {:4.0} {:4.0} {:4.0} {:4.0} {:4.0} {:4.0}| nu {:5.2} {:5.2} {:5.2} {:5.2} af {:5.2} {:5.2} {:5.2} {:5.2}",
-                e[0] / o.rho, e[1] / o.rho, e[2] / o.rho, e[3] / o.rho, e[4] / o.rho, e[5] / o.rho,
-                o.tau_c[0], o.tau_c[1], o.tau_c[2], o.tau_c[5],
-                o.tau_ac[0], o.tau_ac[1], o.tau_ac[2], o.tau_ac[5],
-                o.d_hat[0], o.d_hat[1], o.d_hat[2], o.d_hat[5],
-                s.comp_b[0], s.comp_b[1], s.comp_b[2], s.comp_a[0], s.comp_a[1], s.comp_a[2],
-                us[0], us[1], us[2], us[3], us[4], us[5], us[6], us[7],
-                plant.nu()[0], plant.nu()[1], plant.nu()[2], plant.nu()[5],
-                s.filter1.x[0], s.filter1.x[1], s.filter1.x[2], s.filter1.x[5],
+                e[0] / o.rho,
+                e[1] / o.rho,
+                e[2] / o.rho,
+                e[3] / o.rho,
+                e[4] / o.rho,
+                e[5] / o.rho,
+                o.tau_c[0],
+                o.tau_c[1],
+                o.tau_c[2],
+                o.tau_c[5],
+                o.tau_ac[0],
+                o.tau_ac[1],
+                o.tau_ac[2],
+                o.tau_ac[5],
+                o.d_hat[0],
+                o.d_hat[1],
+                o.d_hat[2],
+                o.d_hat[5],
+                s.comp_b[0],
+                s.comp_b[1],
+                s.comp_b[2],
+                s.comp_a[0],
+                s.comp_a[1],
+                s.comp_a[2],
+                us[0],
+                us[1],
+                us[2],
+                us[3],
+                us[4],
+                us[5],
+                us[6],
+                us[7],
+                plant.nu()[0],
+                plant.nu()[1],
+                plant.nu()[2],
+                plant.nu()[5],
+                s.filter1.x[0],
+                s.filter1.x[1],
+                s.filter1.x[2],
+                s.filter1.x[5],
             );
         }
         if k == n {
@@ -42,17 +77,26 @@ fn trace(p: &ControllerParams, seed: i32, t_end: f64, every: usize) {
 
 /// One line per configuration: margin mean/worst over seeds, exits, SCIS, SSCS (means).
 pub fn sweep_line(name: &str, p: &ControllerParams, seeds: std::ops::RangeInclusive<i32>) {
-    let (mut sum_r, mut worst, mut exits, mut scis, mut sscs, mut n) = (0.0, 0.0f64, 0, 0.0, 0.0, 0.0);
+    let (mut sum_r, mut worst, mut exits, mut scis, mut sscs, mut n) =
+        (0.0, 0.0f64, 0, 0.0, 0.0, 0.0);
     let mut first: Option<f64> = None;
     let mut worst_axis = 0;
     for seed in seeds {
-        let pp = PlantParams { seed, ..PlantParams::default() };
+        let pp = PlantParams {
+            seed,
+            ..PlantParams::default()
+        };
         let tr = run(&pp, p, 100.0, 0.01).unwrap();
         let m = &tr.metrics;
         sum_r += m.max_ratio;
         if m.max_ratio > worst {
             worst = m.max_ratio;
-            worst_axis = m.max_ratio_axis.iter().enumerate().fold((0, 0.0), |a, (i, &r)| if r > a.1 { (i + 1, r) } else { a }).0;
+            worst_axis = m
+                .max_ratio_axis
+                .iter()
+                .enumerate()
+                .fold((0, 0.0), |a, (i, &r)| if r > a.1 { (i + 1, r) } else { a })
+                .0;
         }
         if let Some(t) = m.first_exit {
             exits += 1;
@@ -64,7 +108,11 @@ pub fn sweep_line(name: &str, p: &ControllerParams, seeds: std::ops::RangeInclus
     }
     println!(
         "{name:44} max|e|/rho mean {:7.3} worst {:7.3} (axis {worst_axis}) exits {exits:2}/{n} first {:>7} SCIS {:9.0} SSCS {:6.2}e7",
-        sum_r / n, worst, first.map_or("-".into(), |t| format!("{t:.2}")), scis / n, sscs / n / 1e7
+        sum_r / n,
+        worst,
+        first.map_or("-".into(), |t| format!("{t:.2}")),
+        scis / n,
+        sscs / n / 1e7
     );
 }
 
@@ -73,13 +121,20 @@ pub fn sweep_line(name: &str, p: &ControllerParams, seeds: std::ops::RangeInclus
 #[ignore]
 fn trace_printed() {
     let which = std::env::var("CASE").unwrap_or("1".into());
-    let p = if which == "1" { ControllerParams::printed_case1() } else { ControllerParams::printed_case2() };
+    let p = if which == "1" {
+        ControllerParams::printed_case1()
+    } else {
+        ControllerParams::printed_case2()
+    };
     trace(&p, 1, 3.0, 10);
 }
 
 /// Total variation (sum of |delta| every 10 ms) of each part of tau_c, summed over axes.
 fn noise_budget(p: &ControllerParams, seed: i32) {
-    let pp = PlantParams { seed, ..PlantParams::default() };
+    let pp = PlantParams {
+        seed,
+        ..PlantParams::default()
+    };
     let mut plant = Simulation::new(&pp);
     let mut c = Controller::new(p).unwrap();
     let h = 0.01;
@@ -109,7 +164,14 @@ fn noise_budget(p: &ControllerParams, seed: i32) {
         plant.do_step(t, h, &o.u);
         c.do_step(t, h, &em, &nm).unwrap();
     }
-    let names = ["-M J^T r2 z1", "-M k_tau zeta(z2)", "-M k2 sigma2", "M alpha_f_dot", "F", "-d_hat"];
+    let names = [
+        "-M J^T r2 z1",
+        "-M k_tau zeta(z2)",
+        "-M k2 sigma2",
+        "M alpha_f_dot",
+        "F",
+        "-d_hat",
+    ];
     for j in 0..6 {
         println!("{:20} {:?}", names[j], tv[j].map(|x| x.round()));
     }
@@ -118,7 +180,10 @@ fn noise_budget(p: &ControllerParams, seed: i32) {
 }
 
 fn cases() -> [(&'static str, ControllerParams); 2] {
-    [("C1", ControllerParams::case1()), ("C2", ControllerParams::case2())]
+    [
+        ("C1", ControllerParams::case1()),
+        ("C2", ControllerParams::case2()),
+    ]
 }
 
 /// The report's table: `cargo test --release --lib study::table -- --ignored --nocapture`
@@ -126,7 +191,10 @@ fn cases() -> [(&'static str, ControllerParams); 2] {
 #[test]
 #[ignore]
 fn table() {
-    let n: i32 = std::env::var("SEEDS").ok().and_then(|s| s.parse().ok()).unwrap_or(20);
+    let n: i32 = std::env::var("SEEDS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(20);
     let only = std::env::var("CASE").ok();
     let lim_fb = |p: ControllerParams, dz: bool| ControllerParams {
         filter2_magnitude_limit: true,
@@ -138,18 +206,48 @@ fn table() {
         if only.as_deref().is_some_and(|c| !cn.ends_with(c)) {
             continue;
         }
-        let printed = ControllerParams { r5: 1.0, r6: 10.0, ..work.clone() };
-        let g = |r5: f64, r6: f64| ControllerParams { r5, r6, ..work.clone() };
+        let printed = ControllerParams {
+            r5: 1.0,
+            r6: 10.0,
+            ..work.clone()
+        };
+        let g = |r5: f64, r6: f64| ControllerParams {
+            r5,
+            r6,
+            ..work.clone()
+        };
         let lev = |r6: f64| g(1.5 * r6.sqrt(), r6);
         let rows: Vec<(&str, ControllerParams)> = vec![
             ("printed r5=1 r6=10", printed.clone()),
             ("printed +lim +fb(sat)", lim_fb(printed.clone(), false)),
-            ("method 4 (both filters off)", ControllerParams { method: 4, ..work.clone() }),
-            ("filter 2 off", ControllerParams { filter2_enabled: false, ..work.clone() }),
+            (
+                "method 4 (both filters off)",
+                ControllerParams {
+                    method: 4,
+                    ..work.clone()
+                },
+            ),
+            (
+                "filter 2 off",
+                ControllerParams {
+                    filter2_enabled: false,
+                    ..work.clone()
+                },
+            ),
             ("r5=10 r6=100", g(10.0, 100.0)),
-            ("r5=10 r6=100 +fb(dz+sat)", ControllerParams { thrust_feedback: true, feedback_dead_zone: true, ..g(10.0, 100.0) }),
+            (
+                "r5=10 r6=100 +fb(dz+sat)",
+                ControllerParams {
+                    thrust_feedback: true,
+                    feedback_dead_zone: true,
+                    ..g(10.0, 100.0)
+                },
+            ),
             ("r5=14 r6=1900 (accel.-scaled)", g(14.0, 1900.0)),
-            ("r5=14 r6=1900 +lim +fb(sat)", lim_fb(g(14.0, 1900.0), false)),
+            (
+                "r5=14 r6=1900 +lim +fb(sat)",
+                lim_fb(g(14.0, 1900.0), false),
+            ),
             ("r5=10 r6=1000", g(10.0, 1000.0)),
             ("Levant r6=300", lev(300.0)),
             ("Levant r6=300 +lim +fb(dz+sat)", lim_fb(lev(300.0), true)),
@@ -158,8 +256,20 @@ fn table() {
             ("Levant r6=1000", lev(1000.0)),
             ("Levant r6=1000 +lim +fb(sat)", lim_fb(lev(1000.0), false)),
             ("DEFAULT (Levant r6=1500)", work.clone()),
-            ("DEFAULT +lim", ControllerParams { filter2_magnitude_limit: true, ..work.clone() }),
-            ("DEFAULT +fb(sat)", ControllerParams { thrust_feedback: true, ..work.clone() }),
+            (
+                "DEFAULT +lim",
+                ControllerParams {
+                    filter2_magnitude_limit: true,
+                    ..work.clone()
+                },
+            ),
+            (
+                "DEFAULT +fb(sat)",
+                ControllerParams {
+                    thrust_feedback: true,
+                    ..work.clone()
+                },
+            ),
             ("DEFAULT +lim +fb(sat)", lim_fb(work.clone(), false)),
             ("Levant r6=2000", lev(2000.0)),
         ];
@@ -174,8 +284,19 @@ fn table() {
 #[test]
 #[ignore]
 fn budget() {
-    for p in [ControllerParams { filter2_enabled: false, ..ControllerParams::case1() }, ControllerParams::case1()] {
-        println!("--- filter1 {} filter2 {} r6 {}", p.filter1_active(), p.filter2_active(), p.r6);
+    for p in [
+        ControllerParams {
+            filter2_enabled: false,
+            ..ControllerParams::case1()
+        },
+        ControllerParams::case1(),
+    ] {
+        println!(
+            "--- filter1 {} filter2 {} r6 {}",
+            p.filter1_active(),
+            p.filter2_active(),
+            p.r6
+        );
         noise_budget(&p, 1);
     }
 }
@@ -184,10 +305,24 @@ fn budget() {
 #[ignore]
 /// A trace of the working configuration (`CASE`, `R6` with `r5 = 1.5 sqrt(R6)`, `TEND`).
 fn trace_cfg() {
-    let base = if std::env::var("CASE").as_deref() == Ok("1") { ControllerParams::case1() } else { ControllerParams::case2() };
-    let r6: f64 = std::env::var("R6").ok().and_then(|s| s.parse().ok()).unwrap_or(base.r6);
-    let p = ControllerParams { r5: 1.5 * r6.sqrt(), r6, ..base };
-    let t_end: f64 = std::env::var("TEND").ok().and_then(|s| s.parse().ok()).unwrap_or(35.0);
+    let base = if std::env::var("CASE").as_deref() == Ok("1") {
+        ControllerParams::case1()
+    } else {
+        ControllerParams::case2()
+    };
+    let r6: f64 = std::env::var("R6")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(base.r6);
+    let p = ControllerParams {
+        r5: 1.5 * r6.sqrt(),
+        r6,
+        ..base
+    };
+    let t_end: f64 = std::env::var("TEND")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(35.0);
     trace(&p, 1, t_end, 50);
 }
 
@@ -200,12 +335,30 @@ fn robustness() {
         if only.as_deref().is_some_and(|c| !cn.ends_with(c)) {
             continue;
         }
-        let lev = |r6: f64| ControllerParams { r5: 1.5 * r6.sqrt(), r6, ..work.clone() };
+        let lev = |r6: f64| ControllerParams {
+            r5: 1.5 * r6.sqrt(),
+            r6,
+            ..work.clone()
+        };
         for (name, p) in [
             ("Levant r6=1500", lev(1500.0)),
             ("Levant r6=2000", lev(2000.0)),
-            ("Levant r6=1000 +lim +fb(sat)", ControllerParams { filter2_magnitude_limit: true, thrust_feedback: true, ..work.clone() }),
-            ("Levant r6=1500 +lim +fb(sat)", ControllerParams { filter2_magnitude_limit: true, thrust_feedback: true, ..lev(1500.0) }),
+            (
+                "Levant r6=1000 +lim +fb(sat)",
+                ControllerParams {
+                    filter2_magnitude_limit: true,
+                    thrust_feedback: true,
+                    ..work.clone()
+                },
+            ),
+            (
+                "Levant r6=1500 +lim +fb(sat)",
+                ControllerParams {
+                    filter2_magnitude_limit: true,
+                    thrust_feedback: true,
+                    ..lev(1500.0)
+                },
+            ),
         ] {
             sweep_line(&format!("{cn} {name} seeds 21..=60"), &p, 21..=60);
         }
@@ -219,7 +372,10 @@ fn robustness() {
 #[test]
 #[ignore]
 fn methods() {
-    let n: i32 = std::env::var("SEEDS").ok().and_then(|s| s.parse().ok()).unwrap_or(20);
+    let n: i32 = std::env::var("SEEDS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(20);
     let noise = std::env::var("NOISE").as_deref() != Ok("0");
     let observer = std::env::var("OBSERVER").as_deref() != Ok("0");
     let names = ["proposed", "R28", "R31", "unfiltered"];
@@ -227,12 +383,31 @@ fn methods() {
         let mut totals = [0.0f64; 4];
         let mut sscs_all = [0.0f64; 4];
         for method in 1..=4 {
-            let p = ControllerParams { method, observer_enabled: observer, ..work.clone() };
-            let (mut scis, mut sscs, mut sum_r, mut worst, mut exits) = ([0.0f64; 8], 0.0, 0.0, 0.0f64, 0);
+            let p = ControllerParams {
+                method,
+                observer_enabled: observer,
+                ..work.clone()
+            };
+            let (mut scis, mut sscs, mut sum_r, mut worst, mut exits) =
+                ([0.0f64; 8], 0.0, 0.0, 0.0f64, 0);
             for seed in 1..=n {
-                let tr = run(&PlantParams { seed, noise_enabled: noise, ..PlantParams::default() }, &p, 100.0, 0.01).unwrap();
+                let tr = run(
+                    &PlantParams {
+                        seed,
+                        noise_enabled: noise,
+                        ..PlantParams::default()
+                    },
+                    &p,
+                    100.0,
+                    0.01,
+                )
+                .unwrap();
                 let m = &tr.metrics;
-                assert!(tr.stopped.is_none(), "{cn} method {method} seed {seed}: {:?}", tr.stopped);
+                assert!(
+                    tr.stopped.is_none(),
+                    "{cn} method {method} seed {seed}: {:?}",
+                    tr.stopped
+                );
                 for i in 0..8 {
                     scis[i] += m.scis[i] / n as f64;
                 }
@@ -253,8 +428,12 @@ fn methods() {
         }
         println!(
             "{cn} ratios to proposed: SCIS R28 {:.2} R31 {:.2} unfiltered {:.2}; SSCS R28 {:.2} R31 {:.2} unfiltered {:.2}",
-            totals[1] / totals[0], totals[2] / totals[0], totals[3] / totals[0],
-            sscs_all[1] / sscs_all[0], sscs_all[2] / sscs_all[0], sscs_all[3] / sscs_all[0]
+            totals[1] / totals[0],
+            totals[2] / totals[0],
+            totals[3] / totals[0],
+            sscs_all[1] / sscs_all[0],
+            sscs_all[2] / sscs_all[0],
+            sscs_all[3] / sscs_all[0]
         );
     }
 }

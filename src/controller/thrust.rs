@@ -30,7 +30,13 @@ impl ThrusterModel {
         let limits = ThrusterLimits::default();
         let u_hi = limits.saturation_pos + limits.deadzone_pos;
         let u_lo = -(limits.saturation_neg + limits.deadzone_neg);
-        Self { e: *e, e_pinv: *e_pinv, limits, u_hi, u_lo }
+        Self {
+            e: *e,
+            e_pinv: *e_pinv,
+            limits,
+            u_hi,
+            u_lo,
+        }
     }
 
     /// `tau` with its (X, Y, N) and (Z, K, M) parts each scaled down until `E+ tau` fits.
@@ -48,7 +54,14 @@ impl ThrusterModel {
             lambda[i / 4] = lambda[i / 4].min(l);
         }
         let (h, v) = (lambda[0], lambda[1]);
-        Vector6::new(h * tau[0], h * tau[1], v * tau[2], v * tau[3], v * tau[4], h * tau[5])
+        Vector6::new(
+            h * tau[0],
+            h * tau[1],
+            v * tau[2],
+            v * tau[3],
+            v * tau[4],
+            h * tau[5],
+        )
     }
 
     /// `E DZS(E+ tau)` with `dead_zone`, else `E clip(E+ tau, -115, 160)` (saturation only:
@@ -78,14 +91,25 @@ mod tests {
         let big = Vector6::new(-1022.0, -167.0, 534.0, 3.0, 1.0, -2.0);
         let a = tm.achievable(&big);
         let u = md.e_pinv * a;
-        assert!(u.iter().all(|&x| (-115.0 - 1e-9..=160.0 + 1e-9).contains(&x)), "{u}");
-        assert!(u.iter().any(|&x| (x + 115.0).abs() < 1e-9 || (x - 160.0).abs() < 1e-9));
+        assert!(
+            u.iter()
+                .all(|&x| (-115.0 - 1e-9..=160.0 + 1e-9).contains(&x)),
+            "{u}"
+        );
+        assert!(
+            u.iter()
+                .any(|&x| (x + 115.0).abs() < 1e-9 || (x - 160.0).abs() < 1e-9)
+        );
         assert_relative_eq!(a[0] / big[0], a[1] / big[1], max_relative = 1e-12);
         assert_relative_eq!(a[0] / big[0], a[5] / big[5], max_relative = 1e-12);
         assert_relative_eq!(a[2] / big[2], a[3] / big[3], max_relative = 1e-12);
         // Delivered: dead zone and saturation of the plant (same numbers).
         let d = tm.delivered(&big, true);
         let lim = ThrusterLimits::default();
-        assert_relative_eq!(d, md.e * (md.e_pinv * big).map(|x| lim.apply(x)), epsilon = 1e-12);
+        assert_relative_eq!(
+            d,
+            md.e * (md.e_pinv * big).map(|x| lim.apply(x)),
+            epsilon = 1e-12
+        );
     }
 }

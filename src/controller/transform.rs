@@ -51,7 +51,11 @@ pub struct Transformed {
 
 /// The offset `c` of Eq. 5 from the sign of the initial error.
 pub fn offset(delta: f64, e0: f64) -> f64 {
-    if e0 >= 0.0 { (delta - 1.0) / (1.0 + delta) } else { (1.0 - delta) / (1.0 + delta) }
+    if e0 >= 0.0 {
+        (delta - 1.0) / (1.0 + delta)
+    } else {
+        (1.0 - delta) / (1.0 + delta)
+    }
 }
 
 /// `r2 / (r2^2 + eps_r^2)`: stands for `1/r2` in terms that do not vanish with `r2`,
@@ -63,7 +67,11 @@ pub fn regularised_reciprocal(r2: f64, eps_r: f64) -> f64 {
 impl Transformation {
     /// From `delta`, `theta_t` and `eps` (validated by the caller).
     pub fn new(delta: f64, theta_t: f64, epsilon: f64) -> Self {
-        Self { delta, sigma_max: theta_t.atanh(), epsilon }
+        Self {
+            delta,
+            sigma_max: theta_t.atanh(),
+            epsilon,
+        }
     }
 
     /// Transforms the error `e` with offset `c` against the funnel `rho`, `rho_dot`.
@@ -79,7 +87,12 @@ impl Transformation {
         let sigma = (0.5 * (2.0 * a / (1.0 - a)).ln_1p()).copysign(theta);
         let excess = sigma.abs() - self.sigma_max;
         if excess.is_nan() || excess <= 0.0 {
-            return Transformed { theta, r1_over_r2, outside, ..Default::default() };
+            return Transformed {
+                theta,
+                r1_over_r2,
+                outside,
+                ..Default::default()
+            };
         }
         let sign = sigma.signum();
         let one_minus_theta2 = 1.0 - theta * theta;
@@ -104,7 +117,9 @@ mod tests {
 
     /// A small LCG: reproducible points without a dependency.
     fn uniform(state: &mut u64) -> f64 {
-        *state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        *state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         (*state >> 11) as f64 / (1u64 << 53) as f64
     }
 
@@ -136,8 +151,17 @@ mod tests {
                     assert!(x.r2 >= 0.0 && !x.outside);
                     if x.r2 > 0.0 {
                         n_out += 1;
-                        assert_relative_eq!(x.sigma_r_over_r2, x.sigma_r / x.r2, max_relative = 1e-10);
-                        assert_relative_eq!(x.r1_over_r2, x.r1 / x.r2, max_relative = 1e-9, epsilon = 1e-12);
+                        assert_relative_eq!(
+                            x.sigma_r_over_r2,
+                            x.sigma_r / x.r2,
+                            max_relative = 1e-10
+                        );
+                        assert_relative_eq!(
+                            x.r1_over_r2,
+                            x.r1 / x.r2,
+                            max_relative = 1e-9,
+                            epsilon = 1e-12
+                        );
                         assert_eq!(x.sigma_r.signum(), x.theta.signum());
                     } else {
                         n_in += 1;
@@ -163,10 +187,22 @@ mod tests {
     #[test]
     fn outside_the_funnel_is_finite_and_flagged() {
         let tr = Transformation::new(0.5, 0.2, 0.2);
-        for &(e, c) in &[(0.6, offset(0.5, 1.0)), (-2.0, offset(0.5, 1.0)), (1e6, 0.0), (-0.6, offset(0.5, -1.0))] {
+        for &(e, c) in &[
+            (0.6, offset(0.5, 1.0)),
+            (-2.0, offset(0.5, 1.0)),
+            (1e6, 0.0),
+            (-0.6, offset(0.5, -1.0)),
+        ] {
             let x = tr.apply(e, c, 0.5, -0.02);
             assert!(x.outside, "e = {e}");
-            for v in [x.theta, x.sigma_r, x.r1, x.r2, x.sigma_r_over_r2, x.r1_over_r2] {
+            for v in [
+                x.theta,
+                x.sigma_r,
+                x.r1,
+                x.r2,
+                x.sigma_r_over_r2,
+                x.r1_over_r2,
+            ] {
                 assert!(v.is_finite(), "e = {e}: {x:?}");
             }
             assert!(x.theta.abs() <= THETA_MAX);

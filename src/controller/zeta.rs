@@ -20,7 +20,11 @@ pub struct Zeta {
 impl Zeta {
     /// `P` in (0, 1), `omega > 0` (validated by the caller).
     pub fn new(p: f64, omega: f64) -> Self {
-        Self { p, inv_omega: 1.0 / omega, cube_root: p == 1.0 / 3.0 }
+        Self {
+            p,
+            inv_omega: 1.0 / omega,
+            cube_root: p == 1.0 / 3.0,
+        }
     }
 
     /// `zeta^P(x)`.
@@ -31,7 +35,11 @@ impl Zeta {
         let m = (-2.0 * (x * self.inv_omega).abs()).exp_m1();
         let t = -m / (2.0 + m); // |tanh(x/omega)|
         let xt = x.abs() * t;
-        let pow = if self.cube_root { cbrt(xt) } else { xt.powf(self.p) };
+        let pow = if self.cube_root {
+            cbrt(xt)
+        } else {
+            xt.powf(self.p)
+        };
         (pow * t).copysign(x)
     }
 
@@ -47,7 +55,11 @@ impl Zeta {
         }
         Vector6::from_fn(|i, _| {
             let xt = x[i].abs() * t[i];
-            let pow = if self.cube_root { cbrt(xt) } else { xt.powf(self.p) };
+            let pow = if self.cube_root {
+                cbrt(xt)
+            } else {
+                xt.powf(self.p)
+            };
             (pow * t[i]).copysign(x[i])
         })
     }
@@ -127,6 +139,10 @@ mod tests {
         }
         // Large |x|: |x|^P; small |x|: |x|^(2P+1) / omega^(P+1).
         assert_relative_eq!(z.eval(8.0), 2.0, max_relative = 1e-12);
-        assert_relative_eq!(z.eval(1e-3), 1e-5 / 0.1f64.powf(4.0 / 3.0), max_relative = 1e-3);
+        assert_relative_eq!(
+            z.eval(1e-3),
+            1e-5 / 0.1f64.powf(4.0 / 3.0),
+            max_relative = 1e-3
+        );
     }
 }

@@ -10,7 +10,12 @@ use std::ffi::{CStr, c_char, c_int};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 /// The one guard: a live instance, a legal state for `call`, no panic escaping.
-fn guarded(c: Fmi2Component, call: Call, function: &str, f: impl FnOnce(&mut Instance) -> CallResult) -> c_int {
+fn guarded(
+    c: Fmi2Component,
+    call: Call,
+    function: &str,
+    f: impl FnOnce(&mut Instance) -> CallResult,
+) -> c_int {
     if c.is_null() {
         return Status::Error as c_int;
     }
@@ -20,7 +25,10 @@ fn guarded(c: Fmi2Component, call: Call, function: &str, f: impl FnOnce(&mut Ins
         return Status::Error as c_int;
     }
     if !call.legal_in(inst.state()) {
-        let f = Failure::error(format!("illegal call sequence in state {}", inst.state().name()));
+        let f = Failure::error(format!(
+            "illegal call sequence in state {}",
+            inst.state().name()
+        ));
         inst.log_failure(function, &f);
         inst.fail_to(Status::Error);
         return Status::Error as c_int;
@@ -42,7 +50,10 @@ fn guarded(c: Fmi2Component, call: Call, function: &str, f: impl FnOnce(&mut Ins
                 .map(String::as_str)
                 .or_else(|| panic.downcast_ref::<&str>().copied())
                 .unwrap_or("unknown panic");
-            let failure = Failure { status: Status::Fatal, message: format!("internal error: {why}") };
+            let failure = Failure {
+                status: Status::Fatal,
+                message: format!("internal error: {why}"),
+            };
             inst.log_failure(function, &failure);
             inst.fail_to(Status::Fatal);
             Status::Fatal as c_int
@@ -56,7 +67,10 @@ unsafe fn text(s: Fmi2String) -> Option<String> {
         return None;
     }
     // SAFETY: a NUL-terminated string from the host.
-    unsafe { CStr::from_ptr(s) }.to_str().ok().map(str::to_owned)
+    unsafe { CStr::from_ptr(s) }
+        .to_str()
+        .ok()
+        .map(str::to_owned)
 }
 
 /// The host's arrays as slices; NULL is an error unless the count is 0.
@@ -65,10 +79,14 @@ unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Fai
         return Ok(&[]);
     }
     if p.is_null() {
-        return Err(Failure::error(format!("{what} is NULL but its length is {n}")));
+        return Err(Failure::error(format!(
+            "{what} is NULL but its length is {n}"
+        )));
     }
     if n > (1 << 24) {
-        return Err(Failure::error(format!("{what} has an implausible length {n}")));
+        return Err(Failure::error(format!(
+            "{what} has an implausible length {n}"
+        )));
     }
     // SAFETY: the host promises n valid elements.
     Ok(unsafe { std::slice::from_raw_parts(p, n) })
@@ -79,10 +97,14 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T
         return Ok(&mut []);
     }
     if p.is_null() {
-        return Err(Failure::error(format!("{what} is NULL but its length is {n}")));
+        return Err(Failure::error(format!(
+            "{what} is NULL but its length is {n}"
+        )));
     }
     if n > (1 << 24) {
-        return Err(Failure::error(format!("{what} has an implausible length {n}")));
+        return Err(Failure::error(format!(
+            "{what} has an implausible length {n}"
+        )));
     }
     // SAFETY: the host promises n writable elements.
     Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
@@ -99,7 +121,12 @@ pub extern "C" fn fmi2GetVersion() -> *const c_char {
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetDebugLogging(c: Fmi2Component, on: Fmi2Boolean, n: usize, categories: *const Fmi2String) -> c_int {
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: Fmi2Component,
+    on: Fmi2Boolean,
+    n: usize,
+    categories: *const Fmi2String,
+) -> c_int {
     guarded(c, Call::SetDebugLogging, "fmi2SetDebugLogging", |inst| {
         let cats = unsafe { slice(categories, n, "categories") }?;
         let names: Option<Vec<String>> = cats.iter().map(|&s| unsafe { text(s) }).collect();
@@ -115,7 +142,14 @@ fn log_without_instance(functions: &CallbackFunctions, name: &str, message: &str
         let msg = std::ffi::CString::new(message.replace('\0', " ")).unwrap_or_default();
         // SAFETY: the host's logger, called with "%s" and one string.
         unsafe {
-            logger(functions.component_environment, name.as_ptr(), Status::Error as c_int, c"logStatusError".as_ptr(), c"%s".as_ptr(), msg.as_ptr())
+            logger(
+                functions.component_environment,
+                name.as_ptr(),
+                Status::Error as c_int,
+                c"logStatusError".as_ptr(),
+                c"%s".as_ptr(),
+                msg.as_ptr(),
+            )
         };
     }
 }
@@ -144,12 +178,24 @@ pub unsafe extern "C" fn fmi2Instantiate(
         if name.is_empty() {
             return fail("instanceName is NULL or empty".into());
         }
-        let Some(guid) = (unsafe { text(guid) }) else { return fail("GUID is NULL".into()) };
+        let Some(guid) = (unsafe { text(guid) }) else {
+            return fail("GUID is NULL".into());
+        };
         let Some(info) = super::models().iter().find(|m| m.guid == guid) else {
-            return fail(format!("unknown GUID {guid}: this library serves {}", super::models().iter().map(|m| format!("{} {}", m.identifier, m.guid)).collect::<Vec<_>>().join(", ")));
+            return fail(format!(
+                "unknown GUID {guid}: this library serves {}",
+                super::models()
+                    .iter()
+                    .map(|m| format!("{} {}", m.identifier, m.guid))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ));
         };
         if fmu_type != FMI2_CO_SIMULATION {
-            return fail(format!("{} supports Co-Simulation only (fmuType = {fmu_type})", info.identifier));
+            return fail(format!(
+                "{} supports Co-Simulation only (fmuType = {fmu_type})",
+                info.identifier
+            ));
         }
         let resources = unsafe { text(resource_location) };
         let inst = Instance::new(info, &name, functions, logging_on != FMI2_FALSE, resources);
@@ -172,18 +218,37 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetupExperiment(c: Fmi2Component, _tol_defined: Fmi2Boolean, _tol: f64, start: f64, stop_defined: Fmi2Boolean, stop: f64) -> c_int {
-    guarded(c, Call::SetupExperiment, "fmi2SetupExperiment", |inst| inst.setup_experiment(start, (stop_defined != FMI2_FALSE).then_some(stop)))
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: Fmi2Component,
+    _tol_defined: Fmi2Boolean,
+    _tol: f64,
+    start: f64,
+    stop_defined: Fmi2Boolean,
+    stop: f64,
+) -> c_int {
+    guarded(c, Call::SetupExperiment, "fmi2SetupExperiment", |inst| {
+        inst.setup_experiment(start, (stop_defined != FMI2_FALSE).then_some(stop))
+    })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> c_int {
-    guarded(c, Call::EnterInitializationMode, "fmi2EnterInitializationMode", |i| i.enter_initialization_mode())
+    guarded(
+        c,
+        Call::EnterInitializationMode,
+        "fmi2EnterInitializationMode",
+        |i| i.enter_initialization_mode(),
+    )
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> c_int {
-    guarded(c, Call::ExitInitializationMode, "fmi2ExitInitializationMode", |i| i.exit_initialization_mode())
+    guarded(
+        c,
+        Call::ExitInitializationMode,
+        "fmi2ExitInitializationMode",
+        |i| i.exit_initialization_mode(),
+    )
 }
 
 #[unsafe(no_mangle)]
@@ -197,7 +262,15 @@ pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> c_int {
 }
 
 /// The shared body of the four getters: `convert` writes one value.
-unsafe fn get<T>(c: Fmi2Component, function: &str, ty: &str, vr: *const u32, n: usize, out: *mut T, convert: impl Fn(&mut Instance, Vec<Value>, &mut [T])) -> c_int {
+unsafe fn get<T>(
+    c: Fmi2Component,
+    function: &str,
+    ty: &str,
+    vr: *const u32,
+    n: usize,
+    out: *mut T,
+    convert: impl Fn(&mut Instance, Vec<Value>, &mut [T]),
+) -> c_int {
     guarded(c, Call::Get, function, |inst| {
         let vrs = unsafe { slice(vr, n, "vr") }?;
         let out = unsafe { slice_mut(out, n, "value") }?;
@@ -208,17 +281,32 @@ unsafe fn get<T>(c: Fmi2Component, function: &str, ty: &str, vr: *const u32, n: 
 }
 
 /// The shared body of the four setters: `convert` reads one value.
-unsafe fn set<T: Copy>(c: Fmi2Component, function: &str, vr: *const u32, n: usize, value: *const T, convert: impl Fn(T) -> Result<Value, Failure>) -> c_int {
+unsafe fn set<T: Copy>(
+    c: Fmi2Component,
+    function: &str,
+    vr: *const u32,
+    n: usize,
+    value: *const T,
+    convert: impl Fn(T) -> Result<Value, Failure>,
+) -> c_int {
     guarded(c, Call::Set, function, |inst| {
         let vrs = unsafe { slice(vr, n, "vr") }?;
         let vals = unsafe { slice(value, n, "value") }?;
-        let values = vals.iter().map(|&v| convert(v)).collect::<Result<Vec<_>, _>>()?;
+        let values = vals
+            .iter()
+            .map(|&v| convert(v))
+            .collect::<Result<Vec<_>, _>>()?;
         inst.set(vrs, values)
     })
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetReal(c: Fmi2Component, vr: *const u32, n: usize, value: *mut f64) -> c_int {
+pub unsafe extern "C" fn fmi2GetReal(
+    c: Fmi2Component,
+    vr: *const u32,
+    n: usize,
+    value: *mut f64,
+) -> c_int {
     unsafe {
         get(c, "fmi2GetReal", "Real", vr, n, value, |_, vals, out| {
             for (o, v) in out.iter_mut().zip(vals) {
@@ -231,63 +319,128 @@ pub unsafe extern "C" fn fmi2GetReal(c: Fmi2Component, vr: *const u32, n: usize,
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetInteger(c: Fmi2Component, vr: *const u32, n: usize, value: *mut Fmi2Integer) -> c_int {
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: Fmi2Component,
+    vr: *const u32,
+    n: usize,
+    value: *mut Fmi2Integer,
+) -> c_int {
     unsafe {
-        get(c, "fmi2GetInteger", "Integer", vr, n, value, |_, vals, out| {
-            for (o, v) in out.iter_mut().zip(vals) {
-                if let Value::Integer(x) = v {
-                    *o = x;
+        get(
+            c,
+            "fmi2GetInteger",
+            "Integer",
+            vr,
+            n,
+            value,
+            |_, vals, out| {
+                for (o, v) in out.iter_mut().zip(vals) {
+                    if let Value::Integer(x) = v {
+                        *o = x;
+                    }
                 }
-            }
-        })
+            },
+        )
     }
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetBoolean(c: Fmi2Component, vr: *const u32, n: usize, value: *mut Fmi2Boolean) -> c_int {
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: Fmi2Component,
+    vr: *const u32,
+    n: usize,
+    value: *mut Fmi2Boolean,
+) -> c_int {
     unsafe {
-        get(c, "fmi2GetBoolean", "Boolean", vr, n, value, |_, vals, out| {
-            for (o, v) in out.iter_mut().zip(vals) {
-                if let Value::Boolean(b) = v {
-                    *o = b as Fmi2Boolean;
+        get(
+            c,
+            "fmi2GetBoolean",
+            "Boolean",
+            vr,
+            n,
+            value,
+            |_, vals, out| {
+                for (o, v) in out.iter_mut().zip(vals) {
+                    if let Value::Boolean(b) = v {
+                        *o = b as Fmi2Boolean;
+                    }
                 }
-            }
-        })
+            },
+        )
     }
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetString(c: Fmi2Component, vr: *const u32, n: usize, value: *mut Fmi2String) -> c_int {
+pub unsafe extern "C" fn fmi2GetString(
+    c: Fmi2Component,
+    vr: *const u32,
+    n: usize,
+    value: *mut Fmi2String,
+) -> c_int {
     unsafe {
-        get(c, "fmi2GetString", "String", vr, n, value, |inst, vals, out| {
-            let held = inst.hold_strings(&vals);
-            for (o, s) in out.iter_mut().zip(held) {
-                *o = s.as_ptr();
-            }
-        })
+        get(
+            c,
+            "fmi2GetString",
+            "String",
+            vr,
+            n,
+            value,
+            |inst, vals, out| {
+                let held = inst.hold_strings(&vals);
+                for (o, s) in out.iter_mut().zip(held) {
+                    *o = s.as_ptr();
+                }
+            },
+        )
     }
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetReal(c: Fmi2Component, vr: *const u32, n: usize, value: *const f64) -> c_int {
+pub unsafe extern "C" fn fmi2SetReal(
+    c: Fmi2Component,
+    vr: *const u32,
+    n: usize,
+    value: *const f64,
+) -> c_int {
     unsafe { set(c, "fmi2SetReal", vr, n, value, |x| Ok(Value::Real(x))) }
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetInteger(c: Fmi2Component, vr: *const u32, n: usize, value: *const Fmi2Integer) -> c_int {
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: Fmi2Component,
+    vr: *const u32,
+    n: usize,
+    value: *const Fmi2Integer,
+) -> c_int {
     unsafe { set(c, "fmi2SetInteger", vr, n, value, |x| Ok(Value::Integer(x))) }
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetBoolean(c: Fmi2Component, vr: *const u32, n: usize, value: *const Fmi2Boolean) -> c_int {
-    unsafe { set(c, "fmi2SetBoolean", vr, n, value, |x| Ok(Value::Boolean(x != FMI2_FALSE))) }
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: Fmi2Component,
+    vr: *const u32,
+    n: usize,
+    value: *const Fmi2Boolean,
+) -> c_int {
+    unsafe {
+        set(c, "fmi2SetBoolean", vr, n, value, |x| {
+            Ok(Value::Boolean(x != FMI2_FALSE))
+        })
+    }
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetString(c: Fmi2Component, vr: *const u32, n: usize, value: *const Fmi2String) -> c_int {
+pub unsafe extern "C" fn fmi2SetString(
+    c: Fmi2Component,
+    vr: *const u32,
+    n: usize,
+    value: *const Fmi2String,
+) -> c_int {
     unsafe {
         set(c, "fmi2SetString", vr, n, value, |s| {
-            text(s).map(Value::String).ok_or_else(|| Failure::error("a string value is NULL or not UTF-8"))
+            text(s)
+                .map(Value::String)
+                .ok_or_else(|| Failure::error("a string value is NULL or not UTF-8"))
         })
     }
 }
@@ -306,7 +459,9 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuSt
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) -> c_int {
-    guarded(c, Call::FmuState, "fmi2SetFMUstate", |inst| inst.set_fmu_state(state as *mut Snapshot))
+    guarded(c, Call::FmuState, "fmi2SetFMUstate", |inst| {
+        inst.set_fmu_state(state as *mut Snapshot)
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -322,7 +477,11 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: Fmi2Component, state: *mut Fmi2FmuS
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: Fmi2Component, state: Fmi2FmuState, size: *mut usize) -> c_int {
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    size: *mut usize,
+) -> c_int {
     guarded(c, Call::FmuState, "fmi2SerializedFMUstateSize", |inst| {
         if size.is_null() {
             return Err(Failure::error("size is NULL"));
@@ -334,11 +493,19 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: Fmi2Component, state: Fmi
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(c: Fmi2Component, state: Fmi2FmuState, out: *mut Fmi2Byte, size: usize) -> c_int {
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    out: *mut Fmi2Byte,
+    size: usize,
+) -> c_int {
     guarded(c, Call::FmuState, "fmi2SerializeFMUstate", |inst| {
         let bytes = inst.serialize(state as *mut Snapshot)?;
         if size < bytes.len() {
-            return Err(Failure::error(format!("buffer of {size} bytes is smaller than the state's {}", bytes.len())));
+            return Err(Failure::error(format!(
+                "buffer of {size} bytes is smaller than the state's {}",
+                bytes.len()
+            )));
         }
         let out = unsafe { slice_mut(out as *mut u8, bytes.len(), "serializedState") }?;
         out.copy_from_slice(&bytes);
@@ -347,7 +514,12 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(c: Fmi2Component, state: Fmi2FmuS
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: Fmi2Component, bytes: *const Fmi2Byte, size: usize, state: *mut Fmi2FmuState) -> c_int {
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: Fmi2Component,
+    bytes: *const Fmi2Byte,
+    size: usize,
+    state: *mut Fmi2FmuState,
+) -> c_int {
     guarded(c, Call::FmuState, "fmi2DeSerializeFMUstate", |inst| {
         if state.is_null() {
             return Err(Failure::error("FMUstate is NULL"));
@@ -360,44 +532,100 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: Fmi2Component, bytes: *const
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetDirectionalDerivative(c: Fmi2Component, _u: *const u32, _nu: usize, _z: *const u32, _nz: usize, _dv: *const f64, _dz: *mut f64) -> c_int {
-    guarded(c, Call::GetDirectionalDerivative, "fmi2GetDirectionalDerivative", |_| {
-        Err(Failure::error("not provided (providesDirectionalDerivative=\"false\")"))
-    })
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: Fmi2Component,
+    _u: *const u32,
+    _nu: usize,
+    _z: *const u32,
+    _nz: usize,
+    _dv: *const f64,
+    _dz: *mut f64,
+) -> c_int {
+    guarded(
+        c,
+        Call::GetDirectionalDerivative,
+        "fmi2GetDirectionalDerivative",
+        |_| {
+            Err(Failure::error(
+                "not provided (providesDirectionalDerivative=\"false\")",
+            ))
+        },
+    )
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetRealInputDerivatives(c: Fmi2Component, _vr: *const u32, _n: usize, _order: *const Fmi2Integer, _value: *const f64) -> c_int {
-    guarded(c, Call::SetRealInputDerivatives, "fmi2SetRealInputDerivatives", |_| {
-        Err(Failure::error("inputs are not interpolated (canInterpolateInputs=\"false\")"))
-    })
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: Fmi2Component,
+    _vr: *const u32,
+    _n: usize,
+    _order: *const Fmi2Integer,
+    _value: *const f64,
+) -> c_int {
+    guarded(
+        c,
+        Call::SetRealInputDerivatives,
+        "fmi2SetRealInputDerivatives",
+        |_| {
+            Err(Failure::error(
+                "inputs are not interpolated (canInterpolateInputs=\"false\")",
+            ))
+        },
+    )
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(c: Fmi2Component, _vr: *const u32, _n: usize, _order: *const Fmi2Integer, _value: *mut f64) -> c_int {
-    guarded(c, Call::GetRealOutputDerivatives, "fmi2GetRealOutputDerivatives", |_| {
-        Err(Failure::error("no output derivatives (maxOutputDerivativeOrder=\"0\")"))
-    })
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: Fmi2Component,
+    _vr: *const u32,
+    _n: usize,
+    _order: *const Fmi2Integer,
+    _value: *mut f64,
+) -> c_int {
+    guarded(
+        c,
+        Call::GetRealOutputDerivatives,
+        "fmi2GetRealOutputDerivatives",
+        |_| {
+            Err(Failure::error(
+                "no output derivatives (maxOutputDerivativeOrder=\"0\")",
+            ))
+        },
+    )
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2DoStep(c: Fmi2Component, t: f64, h: f64, _no_prior: Fmi2Boolean) -> c_int {
+pub unsafe extern "C" fn fmi2DoStep(
+    c: Fmi2Component,
+    t: f64,
+    h: f64,
+    _no_prior: Fmi2Boolean,
+) -> c_int {
     guarded(c, Call::DoStep, "fmi2DoStep", |inst| inst.do_step(t, h))
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> c_int {
-    guarded(c, Call::CancelStep, "fmi2CancelStep", |_| Err(Failure::error("steps are synchronous")))
+    guarded(c, Call::CancelStep, "fmi2CancelStep", |_| {
+        Err(Failure::error("steps are synchronous"))
+    })
 }
 
 /// Status queries: only `fmi2LastSuccessfulTime` and `fmi2Terminated` have an answer.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, _kind: c_int, _value: *mut c_int) -> c_int {
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: Fmi2Component,
+    _kind: c_int,
+    _value: *mut c_int,
+) -> c_int {
     guarded(c, Call::GetStatus, "fmi2GetStatus", |_| Ok(Status::Discard))
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetRealStatus(c: Fmi2Component, kind: c_int, value: *mut f64) -> c_int {
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: Fmi2Component,
+    kind: c_int,
+    value: *mut f64,
+) -> c_int {
     guarded(c, Call::GetStatus, "fmi2GetRealStatus", |inst| {
         if kind != FMI2_LAST_SUCCESSFUL_TIME || value.is_null() {
             return Ok(Status::Discard);
@@ -408,12 +636,22 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: Fmi2Component, kind: c_int, value:
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(c: Fmi2Component, _kind: c_int, _value: *mut c_int) -> c_int {
-    guarded(c, Call::GetStatus, "fmi2GetIntegerStatus", |_| Ok(Status::Discard))
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: Fmi2Component,
+    _kind: c_int,
+    _value: *mut c_int,
+) -> c_int {
+    guarded(c, Call::GetStatus, "fmi2GetIntegerStatus", |_| {
+        Ok(Status::Discard)
+    })
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2Boolean) -> c_int {
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: Fmi2Component,
+    kind: c_int,
+    value: *mut Fmi2Boolean,
+) -> c_int {
     guarded(c, Call::GetStatus, "fmi2GetBooleanStatus", |_| {
         if kind != FMI2_TERMINATED || value.is_null() {
             return Ok(Status::Discard);
@@ -424,6 +662,12 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: Fmi2Component, kind: c_int, val
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStringStatus(c: Fmi2Component, _kind: c_int, _value: *mut Fmi2String) -> c_int {
-    guarded(c, Call::GetStatus, "fmi2GetStringStatus", |_| Ok(Status::Discard))
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: Fmi2Component,
+    _kind: c_int,
+    _value: *mut Fmi2String,
+) -> c_int {
+    guarded(c, Call::GetStatus, "fmi2GetStringStatus", |_| {
+        Ok(Status::Discard)
+    })
 }

@@ -22,18 +22,46 @@ pub struct Param<P> {
 }
 
 /// Shorthand for a Real parameter.
-pub const fn real<P>(name: &'static str, unit: &'static str, description: &'static str, f: fn(&mut P) -> &mut f64) -> Param<P> {
-    Param { name, unit, description, field: Field::Real(f) }
+pub const fn real<P>(
+    name: &'static str,
+    unit: &'static str,
+    description: &'static str,
+    f: fn(&mut P) -> &mut f64,
+) -> Param<P> {
+    Param {
+        name,
+        unit,
+        description,
+        field: Field::Real(f),
+    }
 }
 
 /// Shorthand for an Integer parameter.
-pub const fn integer<P>(name: &'static str, description: &'static str, f: fn(&mut P) -> &mut i32) -> Param<P> {
-    Param { name, unit: "", description, field: Field::Integer(f) }
+pub const fn integer<P>(
+    name: &'static str,
+    description: &'static str,
+    f: fn(&mut P) -> &mut i32,
+) -> Param<P> {
+    Param {
+        name,
+        unit: "",
+        description,
+        field: Field::Integer(f),
+    }
 }
 
 /// Shorthand for a Boolean parameter.
-pub const fn boolean<P>(name: &'static str, description: &'static str, f: fn(&mut P) -> &mut bool) -> Param<P> {
-    Param { name, unit: "", description, field: Field::Boolean(f) }
+pub const fn boolean<P>(
+    name: &'static str,
+    description: &'static str,
+    f: fn(&mut P) -> &mut bool,
+) -> Param<P> {
+    Param {
+        name,
+        unit: "",
+        description,
+        field: Field::Boolean(f),
+    }
 }
 
 /// Appends the parameters to `table` with `P::default()` as start; returns the first value reference.

@@ -82,7 +82,9 @@ impl Call {
             Call::SetupExperiment | Call::EnterInitializationMode => INST,
             Call::ExitInitializationMode => INIT,
             Call::Terminate => COMPLETE | FAILED | CANCELED,
-            Call::Get | Call::GetDirectionalDerivative => INIT | COMPLETE | FAILED | CANCELED | TERM | ERROR,
+            Call::Get | Call::GetDirectionalDerivative => {
+                INIT | COMPLETE | FAILED | CANCELED | TERM | ERROR
+            }
             Call::Set | Call::SetRealInputDerivatives => INST | INIT | COMPLETE,
             Call::GetRealOutputDerivatives => COMPLETE | FAILED | CANCELED | TERM | ERROR,
             Call::DoStep => COMPLETE,

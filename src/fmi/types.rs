@@ -57,14 +57,8 @@ pub const FMI2_LAST_SUCCESSFUL_TIME: c_int = 2;
 pub const FMI2_TERMINATED: c_int = 3;
 
 /// `fmi2CallbackLogger`: C-variadic; always called with format `"%s"`.
-pub type Logger = unsafe extern "C" fn(
-    Fmi2ComponentEnvironment,
-    Fmi2String,
-    c_int,
-    Fmi2String,
-    Fmi2String,
-    ...
-);
+pub type Logger =
+    unsafe extern "C" fn(Fmi2ComponentEnvironment, Fmi2String, c_int, Fmi2String, Fmi2String, ...);
 
 /// `fmi2CallbackFunctions`.
 #[repr(C)]

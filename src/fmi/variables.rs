@@ -103,7 +103,15 @@ impl VarTable {
         Self::default()
     }
 
-    fn push(&mut self, name: String, causality: Causality, variability: Variability, start: Value, unit: Option<&'static str>, description: &str) -> u32 {
+    fn push(
+        &mut self,
+        name: String,
+        causality: Causality,
+        variability: Variability,
+        start: Value,
+        unit: Option<&'static str>,
+        description: &str,
+    ) -> u32 {
         let vr = self.vars.len() as u32;
         self.vars.push(Variable {
             name,
@@ -124,34 +132,88 @@ impl VarTable {
     pub fn inputs(&mut self, name: &str, n: usize, unit: &'static str, description: &str) -> u32 {
         let first = self.vars.len() as u32;
         for i in 1..=n {
-            self.push(format!("{name}[{i}]"), Causality::Input, Variability::Continuous, Value::Real(0.0), Some(unit), description);
+            self.push(
+                format!("{name}[{i}]"),
+                Causality::Input,
+                Variability::Continuous,
+                Value::Real(0.0),
+                Some(unit),
+                description,
+            );
         }
         first
     }
 
     /// A Real output block `name[1..n]` (a scalar `name` when `n == 0`); `deps(i)` lists the
     /// inputs output `i` depends on directly (`None`: every input).
-    pub fn outputs(&mut self, name: &str, n: usize, unit: &'static str, description: &str, deps: impl Fn(usize) -> Option<Vec<u32>>) -> u32 {
+    pub fn outputs(
+        &mut self,
+        name: &str,
+        n: usize,
+        unit: &'static str,
+        description: &str,
+        deps: impl Fn(usize) -> Option<Vec<u32>>,
+    ) -> u32 {
         let first = self.vars.len() as u32;
-        let names: Vec<String> = if n == 0 { vec![name.to_string()] } else { (1..=n).map(|i| format!("{name}[{i}]")).collect() };
+        let names: Vec<String> = if n == 0 {
+            vec![name.to_string()]
+        } else {
+            (1..=n).map(|i| format!("{name}[{i}]")).collect()
+        };
         for (i, nm) in names.into_iter().enumerate() {
-            let vr = self.push(nm, Causality::Output, Variability::Continuous, Value::Real(0.0), Some(unit), description);
+            let vr = self.push(
+                nm,
+                Causality::Output,
+                Variability::Continuous,
+                Value::Real(0.0),
+                Some(unit),
+                description,
+            );
             self.vars[vr as usize].dependencies = deps(i);
         }
         first
     }
 
     /// A Boolean output.
-    pub fn boolean_output(&mut self, name: &str, description: &str, dependencies: Option<Vec<u32>>) -> u32 {
-        let vr = self.push(name.to_string(), Causality::Output, Variability::Discrete, Value::Boolean(false), None, description);
+    pub fn boolean_output(
+        &mut self,
+        name: &str,
+        description: &str,
+        dependencies: Option<Vec<u32>>,
+    ) -> u32 {
+        let vr = self.push(
+            name.to_string(),
+            Causality::Output,
+            Variability::Discrete,
+            Value::Boolean(false),
+            None,
+            description,
+        );
         self.vars[vr as usize].dependencies = dependencies;
         vr
     }
 
     /// A fixed parameter.
-    pub fn parameter(&mut self, name: &str, start: Value, unit: Option<&'static str>, description: &str) -> u32 {
-        let unit = if matches!(start, Value::Real(_)) { unit } else { None };
-        self.push(name.to_string(), Causality::Parameter, Variability::Fixed, start, unit, description)
+    pub fn parameter(
+        &mut self,
+        name: &str,
+        start: Value,
+        unit: Option<&'static str>,
+        description: &str,
+    ) -> u32 {
+        let unit = if matches!(start, Value::Real(_)) {
+            unit
+        } else {
+            None
+        };
+        self.push(
+            name.to_string(),
+            Causality::Parameter,
+            Variability::Fixed,
+            start,
+            unit,
+            description,
+        )
     }
 
     /// Declares the legal range of the variable `name` (for the XML's `min` and `max`).
@@ -176,7 +238,9 @@ pub struct Store {
 impl Store {
     /// Every variable at its start value.
     pub fn new(vars: &[Variable]) -> Self {
-        Self { values: vars.iter().map(|v| v.start.clone()).collect() }
+        Self {
+            values: vars.iter().map(|v| v.start.clone()).collect(),
+        }
     }
 
     /// Number of variables.
@@ -258,9 +322,15 @@ pub fn find<'a>(vars: &'a [Variable], name: &str) -> Option<&'a Variable> {
 pub fn guid(identifier: &str, vars: &[Variable]) -> String {
     let mut text = identifier.to_string();
     for v in vars {
-        text.push_str(&format!("|{}:{}:{:?}:{:?}:{:?}:{:?}:{:?}:{:?}:{:?}", v.name, v.vr, v.causality, v.variability, v.unit, v.start, v.dependencies, v.min, v.max));
+        text.push_str(&format!(
+            "|{}:{}:{:?}:{:?}:{:?}:{:?}:{:?}:{:?}:{:?}",
+            v.name, v.vr, v.causality, v.variability, v.unit, v.start, v.dependencies, v.min, v.max
+        ));
     }
-    let h = |seed: u64| text.bytes().fold(seed, |h, b| (h ^ b as u64).wrapping_mul(0x0100_0000_01b3));
+    let h = |seed: u64| {
+        text.bytes()
+            .fold(seed, |h, b| (h ^ b as u64).wrapping_mul(0x0100_0000_01b3))
+    };
     let (a, b) = (h(0xcbf2_9ce4_8422_2325), h(0x8422_2325_cbf2_9ce4));
     format!(
         "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",

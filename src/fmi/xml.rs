@@ -6,7 +6,10 @@ use std::fmt::Write;
 
 /// Escapes text for an XML attribute.
 pub fn escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
 }
 
 /// A real number as the XML writes it: the shortest text that reads back bit for bit.
@@ -47,17 +50,35 @@ fn variable(out: &mut String, v: &Variable) {
         out.push_str(" initial=\"exact\"");
     }
     out.push_str(">\n");
-    let start = |s: String| if with_start { format!(" start=\"{s}\"") } else { String::new() };
+    let start = |s: String| {
+        if with_start {
+            format!(" start=\"{s}\"")
+        } else {
+            String::new()
+        }
+    };
     let element = match &v.start {
         Value::Real(x) => {
             let unit = v.unit.map(|u| format!(" unit=\"{u}\"")).unwrap_or_default();
-            let min = v.min.map(|m| format!(" min=\"{}\"", real(m))).unwrap_or_default();
-            let max = v.max.map(|m| format!(" max=\"{}\"", real(m))).unwrap_or_default();
+            let min = v
+                .min
+                .map(|m| format!(" min=\"{}\"", real(m)))
+                .unwrap_or_default();
+            let max = v
+                .max
+                .map(|m| format!(" max=\"{}\"", real(m)))
+                .unwrap_or_default();
             format!("<Real{unit}{min}{max}{}/>", start(real(*x)))
         }
         Value::Integer(i) => {
-            let min = v.min.map(|m| format!(" min=\"{}\"", m as i64)).unwrap_or_default();
-            let max = v.max.map(|m| format!(" max=\"{}\"", m as i64)).unwrap_or_default();
+            let min = v
+                .min
+                .map(|m| format!(" min=\"{}\"", m as i64))
+                .unwrap_or_default();
+            let max = v
+                .max
+                .map(|m| format!(" max=\"{}\"", m as i64))
+                .unwrap_or_default();
             format!("<Integer{min}{max}{}/>", start(i.to_string()))
         }
         Value::Boolean(b) => format!("<Boolean{}/>", start(b.to_string())),
@@ -73,7 +94,10 @@ fn dependencies(v: &Variable) -> String {
         Some(deps) => {
             let idx: Vec<String> = deps.iter().map(|vr| (vr + 1).to_string()).collect();
             let kinds = vec!["dependent"; deps.len()].join(" ");
-            format!(" dependencies=\"{}\" dependenciesKind=\"{kinds}\"", idx.join(" "))
+            format!(
+                " dependencies=\"{}\" dependenciesKind=\"{kinds}\"",
+                idx.join(" ")
+            )
         }
     }
 }
@@ -96,7 +120,10 @@ pub fn model_description(info: &ModelInfo) -> String {
         info.identifier
     );
     out.push_str("  <UnitDefinitions>\n");
-    for (name, [kg, m, s, rad], factor) in UNITS.iter().filter(|(u, _, _)| info.variables.iter().any(|v| v.unit == Some(u))) {
+    for (name, [kg, m, s, rad], factor) in UNITS
+        .iter()
+        .filter(|(u, _, _)| info.variables.iter().any(|v| v.unit == Some(u)))
+    {
         let mut base = String::new();
         for (sym, e) in [("kg", kg), ("m", m), ("s", s), ("rad", rad)] {
             if *e != 0 {
@@ -106,11 +133,18 @@ pub fn model_description(info: &ModelInfo) -> String {
         if *factor != 1.0 {
             let _ = write!(base, " factor=\"{}\"", real(*factor));
         }
-        let _ = writeln!(out, "    <Unit name=\"{name}\">\n      <BaseUnit{base}/>\n    </Unit>");
+        let _ = writeln!(
+            out,
+            "    <Unit name=\"{name}\">\n      <BaseUnit{base}/>\n    </Unit>"
+        );
     }
     out.push_str("  </UnitDefinitions>\n  <LogCategories>\n");
     for (name, desc) in LOG_CATEGORIES {
-        let _ = writeln!(out, "    <Category name=\"{name}\" description=\"{}\"/>", escape(desc));
+        let _ = writeln!(
+            out,
+            "    <Category name=\"{name}\" description=\"{}\"/>",
+            escape(desc)
+        );
     }
     let (start, stop, step) = info.default_experiment;
     let _ = writeln!(
@@ -125,9 +159,18 @@ pub fn model_description(info: &ModelInfo) -> String {
         variable(&mut out, v);
     }
     out.push_str("  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n");
-    let outputs: Vec<&Variable> = info.variables.iter().filter(|v| v.causality == Causality::Output).collect();
+    let outputs: Vec<&Variable> = info
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .collect();
     for v in &outputs {
-        let _ = writeln!(out, "      <Unknown index=\"{}\"{}/>", v.vr + 1, dependencies(v));
+        let _ = writeln!(
+            out,
+            "      <Unknown index=\"{}\"{}/>",
+            v.vr + 1,
+            dependencies(v)
+        );
     }
     out.push_str("    </Outputs>\n    <InitialUnknowns>\n");
     for v in &outputs {

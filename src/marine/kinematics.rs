@@ -28,12 +28,26 @@ impl Attitude {
         let (sphi, cphi) = phi.sin_cos();
         let (sth, cth) = theta.sin_cos();
         let (spsi, cpsi) = psi.sin_cos();
-        Self { sphi, cphi, sth, cth, spsi, cpsi }
+        Self {
+            sphi,
+            cphi,
+            sth,
+            cth,
+            spsi,
+            cpsi,
+        }
     }
 
     /// `R_zyx` (Fossen Eq. 2.18).
     pub fn rzyx(&self) -> Matrix3 {
-        let Attitude { sphi, cphi, sth, cth, spsi, cpsi } = *self;
+        let Attitude {
+            sphi,
+            cphi,
+            sth,
+            cth,
+            spsi,
+            cpsi,
+        } = *self;
         Matrix3::new(
             cpsi * cth,
             -spsi * cphi + cpsi * sth * sphi,
@@ -49,8 +63,24 @@ impl Attitude {
 
     /// `T_zyx` (Fossen Eq. 2.29).
     pub fn tzyx(&self) -> Matrix3 {
-        let Attitude { sphi, cphi, sth, cth, .. } = *self;
-        Matrix3::new(1.0, sphi * sth / cth, cphi * sth / cth, 0.0, cphi, -sphi, 0.0, sphi / cth, cphi / cth)
+        let Attitude {
+            sphi,
+            cphi,
+            sth,
+            cth,
+            ..
+        } = *self;
+        Matrix3::new(
+            1.0,
+            sphi * sth / cth,
+            cphi * sth / cth,
+            0.0,
+            cphi,
+            -sphi,
+            0.0,
+            sphi / cth,
+            cphi / cth,
+        )
     }
 }
 
@@ -69,14 +99,26 @@ pub fn tzyx(phi: f64, theta: f64) -> Matrix3 {
 pub fn tzyx_inverse(phi: f64, theta: f64) -> Matrix3 {
     let (sphi, cphi) = phi.sin_cos();
     let (sth, cth) = theta.sin_cos();
-    Matrix3::new(1.0, 0.0, -sth, 0.0, cphi, cth * sphi, 0.0, -sphi, cth * cphi)
+    Matrix3::new(
+        1.0,
+        0.0,
+        -sth,
+        0.0,
+        cphi,
+        cth * sphi,
+        0.0,
+        -sphi,
+        cth * cphi,
+    )
 }
 
 /// `J(eta) = blockdiag(R_zyx, T_zyx)`, `eta_dot = J(eta) nu` (Fossen Eq. 2.53; paper Eq. 1).
 pub fn jacobian(eta: &Vector6) -> Matrix6 {
     let mut j = Matrix6::zeros();
-    j.fixed_view_mut::<3, 3>(0, 0).copy_from(&rzyx(eta[3], eta[4], eta[5]));
-    j.fixed_view_mut::<3, 3>(3, 3).copy_from(&tzyx(eta[3], eta[4]));
+    j.fixed_view_mut::<3, 3>(0, 0)
+        .copy_from(&rzyx(eta[3], eta[4], eta[5]));
+    j.fixed_view_mut::<3, 3>(3, 3)
+        .copy_from(&tzyx(eta[3], eta[4]));
     j
 }
 
@@ -90,8 +132,10 @@ pub fn eta_dot(att: &Attitude, nu: &Vector6) -> Vector6 {
 /// `J(eta)^-1 = blockdiag(R_zyx^T, T_zyx^-1)`.
 pub fn jacobian_inverse(eta: &Vector6) -> Matrix6 {
     let mut j = Matrix6::zeros();
-    j.fixed_view_mut::<3, 3>(0, 0).copy_from(&rzyx(eta[3], eta[4], eta[5]).transpose());
-    j.fixed_view_mut::<3, 3>(3, 3).copy_from(&tzyx_inverse(eta[3], eta[4]));
+    j.fixed_view_mut::<3, 3>(0, 0)
+        .copy_from(&rzyx(eta[3], eta[4], eta[5]).transpose());
+    j.fixed_view_mut::<3, 3>(3, 3)
+        .copy_from(&tzyx_inverse(eta[3], eta[4]));
     j
 }
 
@@ -128,14 +172,22 @@ mod tests {
     #[test]
     fn jacobian_inverse_inverts() {
         let eta = Vector6::new(1.0, 2.0, 3.0, 0.3, -0.5, 2.0);
-        assert_relative_eq!(jacobian(&eta) * jacobian_inverse(&eta), Matrix6::identity(), epsilon = 1e-13);
+        assert_relative_eq!(
+            jacobian(&eta) * jacobian_inverse(&eta),
+            Matrix6::identity(),
+            epsilon = 1e-13
+        );
     }
 
     #[test]
     fn eta_dot_is_j_nu() {
         let eta = Vector6::new(1.0, 2.0, 3.0, 0.3, -0.5, 2.0);
         let nu = Vector6::new(0.4, -0.1, 0.2, 0.05, 0.3, -0.2);
-        assert_relative_eq!(eta_dot(&Attitude::of(&eta), &nu), jacobian(&eta) * nu, epsilon = 1e-15);
+        assert_relative_eq!(
+            eta_dot(&Attitude::of(&eta), &nu),
+            jacobian(&eta) * nu,
+            epsilon = 1e-15
+        );
     }
 
     #[test]

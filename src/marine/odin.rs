@@ -83,7 +83,8 @@ impl OdinModel {
         // I_O = I_G - m S(r_G)^2 (parallel-axis theorem, Fossen Eq. 3.37).
         let i_o = i_g - p.m * s_rg * s_rg;
         let mut m_rb = Matrix6::zeros();
-        m_rb.fixed_view_mut::<3, 3>(0, 0).copy_from(&(p.m * Matrix3::identity()));
+        m_rb.fixed_view_mut::<3, 3>(0, 0)
+            .copy_from(&(p.m * Matrix3::identity()));
         m_rb.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-p.m * s_rg));
         m_rb.fixed_view_mut::<3, 3>(3, 0).copy_from(&(p.m * s_rg));
         m_rb.fixed_view_mut::<3, 3>(3, 3).copy_from(&i_o);
@@ -153,8 +154,17 @@ impl OdinModel {
     }
 
     /// `nu_dot` with the attitude's sines and cosines given.
-    pub fn nu_dot_at(&self, att: &super::Attitude, nu: &Vector6, nu_r: &Vector6, tau: &Vector6) -> Vector6 {
-        let f = self.coriolis_rb(nu) + self.coriolis_a(nu_r) + self.damping(nu_r) + self.restoring_at(att);
+    pub fn nu_dot_at(
+        &self,
+        att: &super::Attitude,
+        nu: &Vector6,
+        nu_r: &Vector6,
+        tau: &Vector6,
+    ) -> Vector6 {
+        let f = self.coriolis_rb(nu)
+            + self.coriolis_a(nu_r)
+            + self.damping(nu_r)
+            + self.restoring_at(att);
         self.m_inv * (tau - f)
     }
 
@@ -239,7 +249,11 @@ mod tests {
         let (th, h) = (0.3, 1e-6);
         let u = |t: f64| md.potential_energy(&Vector6::new(0.0, 0.0, 0.0, 0.0, t, 0.0));
         let du = (u(th + h) - u(th - h)) / (2.0 * h);
-        assert_relative_eq!(md.restoring(&Vector6::new(0.0, 0.0, 0.0, 0.0, th, 0.0))[4], du, epsilon = 1e-6);
+        assert_relative_eq!(
+            md.restoring(&Vector6::new(0.0, 0.0, 0.0, 0.0, th, 0.0))[4],
+            du,
+            epsilon = 1e-6
+        );
     }
 
     #[test]
@@ -255,6 +269,10 @@ mod tests {
         let md = model();
         assert_relative_eq!(md.e * md.e_pinv, Matrix6::identity(), epsilon = 1e-12);
         let eet = md.e * md.e.transpose();
-        assert_relative_eq!(eet, Matrix6::from_diagonal(&eet.diagonal()), epsilon = 1e-15);
+        assert_relative_eq!(
+            eet,
+            Matrix6::from_diagonal(&eet.diagonal()),
+            epsilon = 1e-15
+        );
     }
 }

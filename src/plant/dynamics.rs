@@ -34,7 +34,13 @@ pub fn derivative(model: &OdinModel, x: &State, tau: &Vector6, nu_c: &Vector6) -
 }
 
 /// [`derivative`] with the attitude of `x` given (shared with the current's transform).
-pub fn derivative_at(model: &OdinModel, att: &Attitude, x: &State, tau: &Vector6, nu_c: &Vector6) -> State {
+pub fn derivative_at(
+    model: &OdinModel,
+    att: &Attitude,
+    x: &State,
+    tau: &Vector6,
+    nu_c: &Vector6,
+) -> State {
     let nu = nu(x);
     let eta_dot = crate::marine::eta_dot(att, &nu);
     let nu_dot = model.nu_dot_at(att, &nu, &(nu - nu_c), tau);

@@ -60,7 +60,13 @@ pub struct NoiseParams {
 
 impl Default for NoiseParams {
     fn default() -> Self {
-        Self { eta_variance: 0.05, eta_cutoff: 2.0, nu_variance: 0.01, nu_cutoff: 1.0, sample_time: 0.01 }
+        Self {
+            eta_variance: 0.05,
+            eta_cutoff: 2.0,
+            nu_variance: 0.01,
+            nu_cutoff: 1.0,
+            sample_time: 0.01,
+        }
     }
 }
 
@@ -82,7 +88,12 @@ pub struct Current {
 impl Current {
     /// The process at sample 0.
     pub fn new(p: &CurrentParams, seed: u64) -> Self {
-        Self { k: 0, v: p.v0, psi: p.psi0, rng: Rng::new(seed, STREAM_CURRENT) }
+        Self {
+            k: 0,
+            v: p.v0,
+            psi: p.psi0,
+            rng: Rng::new(seed, STREAM_CURRENT),
+        }
     }
 
     /// Advances to the sample that holds at `t` (never backwards) and returns `(V_c, psi_c)`:
@@ -113,7 +124,11 @@ pub struct Noise {
 impl Noise {
     /// The filter at rest at sample 0.
     pub fn new(seed: u64) -> Self {
-        Self { k: 0, n: [0.0; 12], rng: Rng::new(seed, STREAM_NOISE) }
+        Self {
+            k: 0,
+            n: [0.0; 12],
+            rng: Rng::new(seed, STREAM_NOISE),
+        }
     }
 
     /// Advances to the sample that holds at `t` and returns `[n_eta; n_nu]`.
@@ -123,7 +138,11 @@ impl Noise {
         let a_nu = libm::exp(-p.nu_cutoff * p.sample_time);
         while self.k < target {
             for i in 0..12 {
-                let (a, var) = if i < 6 { (a_eta, p.eta_variance) } else { (a_nu, p.nu_variance) };
+                let (a, var) = if i < 6 {
+                    (a_eta, p.eta_variance)
+                } else {
+                    (a_nu, p.nu_variance)
+                };
                 let w = self.rng.gaussian(0.0, var);
                 self.n[i] = a * self.n[i] + (1.0 - a) * w;
             }

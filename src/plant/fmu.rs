@@ -98,11 +98,41 @@ fn table() -> (Vec<Variable>, Layout) {
     let mut t = VarTable::new();
     let u = t.inputs("u", 8, "N", "Commanded thrust of T1..T8");
     let none = |_| Some(vec![]);
-    let eta = t.outputs("eta", 6, "m", "True pose [x, y, z, phi, theta, psi] (m, rad)", none);
-    let nu = t.outputs("nu", 6, "m/s", "True body velocity [u, v, w, p, q, r] (m/s, rad/s)", none);
-    let eta_meas = t.outputs("eta_meas", 6, "m", "Measured pose: eta + filtered noise", none);
-    let nu_meas = t.outputs("nu_meas", 6, "m/s", "Measured velocity: nu + filtered noise", none);
-    let u_s = t.outputs("u_s", 8, "N", "Thrust after dead zone and saturation, before the fault", |i| Some(vec![u + i as u32]));
+    let eta = t.outputs(
+        "eta",
+        6,
+        "m",
+        "True pose [x, y, z, phi, theta, psi] (m, rad)",
+        none,
+    );
+    let nu = t.outputs(
+        "nu",
+        6,
+        "m/s",
+        "True body velocity [u, v, w, p, q, r] (m/s, rad/s)",
+        none,
+    );
+    let eta_meas = t.outputs(
+        "eta_meas",
+        6,
+        "m",
+        "Measured pose: eta + filtered noise",
+        none,
+    );
+    let nu_meas = t.outputs(
+        "nu_meas",
+        6,
+        "m/s",
+        "Measured velocity: nu + filtered noise",
+        none,
+    );
+    let u_s = t.outputs(
+        "u_s",
+        8,
+        "N",
+        "Thrust after dead zone and saturation, before the fault",
+        |i| Some(vec![u + i as u32]),
+    );
     let params = params::declare(&mut t, PARAMETERS);
     t.range("fault_thruster", 1.0, 8.0);
     let mut vars = t.finish();
@@ -117,7 +147,18 @@ fn table() -> (Vec<Variable>, Layout) {
             vars[(base + i) as usize].unit = Some("rad/s");
         }
     }
-    (vars, Layout { u, eta, nu, eta_meas, nu_meas, u_s, params })
+    (
+        vars,
+        Layout {
+            u,
+            eta,
+            nu,
+            eta_meas,
+            nu_meas,
+            u_s,
+            params,
+        },
+    )
 }
 
 /// The layout of the table.
@@ -135,7 +176,12 @@ pub fn info() -> ModelInfo {
         guid: Box::leak(guid("OdinAuv", &vars).into_boxed_str()),
         description: "ODIN AUV, 6 DOF (Fossen), eight thrusters with dead zone, saturation and a T2 fault, ocean current and measurement noise",
         variables: vars,
-        new: || Box::new(OdinAuv { sim: None, layout: layout() }),
+        new: || {
+            Box::new(OdinAuv {
+                sim: None,
+                layout: layout(),
+            })
+        },
         default_experiment: (0.0, 100.0, 0.01),
         equations: include_str!("equations.html"),
     }
@@ -150,7 +196,9 @@ pub struct OdinAuv {
 
 impl OdinAuv {
     fn sim(&mut self) -> Result<&mut Simulation, String> {
-        self.sim.as_mut().ok_or_else(|| "the model is not initialized".to_string())
+        self.sim
+            .as_mut()
+            .ok_or_else(|| "the model is not initialized".to_string())
     }
 }
 
@@ -185,14 +233,20 @@ impl Model for OdinAuv {
         sim.do_step(t, h, &u);
         if sim.state().x.iter().any(|x| !x.is_finite()) {
             sim.set_state(before);
-            return Err(format!("the state became non-finite between t = {t} and {}; the state at t = {t} is kept", t + h));
+            return Err(format!(
+                "the state became non-finite between t = {t} and {}; the state at t = {t} is kept",
+                t + h
+            ));
         }
         sim.set_time(t + h);
         Ok(None)
     }
 
     fn save(&self) -> Vec<u8> {
-        self.sim.as_ref().map(|s| instance::encode(s.state())).unwrap_or_default()
+        self.sim
+            .as_ref()
+            .map(|s| instance::encode(s.state()))
+            .unwrap_or_default()
     }
 
     fn restore(&mut self, bytes: &[u8]) -> Result<(), String> {

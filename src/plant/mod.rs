@@ -108,19 +108,32 @@ impl PlantParams {
         let names = ["X_udot", "Y_vdot", "Z_wdot", "K_pdot", "M_qdot", "N_rdot"];
         for (name, &v) in names.iter().zip(&o.added_mass) {
             if !(v.is_finite() && v <= 0.0) {
-                return Err(format!("parameter {name} = {v} must be finite and <= 0 (Fossen's sign)"));
+                return Err(format!(
+                    "parameter {name} = {v} must be finite and <= 0 (Fossen's sign)"
+                ));
             }
         }
-        for (set, vals) in [("linear", &o.linear_damping), ("quadratic", &o.quadratic_damping)] {
+        for (set, vals) in [
+            ("linear", &o.linear_damping),
+            ("quadratic", &o.quadratic_damping),
+        ] {
             if let Some(v) = vals.iter().find(|v| !(v.is_finite() && **v <= 0.0)) {
-                return Err(format!("{set} damping coefficient {v} must be finite and <= 0 (Fossen's sign)"));
+                return Err(format!(
+                    "{set} damping coefficient {v} must be finite and <= 0 (Fossen's sign)"
+                ));
             }
         }
         if !(0.0..=self.current.v_max).contains(&self.current.v0) {
-            return Err(format!("parameter current_v0 = {} must lie in [0, current_v_max]", self.current.v0));
+            return Err(format!(
+                "parameter current_v0 = {} must lie in [0, current_v_max]",
+                self.current.v0
+            ));
         }
         if !(1..=8).contains(&self.fault.thruster) {
-            return Err(format!("parameter fault_thruster = {} must be 1..8", self.fault.thruster));
+            return Err(format!(
+                "parameter fault_thruster = {} must be 1..8",
+                self.fault.thruster
+            ));
         }
         #[allow(clippy::neg_cmp_op_on_partial_ord)] // also rejects NaN
         if !(self.fault.t_full > self.fault.t_start) {
@@ -130,9 +143,17 @@ impl PlantParams {
             ));
         }
         if self.eta0[4].cos().abs() < 1e-6 {
-            return Err(format!("parameter eta0[5] = {} is at the Euler singularity", self.eta0[4]));
+            return Err(format!(
+                "parameter eta0[5] = {} is at the Euler singularity",
+                self.eta0[4]
+            ));
         }
-        let all = self.eta0.iter().chain(&self.eta_dot0).chain(&o.r_g).chain(&o.r_b);
+        let all = self
+            .eta0
+            .iter()
+            .chain(&self.eta_dot0)
+            .chain(&o.r_g)
+            .chain(&o.r_b);
         if let Some(v) = all.into_iter().find(|v| !v.is_finite()) {
             return Err(format!("an initial state or centre coordinate is {v}"));
         }
@@ -178,7 +199,11 @@ impl Simulation {
             noise: Noise::new(seed),
             time: 0.0,
         };
-        Self { params: params.clone(), model, state }
+        Self {
+            params: params.clone(),
+            model,
+            state,
+        }
     }
 
     /// The parameters.
@@ -255,7 +280,13 @@ impl Simulation {
             let att = Attitude::of(&dynamics::eta(&x));
             let nu_c = self.nu_c(tk, &att);
             let (model, params) = (&self.model, &self.params);
-            let tau_at = |ts: f64| if params.fault_enabled { tau0 - params.fault.k_f(ts) * f_col } else { tau0 };
+            let tau_at = |ts: f64| {
+                if params.fault_enabled {
+                    tau0 - params.fault.k_f(ts) * f_col
+                } else {
+                    tau0
+                }
+            };
             let t_mid = tk + 0.5 * dt;
             let tau_mid = tau_at(t_mid);
             let f = |ts: f64, xs: &State| {

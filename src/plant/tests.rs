@@ -3,10 +3,20 @@ use super::*;
 use crate::marine::Vector8;
 
 fn quiet() -> PlantParams {
-    PlantParams { noise_enabled: false, current_enabled: false, fault_enabled: false, ..Default::default() }
+    PlantParams {
+        noise_enabled: false,
+        current_enabled: false,
+        fault_enabled: false,
+        ..Default::default()
+    }
 }
 
-fn run(p: &PlantParams, u: &Vector8, t_end: f64, mut each: impl FnMut(f64, &Simulation)) -> Simulation {
+fn run(
+    p: &PlantParams,
+    u: &Vector8,
+    t_end: f64,
+    mut each: impl FnMut(f64, &Simulation),
+) -> Simulation {
     let mut sim = Simulation::new(p);
     let h = 0.01;
     let n = (t_end / h).round() as usize;
@@ -31,7 +41,12 @@ fn steady_surge_speed_is_the_root_of_the_drag_balance() {
     // (m - Z_wdot)/(-Z_w) = 9.4 s; 200 s leaves it far below the tolerance.
     let sim = run(&p, &u, 200.0, |_, _| {});
     let nu = sim.nu();
-    assert!((nu[0] - u_ss).abs() < 1e-9, "surge {} vs root {}", nu[0], u_ss);
+    assert!(
+        (nu[0] - u_ss).abs() < 1e-9,
+        "surge {} vs root {}",
+        nu[0],
+        u_ss
+    );
     assert!(nu.rows(1, 5).norm() < 1e-7, "no other motion: {nu}");
 }
 
@@ -68,8 +83,14 @@ fn small_angle_roll_and_pitch_frequency() {
         let omega = 2.0 * std::f64::consts::PI / period(&q, axis, 40.0);
         let exact = (zg * w / i_eff).sqrt();
         let clamped = (zg * w / i_o).sqrt();
-        assert!((omega / exact - 1.0).abs() < 2e-3, "axis {axis}: {omega} vs {exact}");
-        assert!((omega / clamped - 1.0).abs() < 0.03, "axis {axis}: {omega} vs sqrt(z_G W / I_O) = {clamped}");
+        assert!(
+            (omega / exact - 1.0).abs() < 2e-3,
+            "axis {axis}: {omega} vs {exact}"
+        );
+        assert!(
+            (omega / clamped - 1.0).abs() < 0.03,
+            "axis {axis}: {omega} vs sqrt(z_G W / I_O) = {clamped}"
+        );
     }
 }
 
@@ -93,7 +114,10 @@ fn without_thrust_energy_never_grows() {
     let e0 = prev;
     run(&p, &Vector8::zeros(), 30.0, |t, sim| {
         let e = energy(sim);
-        assert!(e <= prev + 1e-12 * e0.abs().max(1.0), "energy grew at {t}: {prev} -> {e}");
+        assert!(
+            e <= prev + 1e-12 * e0.abs().max(1.0),
+            "energy grew at {t}: {prev} -> {e}"
+        );
         prev = e;
     });
     assert!(prev < 0.5 * e0, "damping dissipates: {e0} -> {prev}");

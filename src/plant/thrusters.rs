@@ -16,7 +16,12 @@ pub struct ThrusterLimits {
 
 impl Default for ThrusterLimits {
     fn default() -> Self {
-        Self { deadzone_pos: 10.0, deadzone_neg: 15.0, saturation_pos: 150.0, saturation_neg: 100.0 }
+        Self {
+            deadzone_pos: 10.0,
+            deadzone_neg: 15.0,
+            saturation_pos: 150.0,
+            saturation_neg: 100.0,
+        }
     }
 }
 
@@ -73,7 +78,8 @@ impl Fault {
             0.0
         } else if t < self.t_full {
             let s = t - self.t_start;
-            self.k_final / (self.t_full - self.t_start) * s + self.ripple * (self.ripple_omega * s).sin()
+            self.k_final / (self.t_full - self.t_start) * s
+                + self.ripple * (self.ripple_omega * s).sin()
         } else {
             self.k_final + self.ripple * (self.ripple_omega * (t - self.t_full)).sin()
         }

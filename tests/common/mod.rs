@@ -20,14 +20,28 @@ pub type Log = Mutex<Vec<(c_int, String, String)>>;
 /// A logger with the fixed arguments of `fmi2CallbackLogger`. The FMU always calls it with
 /// format "%s" and exactly one string, which the x86-64 and AArch64 C ABIs pass where a
 /// non-variadic sixth argument goes; a C host would declare it variadic.
-extern "C" fn logger(env: *mut c_void, _name: *const c_char, status: c_int, category: *const c_char, _fmt: *const c_char, msg: *const c_char) {
+extern "C" fn logger(
+    env: *mut c_void,
+    _name: *const c_char,
+    status: c_int,
+    category: *const c_char,
+    _fmt: *const c_char,
+    msg: *const c_char,
+) {
     let log = unsafe { &*(env as *const Log) };
     let s = |p: *const c_char| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned();
     log.lock().unwrap().push((status, s(category), s(msg)));
 }
 
 pub fn callbacks(log: &Log) -> CallbackFunctions {
-    type Fixed = extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, *const c_char);
+    type Fixed = extern "C" fn(
+        *mut c_void,
+        *const c_char,
+        c_int,
+        *const c_char,
+        *const c_char,
+        *const c_char,
+    );
     // SAFETY: see `logger`.
     let logger: Logger = unsafe { std::mem::transmute::<Fixed, Logger>(logger) };
     CallbackFunctions {
@@ -56,13 +70,30 @@ impl Host {
         let functions = Box::new(callbacks(&log));
         let name = CString::new(format!("{identifier}-test")).unwrap();
         let guid = CString::new(info.guid).unwrap();
-        let c = unsafe { fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), c"file:///tmp".as_ptr(), &*functions, 0, 0) };
+        let c = unsafe {
+            fmi2Instantiate(
+                name.as_ptr(),
+                1,
+                guid.as_ptr(),
+                c"file:///tmp".as_ptr(),
+                &*functions,
+                0,
+                0,
+            )
+        };
         assert!(!c.is_null(), "instantiate {identifier}");
-        Self { c, info, log, functions }
+        Self {
+            c,
+            info,
+            log,
+            functions,
+        }
     }
 
     pub fn vr(&self, name: &str) -> u32 {
-        find(&self.info.variables, name).unwrap_or_else(|| panic!("no variable {name}")).vr
+        find(&self.info.variables, name)
+            .unwrap_or_else(|| panic!("no variable {name}"))
+            .vr
     }
 
     pub fn vrs(&self, base: &str, n: usize) -> Vec<u32> {
@@ -70,11 +101,20 @@ impl Host {
     }
 
     pub fn logged(&self, needle: &str) -> bool {
-        self.log.lock().unwrap().iter().any(|(_, _, m)| m.contains(needle))
+        self.log
+            .lock()
+            .unwrap()
+            .iter()
+            .any(|(_, _, m)| m.contains(needle))
     }
 
     pub fn last_message(&self) -> String {
-        self.log.lock().unwrap().last().map(|m| m.2.clone()).unwrap_or_default()
+        self.log
+            .lock()
+            .unwrap()
+            .last()
+            .map(|m| m.2.clone())
+            .unwrap_or_default()
     }
 
     pub fn setup(&self) -> c_int {
@@ -140,7 +180,13 @@ impl Host {
     }
 
     pub fn all_reals(&self) -> Vec<f64> {
-        let vrs: Vec<u32> = self.info.variables.iter().filter(|v| v.start.type_name() == "Real").map(|v| v.vr).collect();
+        let vrs: Vec<u32> = self
+            .info
+            .variables
+            .iter()
+            .filter(|v| v.start.type_name() == "Real")
+            .map(|v| v.vr)
+            .collect();
         let (s, v) = self.get_real(&vrs);
         assert!(s <= WARNING);
         v

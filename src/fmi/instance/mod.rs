@@ -18,7 +18,10 @@ pub struct Failure {
 impl Failure {
     /// An `fmi2Error` with `message`.
     pub fn error(message: impl Into<String>) -> Self {
-        Self { status: Status::Error, message: message.into() }
+        Self {
+            status: Status::Error,
+            message: message.into(),
+        }
     }
 }
 
@@ -68,7 +71,13 @@ unsafe impl Send for Instance {}
 
 impl Instance {
     /// A new instance in state `instantiated`.
-    pub fn new(info: &'static ModelInfo, name: &str, callbacks: CallbackFunctions, logging_on: bool, resource_location: Option<String>) -> Self {
+    pub fn new(
+        info: &'static ModelInfo,
+        name: &str,
+        callbacks: CallbackFunctions,
+        logging_on: bool,
+        resource_location: Option<String>,
+    ) -> Self {
         let mut inst = Self {
             magic: INSTANCE_MAGIC,
             name: CString::new(name.replace('\0', " ")).unwrap_or_default(),
@@ -135,7 +144,9 @@ impl Instance {
 
     /// Sends a message to the host's logger if its category is on (errors always).
     pub fn log(&self, status: Status, category: &str, message: &str) {
-        let Some(logger) = self.callbacks.logger else { return };
+        let Some(logger) = self.callbacks.logger else {
+            return;
+        };
         let on = match status {
             Status::Error | Status::Fatal => true,
             _ => LOG_CATEGORIES
@@ -150,7 +161,14 @@ impl Instance {
         let msg = CString::new(message.replace('\0', " ")).unwrap_or_default();
         // SAFETY: the host gave this logger for this instance; "%s" with one C string argument.
         unsafe {
-            logger(self.callbacks.component_environment, self.name.as_ptr(), status as i32, cat.as_ptr(), c"%s".as_ptr(), msg.as_ptr());
+            logger(
+                self.callbacks.component_environment,
+                self.name.as_ptr(),
+                status as i32,
+                cat.as_ptr(),
+                c"%s".as_ptr(),
+                msg.as_ptr(),
+            );
         }
     }
 
@@ -195,7 +213,9 @@ impl Instance {
         }
         if let Some(s) = stop {
             if s.is_nan() || s < start {
-                return Err(Failure::error(format!("stopTime = {s} is before startTime = {start}")));
+                return Err(Failure::error(format!(
+                    "stopTime = {s} is before startTime = {start}"
+                )));
             }
         }
         self.core.start_time = start;
@@ -213,7 +233,9 @@ impl Instance {
     /// Builds the model from the current parameters if they changed.
     fn ensure_initialized(&mut self) -> Result<(), Failure> {
         if self.core.params_dirty {
-            self.model.initialize(&self.core.store, self.core.start_time).map_err(Failure::error)?;
+            self.model
+                .initialize(&self.core.store, self.core.start_time)
+                .map_err(Failure::error)?;
             self.core.params_dirty = false;
             self.core.outputs_dirty = true;
         }
@@ -222,14 +244,20 @@ impl Instance {
 
     /// Recomputes the outputs if an input, a parameter or the state changed.
     fn refresh_outputs(&mut self) -> CallResult {
-        if !matches!(self.core.state, State::InitializationMode | State::StepComplete) {
+        if !matches!(
+            self.core.state,
+            State::InitializationMode | State::StepComplete
+        ) {
             return Ok(Status::Ok);
         }
         self.ensure_initialized()?;
         if !self.core.outputs_dirty {
             return Ok(Status::Ok);
         }
-        let warning = self.model.calculate(&mut self.core.store, self.core.time).map_err(Failure::error)?;
+        let warning = self
+            .model
+            .calculate(&mut self.core.store, self.core.time)
+            .map_err(Failure::error)?;
         self.core.outputs_dirty = false;
         Ok(self.warn(warning))
     }
@@ -275,7 +303,11 @@ impl Instance {
             .get(vr as usize)
             .ok_or_else(|| Failure::error(format!("unknown value reference {vr}")))?;
         if v.start.type_name() != ty {
-            return Err(Failure::error(format!("value reference {vr} ({}) is a {}, not a {ty}", v.name, v.start.type_name())));
+            return Err(Failure::error(format!(
+                "value reference {vr} ({}) is a {}, not a {ty}",
+                v.name,
+                v.start.type_name()
+            )));
         }
         Ok(v)
     }
@@ -286,7 +318,16 @@ impl Instance {
             self.variable(vr, ty)?;
         }
         let status = self.refresh_outputs()?;
-        let values = vrs.iter().map(|&vr| self.core.store.value(vr).cloned().unwrap_or(Value::Real(0.0))).collect();
+        let values = vrs
+            .iter()
+            .map(|&vr| {
+                self.core
+                    .store
+                    .value(vr)
+                    .cloned()
+                    .unwrap_or(Value::Real(0.0))
+            })
+            .collect();
         Ok((status, values))
     }
 
@@ -311,15 +352,24 @@ impl Instance {
             let settable = match (v.causality, v.variability) {
                 (Causality::Input, _) => true,
                 (Causality::Parameter, Variability::Tunable) => true,
-                (Causality::Parameter, Variability::Fixed) => matches!(state, State::Instantiated | State::InitializationMode),
+                (Causality::Parameter, Variability::Fixed) => {
+                    matches!(state, State::Instantiated | State::InitializationMode)
+                }
                 _ => false,
             };
             if !settable {
-                return Err(Failure::error(format!("{} (value reference {vr}) cannot be set in state {}", v.name, state.name())));
+                return Err(Failure::error(format!(
+                    "{} (value reference {vr}) cannot be set in state {}",
+                    v.name,
+                    state.name()
+                )));
             }
             if let Value::Real(x) = val {
                 if !x.is_finite() {
-                    return Err(Failure::error(format!("{} = {x} is not finite; nothing was set", v.name)));
+                    return Err(Failure::error(format!(
+                        "{} = {x} is not finite; nothing was set",
+                        v.name
+                    )));
                 }
             }
         }
@@ -336,23 +386,35 @@ impl Instance {
     /// `fmi2DoStep`.
     pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
         if !t.is_finite() || !h.is_finite() {
-            return Err(Failure::error(format!("currentCommunicationPoint = {t}, communicationStepSize = {h}: not finite")));
+            return Err(Failure::error(format!(
+                "currentCommunicationPoint = {t}, communicationStepSize = {h}: not finite"
+            )));
         }
         if h <= 0.0 {
-            return Err(Failure::error(format!("communicationStepSize = {h} must be > 0")));
+            return Err(Failure::error(format!(
+                "communicationStepSize = {h} must be > 0"
+            )));
         }
         if (t - self.core.time).abs() > time_tolerance(self.core.time) {
-            return Err(Failure::error(format!("currentCommunicationPoint = {t} but the FMU is at t = {}", self.core.time)));
+            return Err(Failure::error(format!(
+                "currentCommunicationPoint = {t} but the FMU is at t = {}",
+                self.core.time
+            )));
         }
         if let Some(stop) = self.core.stop_time {
             if t + h > stop + time_tolerance(stop) {
-                return Err(Failure::error(format!("step to {} goes past stopTime = {stop}", t + h)));
+                return Err(Failure::error(format!(
+                    "step to {} goes past stopTime = {stop}",
+                    t + h
+                )));
             }
         }
-        let warning = self.model.do_step(&mut self.core.store, t, h).map_err(Failure::error)?;
+        let warning = self
+            .model
+            .do_step(&mut self.core.store, t, h)
+            .map_err(Failure::error)?;
         self.core.time = t + h;
         self.core.outputs_dirty = true;
         Ok(self.warn(warning))
     }
-
 }

@@ -1,7 +1,7 @@
 //! FMU states: in-memory snapshots (`fmi2Get/Set/FreeFMUstate`) and their serialized form, a
 //! checksummed, size-limited encoding that carries the GUID, so that garbage or another FMU's
 //! state is rejected with an error before anything is used.
-use super::{Core, Failure, CallResult, Instance, Model, Status, Value};
+use super::{CallResult, Core, Failure, Instance, Model, Status, Value};
 use serde::{Deserialize, Serialize};
 
 /// A saved FMU state (`fmi2FMUstate`).
@@ -21,7 +21,9 @@ struct SerialSnapshot {
 /// Bincode with a size limit, so that a garbage length cannot make us allocate unboundedly.
 fn codec() -> impl bincode::Options {
     use bincode::Options;
-    bincode::DefaultOptions::new().with_fixint_encoding().with_limit(64 << 20)
+    bincode::DefaultOptions::new()
+        .with_fixint_encoding()
+        .with_limit(64 << 20)
 }
 
 /// Encodes a model's state (helper for [`Model::save`]).
@@ -33,12 +35,16 @@ pub fn encode<T: Serialize>(value: &T) -> Vec<u8> {
 /// Decodes a model's state (helper for [`Model::restore`]).
 pub fn decode<T: for<'de> Deserialize<'de>>(bytes: &[u8]) -> Result<T, String> {
     use bincode::Options;
-    codec().deserialize(bytes).map_err(|e| format!("corrupt model state: {e}"))
+    codec()
+        .deserialize(bytes)
+        .map_err(|e| format!("corrupt model state: {e}"))
 }
 
 /// FNV-1a, a checksum over a serialized state.
 fn fnv1a(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, b| (h ^ *b as u64).wrapping_mul(0x0100_0000_01b3))
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
+        (h ^ *b as u64).wrapping_mul(0x0100_0000_01b3)
+    })
 }
 
 const STATE_MAGIC: &[u8; 8] = b"ODINST01";
@@ -48,7 +54,10 @@ const STATE_MAGIC: &[u8; 8] = b"ODINST01";
 #[allow(clippy::not_unsafe_ptr_arg_deref)]
 impl Instance {
     fn snapshot(&self) -> Snapshot {
-        Snapshot { core: self.core.clone(), model: self.model.boxed_clone() }
+        Snapshot {
+            core: self.core.clone(),
+            model: self.model.boxed_clone(),
+        }
     }
 
     /// Whether `ptr` is a live FMU state issued by this instance.
@@ -64,7 +73,9 @@ impl Instance {
             return Ok(ptr);
         }
         if !self.owns(existing) {
-            return Err(Failure::error("the FMU state to overwrite was not made by this instance"));
+            return Err(Failure::error(
+                "the FMU state to overwrite was not made by this instance",
+            ));
         }
         // SAFETY: `existing` is a live snapshot of ours (checked above).
         unsafe { *existing = self.snapshot() };
@@ -74,7 +85,9 @@ impl Instance {
     /// `fmi2SetFMUstate`.
     pub fn set_fmu_state(&mut self, ptr: *mut Snapshot) -> CallResult {
         if !self.owns(ptr) {
-            return Err(Failure::error("unknown FMU state (not made by this instance, or freed)"));
+            return Err(Failure::error(
+                "unknown FMU state (not made by this instance, or freed)",
+            ));
         }
         // SAFETY: a live snapshot of ours.
         let snap = unsafe { &*ptr };
@@ -89,7 +102,9 @@ impl Instance {
             return Ok(Status::Ok);
         }
         if !self.owns(ptr) {
-            return Err(Failure::error("unknown FMU state (not made by this instance, or freed twice)"));
+            return Err(Failure::error(
+                "unknown FMU state (not made by this instance, or freed twice)",
+            ));
         }
         self.snapshots.remove(&(ptr as usize));
         // SAFETY: made by Box::into_raw in get_fmu_state/deserialize and removed from the set.
@@ -104,8 +119,16 @@ impl Instance {
         }
         // SAFETY: a live snapshot of ours.
         let snap = unsafe { &*ptr };
-        let model = if snap.core.params_dirty { Vec::new() } else { snap.model.save() };
-        let payload = encode(&SerialSnapshot { guid: self.info.guid.to_string(), core: snap.core.clone(), model });
+        let model = if snap.core.params_dirty {
+            Vec::new()
+        } else {
+            snap.model.save()
+        };
+        let payload = encode(&SerialSnapshot {
+            guid: self.info.guid.to_string(),
+            core: snap.core.clone(),
+            model,
+        });
         let mut out = Vec::with_capacity(payload.len() + 24);
         out.extend_from_slice(STATE_MAGIC);
         out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
@@ -115,7 +138,11 @@ impl Instance {
     }
 
     /// `fmi2DeSerializeFMUstate`: checks magic, length, checksum and GUID before using anything.
-    pub fn deserialize(&mut self, bytes: &[u8], existing: *mut Snapshot) -> Result<*mut Snapshot, Failure> {
+    pub fn deserialize(
+        &mut self,
+        bytes: &[u8],
+        existing: *mut Snapshot,
+    ) -> Result<*mut Snapshot, Failure> {
         let bad = |why: &str| Failure::error(format!("not a serialized state of this FMU: {why}"));
         if bytes.len() < 24 || &bytes[..8] != STATE_MAGIC {
             return Err(bad("wrong header"));
@@ -143,10 +170,15 @@ impl Instance {
         }
         let mut model = (self.info.new)();
         if !s.core.params_dirty {
-            model.initialize(&s.core.store, s.core.start_time).map_err(|e| bad(&e))?;
+            model
+                .initialize(&s.core.store, s.core.start_time)
+                .map_err(|e| bad(&e))?;
             model.restore(&s.model).map_err(|e| bad(&e))?;
         }
-        let snap = Snapshot { core: s.core, model };
+        let snap = Snapshot {
+            core: s.core,
+            model,
+        };
         if existing.is_null() {
             let ptr = Box::into_raw(Box::new(snap));
             self.snapshots.insert(ptr as usize);
@@ -156,7 +188,9 @@ impl Instance {
             unsafe { *existing = snap };
             Ok(existing)
         } else {
-            Err(Failure::error("the FMU state to overwrite was not made by this instance"))
+            Err(Failure::error(
+                "the FMU state to overwrite was not made by this instance",
+            ))
         }
     }
 }
