@@ -65,35 +65,35 @@
   <DefaultExperiment startTime="0.0" stopTime="100.0" stepSize="0.01"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="u[1]" valueReference="0" description="Commanded thrust of T1..T8" causality="input" variability="continuous" initial="exact">
+    <ScalarVariable name="u[1]" valueReference="0" description="Commanded thrust of T1..T8" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="u[2]" valueReference="1" description="Commanded thrust of T1..T8" causality="input" variability="continuous" initial="exact">
+    <ScalarVariable name="u[2]" valueReference="1" description="Commanded thrust of T1..T8" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 3 -->
-    <ScalarVariable name="u[3]" valueReference="2" description="Commanded thrust of T1..T8" causality="input" variability="continuous" initial="exact">
+    <ScalarVariable name="u[3]" valueReference="2" description="Commanded thrust of T1..T8" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="u[4]" valueReference="3" description="Commanded thrust of T1..T8" causality="input" variability="continuous" initial="exact">
+    <ScalarVariable name="u[4]" valueReference="3" description="Commanded thrust of T1..T8" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="u[5]" valueReference="4" description="Commanded thrust of T1..T8" causality="input" variability="continuous" initial="exact">
+    <ScalarVariable name="u[5]" valueReference="4" description="Commanded thrust of T1..T8" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="u[6]" valueReference="5" description="Commanded thrust of T1..T8" causality="input" variability="continuous" initial="exact">
+    <ScalarVariable name="u[6]" valueReference="5" description="Commanded thrust of T1..T8" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="u[7]" valueReference="6" description="Commanded thrust of T1..T8" causality="input" variability="continuous" initial="exact">
+    <ScalarVariable name="u[7]" valueReference="6" description="Commanded thrust of T1..T8" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="u[8]" valueReference="7" description="Commanded thrust of T1..T8" causality="input" variability="continuous" initial="exact">
+    <ScalarVariable name="u[8]" valueReference="7" description="Commanded thrust of T1..T8" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 9 -->

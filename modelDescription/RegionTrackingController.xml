@@ -44,51 +44,51 @@
   <DefaultExperiment startTime="0.0" stopTime="100.0" stepSize="0.01"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="eta_meas[1]" valueReference="0" description="Measured pose [x, y, z, phi, theta, psi] (m, rad)" causality="input" variability="continuous" initial="exact">
+    <ScalarVariable name="eta_meas[1]" valueReference="0" description="Measured pose [x, y, z, phi, theta, psi] (m, rad)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="eta_meas[2]" valueReference="1" description="Measured pose [x, y, z, phi, theta, psi] (m, rad)" causality="input" variability="continuous" initial="exact">
+    <ScalarVariable name="eta_meas[2]" valueReference="1" description="Measured pose [x, y, z, phi, theta, psi] (m, rad)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 3 -->
-    <ScalarVariable name="eta_meas[3]" valueReference="2" description="Measured pose [x, y, z, phi, theta, psi] (m, rad)" causality="input" variability="continuous" initial="exact">
+    <ScalarVariable name="eta_meas[3]" valueReference="2" description="Measured pose [x, y, z, phi, theta, psi] (m, rad)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="eta_meas[4]" valueReference="3" description="Measured pose [x, y, z, phi, theta, psi] (m, rad)" causality="input" variability="continuous" initial="exact">
+    <ScalarVariable name="eta_meas[4]" valueReference="3" description="Measured pose [x, y, z, phi, theta, psi] (m, rad)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="eta_meas[5]" valueReference="4" description="Measured pose [x, y, z, phi, theta, psi] (m, rad)" causality="input" variability="continuous" initial="exact">
+    <ScalarVariable name="eta_meas[5]" valueReference="4" description="Measured pose [x, y, z, phi, theta, psi] (m, rad)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="eta_meas[6]" valueReference="5" description="Measured pose [x, y, z, phi, theta, psi] (m, rad)" causality="input" variability="continuous" initial="exact">
+    <ScalarVariable name="eta_meas[6]" valueReference="5" description="Measured pose [x, y, z, phi, theta, psi] (m, rad)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="nu_meas[1]" valueReference="6" description="Measured body velocity [u, v, w, p, q, r] (m/s, rad/s)" causality="input" variability="continuous" initial="exact">
+    <ScalarVariable name="nu_meas[1]" valueReference="6" description="Measured body velocity [u, v, w, p, q, r] (m/s, rad/s)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="nu_meas[2]" valueReference="7" description="Measured body velocity [u, v, w, p, q, r] (m/s, rad/s)" causality="input" variability="continuous" initial="exact">
+    <ScalarVariable name="nu_meas[2]" valueReference="7" description="Measured body velocity [u, v, w, p, q, r] (m/s, rad/s)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="nu_meas[3]" valueReference="8" description="Measured body velocity [u, v, w, p, q, r] (m/s, rad/s)" causality="input" variability="continuous" initial="exact">
+    <ScalarVariable name="nu_meas[3]" valueReference="8" description="Measured body velocity [u, v, w, p, q, r] (m/s, rad/s)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="nu_meas[4]" valueReference="9" description="Measured body velocity [u, v, w, p, q, r] (m/s, rad/s)" causality="input" variability="continuous" initial="exact">
+    <ScalarVariable name="nu_meas[4]" valueReference="9" description="Measured body velocity [u, v, w, p, q, r] (m/s, rad/s)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="nu_meas[5]" valueReference="10" description="Measured body velocity [u, v, w, p, q, r] (m/s, rad/s)" causality="input" variability="continuous" initial="exact">
+    <ScalarVariable name="nu_meas[5]" valueReference="10" description="Measured body velocity [u, v, w, p, q, r] (m/s, rad/s)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="nu_meas[6]" valueReference="11" description="Measured body velocity [u, v, w, p, q, r] (m/s, rad/s)" causality="input" variability="continuous" initial="exact">
+    <ScalarVariable name="nu_meas[6]" valueReference="11" description="Measured body velocity [u, v, w, p, q, r] (m/s, rad/s)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 13 -->

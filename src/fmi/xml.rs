@@ -45,8 +45,10 @@ fn variable(out: &mut String, v: &Variable) {
         causality(v.causality),
         variability(v.variability)
     );
+    // FMI 2.0 section 2.2.7: a parameter is `initial="exact"`; an input takes no `initial`
+    // attribute but needs a start value; an output is `calculated` and has none.
     let with_start = v.causality != Causality::Output;
-    if with_start {
+    if v.causality == Causality::Parameter {
         out.push_str(" initial=\"exact\"");
     }
     out.push_str(">\n");
