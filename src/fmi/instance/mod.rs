@@ -28,22 +28,19 @@ impl Failure {
 /// A call's outcome: `Ok` or `Warning` (already logged), or a failure to log.
 pub type CallResult = Result<Status, Failure>;
 
-/// Tolerance on `currentCommunicationPoint` against the instance's own time.
-fn time_tolerance(t: f64) -> f64 {
-    1e-9 * t.abs().max(1.0)
-}
-
 /// Identifies a live instance, so that a stale or foreign pointer is rejected, not used.
 pub const INSTANCE_MAGIC: u64 = 0x4F44_494E_464D_5532; // "ODINFMU2"
 
+mod clock;
 mod snapshot;
+use clock::Clock;
 pub use snapshot::{Snapshot, decode, encode};
 
 /// Everything of an instance but the model that an FMU state restores.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 struct Core {
     state: State,
-    time: f64,
+    clock: Clock,
     start_time: f64,
     stop_time: Option<f64>,
     store: Store,
@@ -98,7 +95,7 @@ impl Instance {
     fn fresh_core(info: &ModelInfo) -> Core {
         Core {
             state: State::Instantiated,
-            time: 0.0,
+            clock: Clock::at(0.0),
             start_time: 0.0,
             stop_time: None,
             store: Store::new(&info.variables),
@@ -134,7 +131,7 @@ impl Instance {
 
     /// The instance's time.
     pub fn time(&self) -> f64 {
-        self.core.time
+        self.core.clock.now()
     }
 
     /// Where the host unpacked the FMU's resources, as given.
@@ -219,7 +216,7 @@ impl Instance {
             }
         }
         self.core.start_time = start;
-        self.core.time = start;
+        self.core.clock = Clock::at(start);
         self.core.stop_time = stop;
         Ok(Status::Ok)
     }
@@ -256,7 +253,7 @@ impl Instance {
         }
         let warning = self
             .model
-            .calculate(&mut self.core.store, self.core.time)
+            .calculate(&mut self.core.store, self.core.clock.now())
             .map_err(Failure::error)?;
         self.core.outputs_dirty = false;
         Ok(self.warn(warning))
@@ -395,25 +392,30 @@ impl Instance {
                 "communicationStepSize = {h} must be > 0"
             )));
         }
-        if (t - self.core.time).abs() > time_tolerance(self.core.time) {
+        // The master's time is checked against the instance's own, and the model is stepped
+        // from the instance's own time: however the master forms its times, within the
+        // tolerance, the model sees the same ones.
+        let now = self.core.clock.now();
+        let h = self.core.clock.step(h);
+        if !self.core.clock.matches(t) {
             return Err(Failure::error(format!(
-                "currentCommunicationPoint = {t} but the FMU is at t = {}",
-                self.core.time
+                "currentCommunicationPoint = {t} but the FMU is at t = {now} (tolerance {:e} s)",
+                clock::tolerance(now)
             )));
         }
         if let Some(stop) = self.core.stop_time {
-            if t + h > stop + time_tolerance(stop) {
+            let end = self.core.clock.after(h);
+            if end > stop + clock::tolerance(stop) {
                 return Err(Failure::error(format!(
-                    "step to {} goes past stopTime = {stop}",
-                    t + h
+                    "step to {end} goes past stopTime = {stop}"
                 )));
             }
         }
         let warning = self
             .model
-            .do_step(&mut self.core.store, t, h)
+            .do_step(&mut self.core.store, now, h)
             .map_err(Failure::error)?;
-        self.core.time = t + h;
+        self.core.clock.advance(h);
         self.core.outputs_dirty = true;
         Ok(self.warn(warning))
     }

@@ -47,7 +47,8 @@ fn fnv1a(bytes: &[u8]) -> u64 {
     })
 }
 
-const STATE_MAGIC: &[u8; 8] = b"ODINST01";
+// 02: the instance time is a clock (base, step, count), not one number.
+const STATE_MAGIC: &[u8; 8] = b"ODINST02";
 
 // Raw pointers from the host are dereferenced only after `owns` found them among the live
 // snapshots this instance made, so a stale or foreign pointer is an error, never a read.
