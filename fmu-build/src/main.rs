@@ -11,6 +11,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
 mod docs;
+mod win64;
 
 type Result<T> = std::result::Result<T, String>;
 
@@ -41,8 +42,13 @@ fn zigbuild(root: &Path) -> Option<PathBuf> {
 /// Builds the cdylib in release mode and returns its path: with `cargo zigbuild` against
 /// glibc 2.17 (portable), or with the host toolchain when `native` (needs this machine's glibc).
 fn build_library(root: &Path, native: bool) -> Result<PathBuf> {
+    build_cdylib(root, linux_command(root, native)?, ".so")
+}
+
+/// The cargo command for the linux64 library (`build_cdylib` adds the common arguments).
+fn linux_command(root: &Path, native: bool) -> Result<Command> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let mut cmd = if native {
+    let cmd = if native {
         let mut c = Command::new(cargo);
         c.arg("build");
         c
@@ -61,6 +67,11 @@ fn build_library(root: &Path, native: bool) -> Result<PathBuf> {
         }
         c
     };
+    Ok(cmd)
+}
+
+/// Runs a cargo build of the release cdylib and returns the artifact whose name ends in `ext`.
+fn build_cdylib(root: &Path, mut cmd: Command, ext: &str) -> Result<PathBuf> {
     let mut child = cmd
         .current_dir(root)
         .args([
@@ -87,7 +98,7 @@ fn build_library(root: &Path, native: bool) -> Result<PathBuf> {
         if let Some(so) = files
             .iter()
             .filter_map(|f| f.as_str())
-            .find(|f| f.ends_with(".so"))
+            .find(|f| f.ends_with(ext))
         {
             found = Some(PathBuf::from(so));
         }
@@ -119,12 +130,19 @@ fn check_xml(root: &Path, info: &ModelInfo, write: bool) -> Result<String> {
     Ok(generated)
 }
 
+/// One platform's library: `binaries/<platform>/<id>.<ext>` in each archive.
+struct Binary {
+    platform: &'static str,
+    ext: &'static str,
+    bytes: Vec<u8>,
+}
+
 /// Writes `<out>/<id>.fmu`.
 fn package(
     out: &Path,
     info: &ModelInfo,
     model_description: &str,
-    library: &[u8],
+    binaries: &[Binary],
 ) -> Result<PathBuf> {
     use zip::write::SimpleFileOptions;
     let path = out.join(format!("{}.fmu", info.identifier));
@@ -136,20 +154,20 @@ fn package(
             .compression_level(Some(6))
             .last_modified_time(zip::DateTime::default())
             .unix_permissions(0o644);
-        let entries: [(String, Vec<u8>); 3] = [
-            (
-                "modelDescription.xml".into(),
-                model_description.as_bytes().to_vec(),
-            ),
-            (
-                format!("binaries/linux64/{}.so", info.identifier),
-                library.to_vec(),
-            ),
-            (
-                "documentation/index.html".into(),
-                docs::index_html(info).into_bytes(),
-            ),
-        ];
+        let mut entries: Vec<(String, Vec<u8>)> = vec![(
+            "modelDescription.xml".into(),
+            model_description.as_bytes().to_vec(),
+        )];
+        for b in binaries {
+            entries.push((
+                format!("binaries/{}/{}.{}", b.platform, info.identifier, b.ext),
+                b.bytes.clone(),
+            ));
+        }
+        entries.push((
+            "documentation/index.html".into(),
+            docs::index_html(info).into_bytes(),
+        ));
         for (name, data) in entries {
             zip.start_file(name.as_str(), options)
                 .map_err(|e| e.to_string())?;
@@ -183,11 +201,27 @@ fn run() -> Result<()> {
         .iter()
         .map(|m| check_xml(&root, m, write_xml))
         .collect::<Result<Vec<_>>>()?;
+    let read = |p: &Path| fs::read(p).map_err(|e| format!("{}: {e}", p.display()));
     let lib = build_library(&root, native)?;
-    let bytes = fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
+    let mut binaries = vec![Binary {
+        platform: "linux64",
+        ext: "so",
+        bytes: read(&lib)?,
+    }];
+    match win64::available() {
+        Ok(()) => {
+            let dll = build_cdylib(&root, win64::command(), ".dll")?;
+            binaries.push(Binary {
+                platform: "win64",
+                ext: "dll",
+                bytes: read(&dll)?,
+            });
+        }
+        Err(why) => eprintln!("fmu-build: win64 NOT built: {why}; packaging linux64 only"),
+    }
     fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
     for (info, xml) in models().iter().zip(&xmls) {
-        let path = package(&out, info, xml, &bytes)?;
+        let path = package(&out, info, xml, &binaries)?;
         println!("fmu-build: {}", path.display());
     }
     Ok(())

@@ -1,0 +1,66 @@
+//! The win64 binary: the same cdylib for `x86_64-pc-windows-gnu`, linked by Debian's mingw-w64
+//! GCC (the linker rustc's `-gnu` Windows target is made for), packaged as
+//! `binaries/win64/<id>.dll`.
+//!
+//! Why not `cargo zigbuild` as for linux64: zig 0.17.1's linker (measured) ignores the `.def`
+//! file rustc writes, so the DLL exported about 2,100 symbols instead of the 34 `fmi2*`
+//! functions, stamped the link time into the PE header, and linked the UCRT instead of
+//! `msvcrt.dll`, which Rust's `-gnu` target expects. With mingw's ld and `--no-insert-timestamp`
+//! (build.rs) the DLL exports exactly the 34 functions and is byte-identical from build to build.
+//!
+//! When the Rust target or the mingw linker is missing, fmu-build says so and packages linux64
+//! only (the win64 tests then fail, naming what is missing).
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+pub const TARGET: &str = "x86_64-pc-windows-gnu";
+
+/// The linker cargo will use: its own setting if given, else rustc's default for the target.
+fn linker() -> String {
+    std::env::var("CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER")
+        .unwrap_or_else(|_| "x86_64-w64-mingw32-gcc".into())
+}
+
+fn on_path(program: &str) -> bool {
+    let p = Path::new(program);
+    if p.components().count() > 1 {
+        return p.is_file();
+    }
+    std::env::var_os("PATH")
+        .map(|path| std::env::split_paths(&path).any(|d| d.join(program).is_file()))
+        .unwrap_or(false)
+}
+
+/// `Err(why)` when this machine cannot build the win64 binary.
+pub fn available() -> std::result::Result<(), String> {
+    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
+    let sysroot = Command::new(&rustc)
+        .args(["--print", "sysroot"])
+        .output()
+        .ok()
+        .filter(|o| o.status.success())
+        .map(|o| PathBuf::from(String::from_utf8_lossy(&o.stdout).trim()));
+    let installed = sysroot
+        .map(|s| s.join("lib/rustlib").join(TARGET).join("lib").is_dir())
+        .unwrap_or(false);
+    if !installed {
+        return Err(format!(
+            "the Rust target {TARGET} is not installed (`rustup target add {TARGET}`, which scripts/setup runs)"
+        ));
+    }
+    let linker = linker();
+    if !on_path(&linker) {
+        return Err(format!(
+            "the mingw-w64 linker {linker} was not found (Debian package gcc-mingw-w64-x86-64, which scripts/setup installs)"
+        ));
+    }
+    Ok(())
+}
+
+/// The cargo command that builds the DLL (fmu-build adds the common arguments).
+pub fn command() -> Command {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let mut c = Command::new(cargo);
+    c.args(["build", "--target", TARGET]);
+    c
+}
