@@ -2,11 +2,27 @@
  * wires them as interface.md says and runs the closed loop, with a real variadic logger.
  * Used under valgrind memcheck (issue 6, item 4) and as a check that the C ABI is what a C
  * host expects. Usage: host PLANT.so PLANT_GUID CTRL.so CTRL_GUID STOP_TIME [CSV_OUT] */
-#include <dlfcn.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#ifdef _WIN32
+/* The mingw build for the win64 binary (tests/native/test_win64.py, run under wine): the four
+ * dl* calls on LoadLibrary and GetProcAddress; nothing else differs. */
+#include <windows.h>
+#define RTLD_NOW 0
+#define RTLD_LOCAL 0
+static void *dlopen(const char *path, int flags) { (void)flags; return (void *)LoadLibraryA(path); }
+static void *dlsym(void *lib, const char *name) { return (void *)GetProcAddress((HMODULE)lib, name); }
+static int dlclose(void *lib) { return !FreeLibrary((HMODULE)lib); }
+static const char *dlerror(void) {
+    static char msg[64];
+    snprintf(msg, sizeof msg, "LoadLibrary error %lu", (unsigned long)GetLastError());
+    return msg;
+}
+#else
+#include <dlfcn.h>
+#endif
 
 typedef void *fmi2Component;
 typedef unsigned int fmi2ValueReference;
