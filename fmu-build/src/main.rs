@@ -193,6 +193,10 @@ fn run() -> Result<()> {
         println!(
             "  --native  link with the host toolchain (the binary then needs this machine's glibc)"
         );
+        println!(
+            "binaries/win64 too when the Rust target {} and its mingw-w64 linker are installed",
+            win64::TARGET
+        );
         return Ok(());
     }
     let native = args.iter().any(|a| a == "--native");
