@@ -9,8 +9,8 @@
 //!   commands at which the thrust saturates).
 //! - `delivered(tau)`: `E DZS(E+ tau)`, the force and moment that dead zone and saturation let
 //!   through; what the observer and compensator B are fed instead of the commanded `tau`.
+use crate::marine::thrusters::ThrusterLimits;
 use crate::marine::{Matrix6x8, Matrix8x6, Vector6, Vector8};
-use crate::plant::thrusters::ThrusterLimits;
 
 /// Thruster model: `E`, `E+` and the paper's limits.
 #[derive(Clone, Debug)]

@@ -1,6 +1,7 @@
 //! Marine-craft math in Fossen's notation, shared by the plant and the controller's nominal model.
 pub mod kinematics;
 pub mod odin;
+pub mod thrusters;
 
 pub use kinematics::{Attitude, eta_dot, jacobian, jacobian_inverse, rzyx, smtrx, ssa, tzyx};
 pub use odin::OdinModel;
