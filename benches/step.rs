@@ -2,10 +2,10 @@
 //! in-process, and (when the controller exists) its `fmi2DoStep` and the in-process closed loop.
 use criterion::{Criterion, criterion_group, criterion_main};
 use odin_fmu::fmi::exports::*;
-use odin_fmu::fmi::model;
 use odin_fmu::fmi::types::CallbackFunctions;
 use odin_fmu::marine::Vector8;
-use odin_fmu::plant::{PlantParams, Simulation};
+use odin_fmu::model;
+use odin_fmu::plant::{Plant, PlantParams};
 use std::ffi::CString;
 use std::hint::black_box;
 
@@ -53,7 +53,7 @@ fn plant(c: &mut Criterion) {
     let u = Vector8::from_column_slice(&[60.0, -65.0, 40.0, -30.0, 20.0, -20.0, 25.0, -25.0]);
     c.bench_function("plant 100 s in-process (10,000 steps of 10 ms)", |b| {
         b.iter(|| {
-            let mut sim = Simulation::new(&PlantParams::default());
+            let mut sim = Plant::new(&PlantParams::default());
             for k in 0..10_000 {
                 sim.do_step(k as f64 * 0.01, 0.01, &u);
                 black_box(sim.measured());
@@ -103,7 +103,8 @@ fn controller(c: &mut Criterion) {
 }
 
 fn closed_loop(c: &mut Criterion) {
-    use odin_fmu::controller::{ControllerParams, closed_loop};
+    use odin_fmu::controller::ControllerParams;
+    use odin_fmu::harness::closed_loop;
     for (name, params) in [
         ("Case 1", ControllerParams::case1()),
         ("Case 2", ControllerParams::case2()),

@@ -1,17 +1,71 @@
-//! odin-fmu: the ODIN AUV and its region-tracking controller as FMI 2.0 Co-Simulation FMUs.
+//! odin-fmu: the ODIN AUV and its region-tracking controller (doi 10.3390/jmse11112119) as
+//! FMI 2.0 Co-Simulation FMUs. This file is the composition root: the one place that names the
+//! models and registers them with the FMI layer ([`export_models!`]).
 //!
-//! One cdylib serves both FMUs: `fmi2Instantiate` picks the model by the GUID the host passes
-//! (each `.fmu` carries the same library under its own `modelIdentifier`). One binary means one
-//! FMI layer compiled once, one physics module shared by plant and controller, and one artefact
-//! to audit; the cost is a few hundred kilobytes of unused model code in each `.fmu`.
+//! **One cdylib serves both FMUs**: `fmi2Instantiate` picks the model by the GUID the host
+//! passes, and each `.fmu` carries the same library under its own `modelIdentifier`. The
+//! anchors choose otherwise: the Modelica Reference FMUs build one library per model from shared
+//! sources, and rust-fmi has one crate per model (`export_fmu!` once in each). Ours: one binary,
+//! one FMI layer compiled once, the physics ([`marine`]) shared by plant and controller, and one
+//! artefact to audit and test; the per-model split would buy only smaller files. The cost is a
+//! few hundred kilobytes of the other model's code in each `.fmu`.
 //!
-//! Call chain (see README "Architecture"): C host -> [`fmi::exports`] (`extern "C"` shims, panic
-//! guard) -> [`fmi::instance::Instance`] (state table, argument checks, logging, variable store)
-//! -> a [`fmi::Model`] ([`plant::OdinAuv`] or [`controller::fmu::RegionTrackingController`])
-//! -> pure modules ([`marine`], [`plant::dynamics`], [`controller`]).
+//! Layers and call chain (`docs/architecture.md`):
+//!
+//! ```text
+//! C host -> fmi::exports        34 extern "C" fmi2* shims: pointers, the one state guard
+//!                               (fmi::states), panic guard, status conversion
+//!        -> fmi::instance       Instance: calling sequence, argument checks, logging, the
+//!                               variable Store, FMU state snapshots and serialization, reset
+//!        -> dyn fmi::Model      found by GUID in fmi::registered(), i.e. the models()
+//!                               registered below
+//!        -> plant::fmu::OdinAuv, controller::fmu::RegionTrackingController
+//!                               variable tables and hooks, on fmi's model-facing API only
+//!                               (Model, ModelInfo, Store, Variable tables, params, encoding)
+//!        -> pure modules        plant::Plant (dynamics, environment, thrusters), controller
+//!                               (Controller: law engine, laws proposed/R28/R31, filters,
+//!                               observer, compensators), marine (Fossen's kinematics, ODIN's
+//!                               M, C, D, g, E, thruster limits), integrator (RK4), rng
+//! ```
+//!
+//! Dependencies point down only: `fmi` names no model, `controller` and `plant` share only
+//! `marine`, and [`harness`] (the in-process closed loop, feature `harness`, not in the shipped
+//! library) is the one module that uses both models.
 pub mod controller;
 pub mod fmi;
+#[cfg(any(test, feature = "harness"))]
+pub mod harness;
 pub mod integrator;
 pub mod marine;
 pub mod plant;
 pub mod rng;
+
+/// Registers the models this library serves, in the spirit of rust-fmi's `export_fmu!`: each
+/// argument is a `fn() -> fmi::ModelInfo`. Defines, at the place of the call, `models()` (every
+/// registered model, built once, in order), `model(identifier)`, and the registry symbol that
+/// [`fmi::registered`] looks up. Called once, here.
+#[macro_export]
+macro_rules! export_models {
+    ($($info:path),+ $(,)?) => {
+        /// Every model this library serves, in registration order (built once).
+        pub fn models() -> &'static [$crate::fmi::ModelInfo] {
+            static MODELS: ::std::sync::OnceLock<::std::vec::Vec<$crate::fmi::ModelInfo>> =
+                ::std::sync::OnceLock::new();
+            MODELS.get_or_init(|| ::std::vec![$($info()),+])
+        }
+
+        /// The registered model with this `modelIdentifier`.
+        pub fn model(identifier: &str) -> ::std::option::Option<&'static $crate::fmi::ModelInfo> {
+            models().iter().find(|m| m.identifier == identifier)
+        }
+
+        /// The registry [`fmi::registered`]($crate::fmi::registered) calls.
+        #[doc(hidden)]
+        #[unsafe(no_mangle)]
+        pub fn odin_fmu_registered_models() -> &'static [$crate::fmi::ModelInfo] {
+            models()
+        }
+    };
+}
+
+export_models!(plant::fmu::info, controller::fmu::info);

@@ -164,7 +164,7 @@ fn wrong_guid_or_type_gives_null_and_a_message() {
             .iter()
             .any(|m| m.2.contains("unknown GUID {not-a-guid}"))
     );
-    let guid = std::ffi::CString::new(odin_fmu::fmi::model("OdinAuv").unwrap().guid).unwrap();
+    let guid = std::ffi::CString::new(odin_fmu::model("OdinAuv").unwrap().guid).unwrap();
     let c = unsafe { fmi2Instantiate(c"x".as_ptr(), 0, guid.as_ptr(), std::ptr::null(), &f, 0, 0) };
     assert!(c.is_null());
     assert!(

@@ -1,13 +1,14 @@
 //! Communication steps of 5 ms and 20 ms against 10 ms (issue 6, item 7): measurement noise
 //! and current are the same whatever the step, and the closed loop agrees within measured bounds.
-use odin_fmu::controller::{ControllerParams, closed_loop};
+use odin_fmu::controller::ControllerParams;
+use odin_fmu::harness::closed_loop;
 use odin_fmu::marine::Vector8;
 use odin_fmu::plant::environment::{Current, CurrentParams};
-use odin_fmu::plant::{PlantParams, Simulation};
+use odin_fmu::plant::{Plant, PlantParams};
 
 /// `eta_meas - eta` at every 20 ms point of an open-loop run with communication step `h`.
 fn noise_seen(h: f64) -> Vec<[f64; 6]> {
-    let mut sim = Simulation::new(&PlantParams::default());
+    let mut sim = Plant::new(&PlantParams::default());
     let n = (20.0 / h).round() as usize;
     let every = (0.02 / h).round() as usize;
     let mut out = Vec::new();
@@ -59,8 +60,8 @@ fn worst_difference(a: &closed_loop::Trajectory, b: &closed_loop::Trajectory) ->
     let mut worst = [0.0f64; 6];
     for (i, ta) in a.t.iter().enumerate() {
         if let Some(j) = b.t.iter().position(|tb| (tb - ta).abs() < 1e-9) {
-            for ax in 0..6 {
-                worst[ax] = worst[ax].max((a.e[i][ax] - b.e[j][ax]).abs());
+            for (ax, w) in worst.iter_mut().enumerate() {
+                *w = w.max((a.e[i][ax] - b.e[j][ax]).abs());
             }
         }
     }

@@ -1,7 +1,8 @@
 //! The committed `modelDescription/*.xml` equal the XML generated from the Rust variable tables,
 //! and the tables themselves are sound (issue 2, item 3).
 use odin_fmu::fmi::variables::{Causality, UNITS, Value, guid};
-use odin_fmu::fmi::{models, xml};
+use odin_fmu::fmi::xml;
+use odin_fmu::models;
 use std::path::Path;
 
 #[test]

@@ -4,7 +4,8 @@
 //! is generated from the Rust variable tables and must equal the committed
 //! `modelDescription/<id>.xml` (`--write-xml` updates them). Archives are reproducible: fixed
 //! entry order, timestamps and permissions, so two builds of one commit are byte-identical.
-use odin_fmu::fmi::{ModelInfo, models, xml};
+use odin_fmu::fmi::{ModelInfo, xml};
+use odin_fmu::models;
 use std::fs;
 use std::io::{BufRead, BufReader, Write};
 use std::path::{Path, PathBuf};
@@ -69,6 +70,8 @@ fn build_library(root: &Path, native: bool) -> Result<PathBuf> {
             "--lib",
             "-p",
             "odin-fmu",
+            // The shipped library without the in-process harness (src/harness).
+            "--no-default-features",
             "--message-format=json-render-diagnostics",
         ])
         .stdout(Stdio::piped())

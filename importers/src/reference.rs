@@ -1,9 +1,9 @@
-//! In-process references for the importer runs: the plant as [`Simulation`] (no FMI), and a
+//! In-process references for the importer runs: the plant as [`Plant`] (no FMI), and a
 //! small deterministic feedback law that stands in for the controller so that the closed-loop
 //! master can be checked before `RegionTrackingController.fmu` exists.
 use crate::{LogEntry, Slave, Trajectory, indexed};
 use odin_fmu::marine::Vector8;
-use odin_fmu::plant::{PlantParams, Simulation};
+use odin_fmu::plant::{Plant, PlantParams};
 
 /// A thrust vector with every regime of the thrusters: linear, forward and reverse dead zone,
 /// forward and reverse saturation (T2, the faulty one, is linear).
@@ -11,7 +11,7 @@ pub const OPEN_LOOP_U: [f64; 8] = [30.0, 60.0, -40.0, 5.0, 170.0, -120.0, -10.0,
 
 /// `eta` after `n` open-loop steps of `h` with constant `u` (`do_step(k h, h)`).
 pub fn open_loop(p: &PlantParams, u: &[f64; 8], h: f64, n: usize) -> [f64; 6] {
-    let mut sim = Simulation::new(p);
+    let mut sim = Plant::new(p);
     let u = Vector8::from(*u);
     for k in 0..n {
         sim.do_step(k as f64 * h, h, &u);
@@ -35,16 +35,16 @@ pub fn stand_in_law(meas: &[f64; 12]) -> [f64; 8] {
     u
 }
 
-/// The closed loop of [`crate::closed_loop`] run in-process: `Simulation::measured` at `t_k`,
-/// [`stand_in_law`], `Simulation::do_step(t_k, h)`.
+/// The closed loop of [`crate::closed_loop`] run in-process: `Plant::measured` at `t_k`,
+/// [`stand_in_law`], `Plant::do_step(t_k, h)`.
 pub fn closed_loop(p: &PlantParams, h: f64, n: usize) -> Trajectory {
-    let mut sim = Simulation::new(p);
+    let mut sim = Plant::new(p);
     let mut traj = Trajectory {
         h,
         eta: Vec::with_capacity(n + 1),
         u: Vec::with_capacity(n),
     };
-    let eta_of = |sim: &Simulation| {
+    let eta_of = |sim: &Plant| {
         let mut e = [0.0; 6];
         e.copy_from_slice(sim.eta().as_slice());
         e

@@ -1,10 +1,12 @@
 //! The `RegionTrackingController` FMU: the controller's variable table (names of interface.md)
 //! and its model hooks.
 use super::{Controller, ControllerParams, Outputs};
+use crate::fmi::encoding::{decode, encode};
 use crate::fmi::params::{self, Param, boolean, integer, real};
-use crate::fmi::variables::{Store, VarTable, Variable, guid};
-use crate::fmi::{HookResult, Model, ModelInfo, instance};
+use crate::fmi::variables::{Store, VarTable, Variable};
+use crate::fmi::{self, HookResult, Model, ModelInfo};
 use crate::marine::Vector6;
+use std::sync::OnceLock;
 
 /// First value references of the blocks.
 #[derive(Clone, Copy, Debug)]
@@ -132,28 +134,25 @@ fn table() -> (Vec<Variable>, Layout) {
 
 /// The layout of the table.
 pub fn layout() -> Layout {
-    static L: std::sync::OnceLock<Layout> = std::sync::OnceLock::new();
-    *L.get_or_init(|| table().1)
+    static L: OnceLock<Layout> = OnceLock::new();
+    fmi::layout_of(&L, table)
 }
 
 /// The model's static facts.
 pub fn info() -> ModelInfo {
-    let vars = table().0;
-    ModelInfo {
-        identifier: "RegionTrackingController",
-        name: "RegionTrackingController",
-        guid: Box::leak(guid("RegionTrackingController", &vars).into_boxed_str()),
-        description: "Command-filter-based region-tracking control for the ODIN AUV (J. Mar. Sci. Eng. 2023), with comparison methods",
-        variables: vars,
-        new: || {
+    ModelInfo::new(
+        "RegionTrackingController",
+        "Command-filter-based region-tracking control for the ODIN AUV (J. Mar. Sci. Eng. 2023), with comparison methods",
+        table().0,
+        || {
             Box::new(RegionTrackingController {
                 ctrl: None,
                 layout: layout(),
             })
         },
-        default_experiment: (0.0, 100.0, 0.01),
-        equations: include_str!("equations.html"),
-    }
+        (0.0, 100.0, 0.01),
+        include_str!("equations.html"),
+    )
 }
 
 /// The warning for a first measurement outside the funnel, if it is.
@@ -249,11 +248,11 @@ impl Model for RegionTrackingController {
     }
 
     fn save(&self) -> Vec<u8> {
-        self.ctrl.as_ref().map(instance::encode).unwrap_or_default()
+        self.ctrl.as_ref().map(encode).unwrap_or_default()
     }
 
     fn restore(&mut self, bytes: &[u8]) -> Result<(), String> {
-        self.ctrl = Some(instance::decode(bytes)?);
+        self.ctrl = Some(decode(bytes)?);
         Ok(())
     }
 

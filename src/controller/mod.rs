@@ -4,8 +4,8 @@
 //! [`command_filter`] (Eqs. 12, 20), [`observer`] (controller.md s.5), [`mod@reference`] (`eta_d`),
 //! [`params`] (the gains of Section 4.2), [`compensators`] (Eqs. 15, 22), [`state`] and [`law`]
 //! (Eqs. 9-22 assembled into a stepped controller; with the reconstructed comparison methods
-//! [`r28`] and [`r31`] on the same nominal model, observer and allocation). [`closed_loop`] runs it against the plant in-process.
-pub mod closed_loop;
+//! [`r28`] and [`r31`] on the same nominal model, observer and allocation).
+//! The in-process closed loop against the plant is [`crate::harness`], outside the controller.
 pub mod command_filter;
 pub mod compensators;
 pub mod fmu;
@@ -17,8 +17,6 @@ pub mod r28;
 pub mod r31;
 pub mod reference;
 pub mod state;
-#[cfg(test)]
-mod study;
 pub mod thrust;
 pub mod transform;
 pub mod zeta;

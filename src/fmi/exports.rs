@@ -159,7 +159,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     instance_name: Fmi2String,
     fmu_type: c_int,
     guid: Fmi2String,
-    resource_location: Fmi2String,
+    _resource_location: Fmi2String,
     functions: *const CallbackFunctions,
     _visible: Fmi2Boolean,
     logging_on: Fmi2Boolean,
@@ -181,10 +181,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let Some(guid) = (unsafe { text(guid) }) else {
             return fail("GUID is NULL".into());
         };
-        let Some(info) = super::models().iter().find(|m| m.guid == guid) else {
+        let Some(info) = super::registered().iter().find(|m| m.guid == guid) else {
             return fail(format!(
                 "unknown GUID {guid}: this library serves {}",
-                super::models()
+                super::registered()
                     .iter()
                     .map(|m| format!("{} {}", m.identifier, m.guid))
                     .collect::<Vec<_>>()
@@ -197,8 +197,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 info.identifier
             ));
         }
-        let resources = unsafe { text(resource_location) };
-        let inst = Instance::new(info, &name, functions, logging_on != FMI2_FALSE, resources);
+        // The models need no resources: `fmuResourceLocation` is not read.
+        let inst = Instance::new(info, &name, functions, logging_on != FMI2_FALSE);
         Box::into_raw(Box::new(inst)) as Fmi2Component
     });
     made.unwrap_or(std::ptr::null_mut())

@@ -1,9 +1,14 @@
 //! The one FMI 2.0 Co-Simulation layer shared by both FMUs: C exports, the state table and its
 //! guard, logging, the variable store, FMU state snapshots and the model description.
 //!
-//! A model plugs in behind [`Model`] and describes itself with a [`ModelInfo`].
+//! The layer names no model. A model plugs in behind [`Model`], describes itself with a
+//! [`ModelInfo`] (its [`variables`] table, parameters through [`params`]) and encodes its state
+//! with [`encoding`]; that is the whole model-facing API. The composition root registers the
+//! models with [`crate::export_models!`], and `fmi2Instantiate` finds them through
+//! [`registered`]. The rest ([`exports`], `instance`, [`states`], [`xml`]) is the layer's own.
+pub mod encoding;
 pub mod exports;
-pub mod instance;
+pub(crate) mod instance;
 pub mod params;
 pub mod states;
 pub mod types;
@@ -54,15 +59,46 @@ pub struct ModelInfo {
     pub equations: &'static str,
 }
 
-/// Every model this library serves, looked up by GUID in `fmi2Instantiate`.
-pub fn models() -> &'static [ModelInfo] {
-    static MODELS: OnceLock<Vec<ModelInfo>> = OnceLock::new();
-    MODELS.get_or_init(|| vec![crate::plant::fmu::info(), crate::controller::fmu::info()])
+impl ModelInfo {
+    /// A model whose `modelName` is its `modelIdentifier`, with the GUID hashed from its
+    /// variable table ([`variables::guid`]).
+    pub fn new(
+        identifier: &'static str,
+        description: &'static str,
+        variables: Vec<Variable>,
+        new: fn() -> Box<dyn Model>,
+        default_experiment: (f64, f64, f64),
+        equations: &'static str,
+    ) -> Self {
+        Self {
+            identifier,
+            name: identifier,
+            guid: Box::leak(variables::guid(identifier, &variables).into_boxed_str()),
+            description,
+            variables,
+            new,
+            default_experiment,
+            equations,
+        }
+    }
 }
 
-/// The model with this `modelIdentifier`.
-pub fn model(identifier: &str) -> Option<&'static ModelInfo> {
-    models().iter().find(|m| m.identifier == identifier)
+/// The layout half of a model's `table()`, computed once and kept in `cell`: the first value
+/// references of its variable blocks, which the model's hooks read and write by.
+pub fn layout_of<L: Copy>(cell: &'static OnceLock<L>, table: fn() -> (Vec<Variable>, L)) -> L {
+    *cell.get_or_init(|| table().1)
+}
+
+/// The models this library serves, as registered by [`crate::export_models!`] at the
+/// composition root; `fmi2Instantiate` looks them up by GUID.
+pub fn registered() -> &'static [ModelInfo] {
+    unsafe extern "Rust" {
+        // Defined by `export_models!`.
+        fn odin_fmu_registered_models() -> &'static [ModelInfo];
+    }
+    // SAFETY: `export_models!` defines this symbol with exactly this signature; a library
+    // without it, or with two, fails to link.
+    unsafe { odin_fmu_registered_models() }
 }
 
 /// Log categories (`LogCategories` in the XML), in order.

@@ -1,9 +1,11 @@
 //! The `OdinAuv` FMU: the plant's variable table (names of interface.md) and its model hooks.
-use super::{PlantParams, SimState, Simulation};
+use super::{Plant, PlantParams, PlantState};
+use crate::fmi::encoding::{decode, encode};
 use crate::fmi::params::{self, Param, boolean, integer, real};
-use crate::fmi::variables::{Store, VarTable, Variable, guid};
-use crate::fmi::{HookResult, Model, ModelInfo, instance};
+use crate::fmi::variables::{Store, VarTable, Variable};
+use crate::fmi::{self, HookResult, Model, ModelInfo};
 use crate::marine::Vector8;
+use std::sync::OnceLock;
 
 /// First value references of the blocks (the table below is their only source).
 #[derive(Clone, Copy, Debug)]
@@ -163,39 +165,36 @@ fn table() -> (Vec<Variable>, Layout) {
 
 /// The layout of the table.
 pub fn layout() -> Layout {
-    static L: std::sync::OnceLock<Layout> = std::sync::OnceLock::new();
-    *L.get_or_init(|| table().1)
+    static L: OnceLock<Layout> = OnceLock::new();
+    fmi::layout_of(&L, table)
 }
 
 /// The model's static facts.
 pub fn info() -> ModelInfo {
-    let vars = table().0;
-    ModelInfo {
-        identifier: "OdinAuv",
-        name: "OdinAuv",
-        guid: Box::leak(guid("OdinAuv", &vars).into_boxed_str()),
-        description: "ODIN AUV, 6 DOF (Fossen), eight thrusters with dead zone, saturation and a T2 fault, ocean current and measurement noise",
-        variables: vars,
-        new: || {
+    ModelInfo::new(
+        "OdinAuv",
+        "ODIN AUV, 6 DOF (Fossen), eight thrusters with dead zone, saturation and a T2 fault, ocean current and measurement noise",
+        table().0,
+        || {
             Box::new(OdinAuv {
                 sim: None,
                 layout: layout(),
             })
         },
-        default_experiment: (0.0, 100.0, 0.01),
-        equations: include_str!("equations.html"),
-    }
+        (0.0, 100.0, 0.01),
+        include_str!("equations.html"),
+    )
 }
 
-/// The plant FMU's model: a [`Simulation`] once initialized.
+/// The plant FMU's model: a [`Plant`] once initialized.
 #[derive(Clone)]
 pub struct OdinAuv {
-    sim: Option<Simulation>,
+    sim: Option<Plant>,
     layout: Layout,
 }
 
 impl OdinAuv {
-    fn sim(&mut self) -> Result<&mut Simulation, String> {
+    fn sim(&mut self) -> Result<&mut Plant, String> {
         self.sim
             .as_mut()
             .ok_or_else(|| "the model is not initialized".to_string())
@@ -206,7 +205,7 @@ impl Model for OdinAuv {
     fn initialize(&mut self, v: &Store, t0: f64) -> Result<(), String> {
         let p: PlantParams = params::read(v, self.layout.params, PARAMETERS);
         p.validate()?;
-        let mut sim = Simulation::new(&p);
+        let mut sim = Plant::new(&p);
         sim.set_time(t0);
         self.sim = Some(sim);
         Ok(())
@@ -245,12 +244,12 @@ impl Model for OdinAuv {
     fn save(&self) -> Vec<u8> {
         self.sim
             .as_ref()
-            .map(|s| instance::encode(s.state()))
+            .map(|s| encode(s.state()))
             .unwrap_or_default()
     }
 
     fn restore(&mut self, bytes: &[u8]) -> Result<(), String> {
-        let s: SimState = instance::decode(bytes)?;
+        let s: PlantState = decode(bytes)?;
         self.sim()?.set_state(s);
         Ok(())
     }

@@ -164,15 +164,15 @@ impl PlantParams {
 /// The vehicle in its environment, stepped in time. No FMI here: tests and the in-process
 /// closed loop use it directly.
 #[derive(Clone, Debug)]
-pub struct Simulation {
+pub struct Plant {
     params: PlantParams,
     model: OdinModel,
-    state: SimState,
+    state: PlantState,
 }
 
-/// The part of a [`Simulation`] that changes in time (what an FMU state snapshot holds).
+/// The part of a [`Plant`] that changes in time (what an FMU state snapshot holds).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct SimState {
+pub struct PlantState {
     /// `[eta; nu]`.
     pub x: [f64; 12],
     /// Current process.
@@ -183,7 +183,7 @@ pub struct SimState {
     pub time: f64,
 }
 
-impl Simulation {
+impl Plant {
     /// The vehicle at `t = 0` in the paper's initial state. `params` must be valid.
     pub fn new(params: &PlantParams) -> Self {
         let model = OdinModel::new(&params.odin);
@@ -193,7 +193,7 @@ impl Simulation {
         x[..6].copy_from_slice(eta0.as_slice());
         x[6..].copy_from_slice(nu0.as_slice());
         let seed = params.seed as u32 as u64;
-        let state = SimState {
+        let state = PlantState {
             x,
             current: Current::new(&params.current, seed),
             noise: Noise::new(seed),
@@ -212,12 +212,12 @@ impl Simulation {
     }
 
     /// The time-varying state.
-    pub fn state(&self) -> &SimState {
+    pub fn state(&self) -> &PlantState {
         &self.state
     }
 
     /// Replaces the time-varying state (FMU state restore).
-    pub fn set_state(&mut self, s: SimState) {
+    pub fn set_state(&mut self, s: PlantState) {
         self.state = s;
     }
 

@@ -11,13 +11,8 @@ fn quiet() -> PlantParams {
     }
 }
 
-fn run(
-    p: &PlantParams,
-    u: &Vector8,
-    t_end: f64,
-    mut each: impl FnMut(f64, &Simulation),
-) -> Simulation {
-    let mut sim = Simulation::new(p);
+fn run(p: &PlantParams, u: &Vector8, t_end: f64, mut each: impl FnMut(f64, &Plant)) -> Plant {
+    let mut sim = Plant::new(p);
     let h = 0.01;
     let n = (t_end / h).round() as usize;
     for k in 0..n {
@@ -99,7 +94,7 @@ fn at_rest_it_stays_at_rest() {
     let mut p = quiet();
     p.eta0 = [2.0, -1.0, 5.0, 0.0, 0.0, 0.7];
     p.eta_dot0 = [0.0; 6];
-    let x0 = Simulation::new(&p).state().x;
+    let x0 = Plant::new(&p).state().x;
     let sim = run(&p, &Vector8::zeros(), 20.0, |_, _| {});
     assert_eq!(sim.state().x, x0);
 }
@@ -107,9 +102,9 @@ fn at_rest_it_stays_at_rest() {
 #[test]
 fn without_thrust_energy_never_grows() {
     let p = quiet();
-    let sim0 = Simulation::new(&p);
+    let sim0 = Plant::new(&p);
     let model = OdinModel::new(&p.odin);
-    let energy = |s: &Simulation| dynamics::energy(&model, &State::from_column_slice(&s.state().x));
+    let energy = |s: &Plant| dynamics::energy(&model, &State::from_column_slice(&s.state().x));
     let mut prev = energy(&sim0);
     let e0 = prev;
     run(&p, &Vector8::zeros(), 30.0, |t, sim| {
@@ -125,10 +120,10 @@ fn without_thrust_energy_never_grows() {
 
 #[test]
 fn measured_equals_true_plus_noise_and_noise_can_be_switched_off() {
-    let mut sim = Simulation::new(&quiet());
+    let mut sim = Plant::new(&quiet());
     let (eta_m, nu_m) = sim.measured();
     assert_eq!((eta_m, nu_m), (sim.eta(), sim.nu()));
-    let mut noisy = Simulation::new(&PlantParams::default());
+    let mut noisy = Plant::new(&PlantParams::default());
     noisy.do_step(0.0, 0.5, &Vector8::zeros());
     let (eta_m, _) = noisy.measured();
     assert!((eta_m - noisy.eta()).norm() > 0.0);
@@ -142,8 +137,10 @@ fn validate_names_the_parameter() {
     let mut p = PlantParams::default();
     p.noise.eta_variance = -0.1;
     assert!(p.validate().unwrap_err().contains("noise_eta_variance"));
-    let mut p = PlantParams::default();
-    p.solver_step = 0.0;
+    let p = PlantParams {
+        solver_step: 0.0,
+        ..PlantParams::default()
+    };
     assert!(p.validate().unwrap_err().contains("solver_step"));
     let mut p = PlantParams::default();
     p.noise.eta_cutoff = 0.0;

@@ -1,10 +1,11 @@
 //! A small in-process FMI host for the tests: calls the exported `fmi2*` functions of the
 //! library directly and collects what the FMU logs.
 #![allow(dead_code)]
+use odin_fmu::fmi::ModelInfo;
 use odin_fmu::fmi::exports::*;
 use odin_fmu::fmi::types::{CallbackFunctions, Fmi2Component, Logger};
 use odin_fmu::fmi::variables::find;
-use odin_fmu::fmi::{ModelInfo, model};
+use odin_fmu::model;
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::sync::Mutex;
 

@@ -98,7 +98,7 @@ pub fn open_loop_equals_in_process_simulation<S: Importer>() {
     let want = reference::open_loop(&PlantParams::default(), &reference::OPEN_LOOP_U, H, STEPS);
     if let Err(d) = bitwise_eq6(&eta, &want) {
         panic!(
-            "FMU via {} vs in-process Simulation: {d}\nFMU:        {eta:?}\nin-process: {want:?}\n(if src/ changed since dist/ was built, rebuild: `cargo run -p fmu-build --release`)",
+            "FMU via {} vs in-process Plant: {d}\nFMU:        {eta:?}\nin-process: {want:?}\n(if src/ changed since dist/ was built, rebuild: `cargo run -p fmu-build --release`)",
             plant.importer()
         );
     }

@@ -37,7 +37,7 @@ fn time_tolerance(t: f64) -> f64 {
 pub const INSTANCE_MAGIC: u64 = 0x4F44_494E_464D_5532; // "ODINFMU2"
 
 mod snapshot;
-pub use snapshot::{Snapshot, decode, encode};
+pub use snapshot::Snapshot;
 
 /// Everything of an instance but the model that an FMU state restores.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -61,7 +61,6 @@ pub struct Instance {
     categories: [bool; LOG_CATEGORIES.len()],
     core: Core,
     model: Box<dyn Model>,
-    resource_location: Option<String>,
     strings: Vec<CString>,
     snapshots: HashSet<usize>,
 }
@@ -76,7 +75,6 @@ impl Instance {
         name: &str,
         callbacks: CallbackFunctions,
         logging_on: bool,
-        resource_location: Option<String>,
     ) -> Self {
         let mut inst = Self {
             magic: INSTANCE_MAGIC,
@@ -87,7 +85,6 @@ impl Instance {
             categories: [false; LOG_CATEGORIES.len()],
             core: Self::fresh_core(info),
             model: (info.new)(),
-            resource_location,
             strings: Vec::new(),
             snapshots: HashSet::new(),
         };
@@ -113,11 +110,6 @@ impl Instance {
         }
     }
 
-    /// The model's static facts.
-    pub fn info(&self) -> &'static ModelInfo {
-        self.info
-    }
-
     /// The current state of the calling sequence.
     pub fn state(&self) -> State {
         self.core.state
@@ -135,11 +127,6 @@ impl Instance {
     /// The instance's time.
     pub fn time(&self) -> f64 {
         self.core.time
-    }
-
-    /// Where the host unpacked the FMU's resources, as given.
-    pub fn resource_location(&self) -> Option<&str> {
-        self.resource_location.as_deref()
     }
 
     /// Sends a message to the host's logger if its category is on (errors always).

@@ -2,6 +2,7 @@
 //! checksummed, size-limited encoding that carries the GUID, so that garbage or another FMU's
 //! state is rejected with an error before anything is used.
 use super::{CallResult, Core, Failure, Instance, Model, Status, Value};
+use crate::fmi::encoding::{decode, encode};
 use serde::{Deserialize, Serialize};
 
 /// A saved FMU state (`fmi2FMUstate`).
@@ -16,28 +17,6 @@ struct SerialSnapshot {
     guid: String,
     core: Core,
     model: Vec<u8>,
-}
-
-/// Bincode with a size limit, so that a garbage length cannot make us allocate unboundedly.
-fn codec() -> impl bincode::Options {
-    use bincode::Options;
-    bincode::DefaultOptions::new()
-        .with_fixint_encoding()
-        .with_limit(64 << 20)
-}
-
-/// Encodes a model's state (helper for [`Model::save`]).
-pub fn encode<T: Serialize>(value: &T) -> Vec<u8> {
-    use bincode::Options;
-    codec().serialize(value).unwrap_or_default()
-}
-
-/// Decodes a model's state (helper for [`Model::restore`]).
-pub fn decode<T: for<'de> Deserialize<'de>>(bytes: &[u8]) -> Result<T, String> {
-    use bincode::Options;
-    codec()
-        .deserialize(bytes)
-        .map_err(|e| format!("corrupt model state: {e}"))
 }
 
 /// FNV-1a, a checksum over a serialized state.

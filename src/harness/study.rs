@@ -1,17 +1,17 @@
 //! Diagnostic sweeps of the closed loop for issue 3 ("the finding"): the table of the report,
 //! the noise budget of `tau_c` and time traces. Ignored tests only; release mode.
 use super::closed_loop::run;
-use super::law::Controller;
-use super::params::ControllerParams;
-use super::reference::{eta_d, tracking_error};
-use crate::plant::{PlantParams, Simulation};
+use crate::controller::Controller;
+use crate::controller::ControllerParams;
+use crate::controller::reference::{eta_d, tracking_error};
+use crate::plant::{Plant, PlantParams};
 
 fn trace(p: &ControllerParams, seed: i32, t_end: f64, every: usize) {
     let pp = PlantParams {
         seed,
         ..PlantParams::default()
     };
-    let mut plant = Simulation::new(&pp);
+    let mut plant = Plant::new(&pp);
     let mut c = Controller::new(p).unwrap();
     let h = 0.01;
     let n = (t_end / h) as usize;
@@ -135,7 +135,7 @@ fn noise_budget(p: &ControllerParams, seed: i32) {
         seed,
         ..PlantParams::default()
     };
-    let mut plant = Simulation::new(&pp);
+    let mut plant = Plant::new(&pp);
     let mut c = Controller::new(p).unwrap();
     let h = 0.01;
     let mut prev: Option<[crate::marine::Vector6; 6]> = None;

@@ -1,11 +1,11 @@
 //! The controller and the plant in one process, with the master algorithm of interface.md:
 //! at `t_k = k h` read the plant's measurements, get the controller's `u` for them, set it on
 //! the plant, step both. Records the tracking error, the funnel and the thrust.
-use super::law::Controller;
-use super::params::ControllerParams;
-use super::reference::{eta_d, tracking_error};
+use crate::controller::Controller;
+use crate::controller::ControllerParams;
+use crate::controller::reference::{eta_d, tracking_error};
 use crate::marine::{Vector6, Vector8};
-use crate::plant::{PlantParams, Simulation};
+use crate::plant::{Plant, PlantParams};
 
 /// A closed-loop run: one sample per communication point `t_k`, `k = 0..=N`.
 #[derive(Clone, Debug, Default)]
@@ -58,7 +58,7 @@ pub fn run(
     if !(h > 0.0 && t_end >= 0.0 && t_end.is_finite()) {
         return Err(format!("closed loop: t_end = {t_end}, h = {h}"));
     }
-    let mut plant = Simulation::new(plant_params);
+    let mut plant = Plant::new(plant_params);
     let mut ctrl = Controller::new(ctrl_params)?;
     let n = (t_end / h + 1e-9).floor() as usize;
     let mut tr = Trajectory {
