@@ -48,6 +48,25 @@ pub fn super_twisting(x: f64, w: f64, f: f64, u: f64, k_a: f64, k_b: f64, h: f64
     (x_dot, -k_b * s)
 }
 
+/// The rates of a filter's two states over one step (what [`CommandFilter::apply`] applies).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FilterRates {
+    /// `x_dot`: the derivative of the output (`alpha_f_dot` or `tau_ac_dot`).
+    pub x_dot: Vector6,
+    /// `w_dot`: the derivative of the second state.
+    pub w_dot: Vector6,
+}
+
+impl FilterRates {
+    /// Both rates zero (a filter that does not move).
+    pub fn zero() -> Self {
+        Self {
+            x_dot: Vector6::zeros(),
+            w_dot: Vector6::zeros(),
+        }
+    }
+}
+
 /// A six-axis command filter (state `x` = filtered signal, `w` = derivative estimate).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct CommandFilter {
@@ -80,21 +99,21 @@ impl CommandFilter {
         Vector6::from(self.x)
     }
 
-    /// `(x_dot, w_dot)` of one step of size `h` towards `input` (state unchanged).
-    pub fn rates(&self, input: &Vector6, h: f64) -> (Vector6, Vector6) {
-        let (mut xd, mut wd) = (Vector6::zeros(), Vector6::zeros());
+    /// The rates of one step of size `h` towards `input` (state unchanged).
+    pub fn rates(&self, input: &Vector6, h: f64) -> FilterRates {
+        let mut r = FilterRates::zero();
         for i in 0..6 {
-            (xd[i], wd[i]) =
+            (r.x_dot[i], r.w_dot[i]) =
                 super_twisting(self.x[i], self.w[i], input[i], 0.0, self.r_a, self.r_b, h);
         }
-        (xd, wd)
+        r
     }
 
     /// Applies rates from [`Self::rates`] over `h`.
-    pub fn apply(&mut self, x_dot: &Vector6, w_dot: &Vector6, h: f64) {
+    pub fn apply(&mut self, rates: &FilterRates, h: f64) {
         for i in 0..6 {
-            self.x[i] += h * x_dot[i];
-            self.w[i] += h * w_dot[i];
+            self.x[i] += h * rates.x_dot[i];
+            self.w[i] += h * rates.w_dot[i];
         }
     }
 
@@ -105,9 +124,9 @@ impl CommandFilter {
         let mut done = 0.0;
         while done < dt {
             let h = self.inner_step.min(dt - done);
-            let (xd, wd) = self.rates(input, h);
-            self.apply(&xd, &wd, h);
-            x_dot = xd;
+            let r = self.rates(input, h);
+            self.apply(&r, h);
+            x_dot = r.x_dot;
             done = if dt - done - h < 1e-12 * dt {
                 dt
             } else {
@@ -177,8 +196,8 @@ mod tests {
         // Steps 1 ms, 1 ms, 0.5 ms: the same as doing them by hand.
         let mut b = CommandFilter::new(5.0, 10.0, 1e-3, &x0);
         for h in [1e-3, 1e-3, 0.5e-3] {
-            let (xd, wd) = b.rates(&input, h);
-            b.apply(&xd, &wd, h);
+            let r = b.rates(&input, h);
+            b.apply(&r, h);
         }
         assert_eq!(a, b);
         assert!(x[0] > 0.0 && xd[0] > 0.0);

@@ -25,74 +25,90 @@
 //! would divide each new measurement's noise by 1 ms instead of the sample time and hold that
 //! spike in `u` for the whole communication step.
 //!
-//! `method` 2 (R28) and 3 (R31) are the reconstructed comparison methods of [`super::r28`] and
-//! [`super::r31`]: their own transformations and laws (`eval_r28`, `eval_r31`), on the same
-//! pieces as the proposed method: the inputs' [`Held`] quantities (nominal model `F`, `M`, `J`),
+//! The engine runs one [`Law`] per [`Method`], each in its own file: [`super::proposed`]
+//! (methods 1 and 4), and the reconstructed comparison methods [`super::r28`] (2) and
+//! [`super::r31`] (3), which bring their own transformations and laws on the same pieces as the proposed method: the inputs' [`Held`] quantities (nominal model `F`, `M`, `J`),
 //! the observer (R31; R28 adapts instead), the thrust feedback switch and the allocation
 //! `u = E+ tau_ac`, with `tau_ac = tau_c` (no filters, no compensators). R28's `alpha_dot` is the
 //! same secant over the sample time as the bypassed first filter's.
-use super::compensators;
+use super::command_filter::FilterRates;
+use super::method::Method;
 use super::observer::{Observer, ObserverGains};
 use super::params::ControllerParams;
 use super::ppf::PerformanceFunction;
+use super::proposed::Proposed;
 use super::r28::DeadBand;
 use super::r31::Shrink;
-use super::reference::{eta_d, eta_d_ddot, tracking_error};
+use super::reference::{eta_d, tracking_error};
 pub use super::state::{ControllerState, Outputs};
 use super::thrust::ThrusterModel;
-use super::transform::{Transformation, offset, regularised_reciprocal};
+use super::transform::{Transformation, offset};
 use super::zeta::Zeta;
 use crate::marine::odin::{OdinModel, OdinParams};
 use crate::marine::{Matrix6, Vector6, jacobian, jacobian_inverse};
 use serde::{Deserialize, Serialize};
 
 /// The inputs held over a communication step and what depends only on them.
-struct Held {
-    eta: Vector6,
-    nu: Vector6,
-    j: Matrix6,
-    j_inv: Matrix6,
-    f: Vector6,
-    m_inv_f: Vector6,
+pub(super) struct Held {
+    pub(super) eta: Vector6,
+    pub(super) nu: Vector6,
+    pub(super) j: Matrix6,
+    pub(super) j_inv: Matrix6,
+    /// The nominal model's `F(eta, nu)` and `M^-1 F`.
+    pub(super) f: Vector6,
+    pub(super) m_inv_f: Vector6,
     /// R31 only (else zero): `eta_dot = J nu` and `d/dt J^-1` along it.
-    eta_dot: Vector6,
-    j_inv_dot: Matrix6,
+    pub(super) eta_dot: Vector6,
+    pub(super) j_inv_dot: Matrix6,
 }
 
 /// One evaluation of the law at one instant, with the states' rates over a step `h`.
-struct Eval {
-    eta_d: Vector6,
-    e: Vector6,
-    rho: f64,
-    sigma_r: Vector6,
-    outside: Option<usize>,
-    alpha: Vector6,
-    tau_c: Vector6,
-    tau_ac: Vector6,
-    f1: (Vector6, Vector6),
-    f2: (Vector6, Vector6),
-    a_dot: Vector6,
-    b_dot: Vector6,
-    obs_rate: Vector6,
+pub(super) struct Eval {
+    pub(super) eta_d: Vector6,
+    pub(super) e: Vector6,
+    pub(super) rho: f64,
+    /// The transformed error the law drives (`sigma_r`, R28's `s`, R31's `z`).
+    pub(super) sigma_r: Vector6,
+    /// The first axis outside the funnel.
+    pub(super) outside: Option<usize>,
+    pub(super) alpha: Vector6,
+    pub(super) tau_c: Vector6,
+    pub(super) tau_ac: Vector6,
+    /// The first filter's rates; bypassed, `x_dot` is the secant `alpha_f_dot`.
+    pub(super) f1: FilterRates,
+    /// The second filter's rates.
+    pub(super) f2: FilterRates,
+    pub(super) a_dot: Vector6,
+    pub(super) b_dot: Vector6,
+    /// The observer's model rate `M^-1 (tau_s - F)`.
+    pub(super) obs_rate: Vector6,
     /// R28's `theta_hat_dot` (zero for the other methods).
-    adapt_rate: Vector6,
+    pub(super) adapt_rate: Vector6,
+}
+
+/// One control law: its evaluation at one instant on the engine's shared pieces (nominal
+/// model, funnel, secant, thrust model), with the states' rates over a step `h`.
+pub(super) trait Law {
+    fn eval(&self, c: &Controller, st: &ControllerState, t: f64, held: &Held, h: f64) -> Eval;
 }
 
 /// The region-tracking controller. Serialises (through [`ControllerSnapshot`]) bit for bit.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(try_from = "ControllerSnapshot", into = "ControllerSnapshot")]
 pub struct Controller {
-    params: ControllerParams,
-    nominal: OdinParams,
-    model: OdinModel,
-    ppf: PerformanceFunction,
-    tr: Transformation,
-    zeta: Zeta,
-    dead_band: DeadBand,
-    shrink: Shrink,
-    obs: ObserverGains,
-    thrusters: ThrusterModel,
-    state: ControllerState,
+    pub(super) params: ControllerParams,
+    /// `params.method`, parsed once.
+    pub(super) method: Method,
+    pub(super) nominal: OdinParams,
+    pub(super) model: OdinModel,
+    pub(super) ppf: PerformanceFunction,
+    pub(super) tr: Transformation,
+    pub(super) zeta: Zeta,
+    pub(super) dead_band: DeadBand,
+    pub(super) shrink: Shrink,
+    pub(super) obs: ObserverGains,
+    pub(super) thrusters: ThrusterModel,
+    pub(super) state: ControllerState,
 }
 
 /// The serialised form of a [`Controller`]: parameters and state; the rest is rebuilt.
@@ -143,6 +159,7 @@ impl Controller {
         Ok(Self {
             thrusters: ThrusterModel::new(&model.e, &model.e_pinv),
             params: p.clone(),
+            method: Method::try_from(p.method)?,
             nominal: nominal.clone(),
             model,
             ppf: PerformanceFunction::new(p.rho_init, p.rho_final, p.t_converge, p.q1, p.q2),
@@ -165,6 +182,31 @@ impl Controller {
         &self.state
     }
 
+    /// The control law.
+    pub fn method(&self) -> Method {
+        self.method
+    }
+
+    /// The first filter is in the loop (only the proposed method, `method` 1, has it).
+    pub fn filter1_active(&self) -> bool {
+        self.params.filter1_enabled && self.method.has_filters()
+    }
+
+    /// The second filter is in the loop (only `method` 1).
+    pub fn filter2_active(&self) -> bool {
+        self.params.filter2_enabled && self.method.has_filters()
+    }
+
+    /// The disturbance observer is in the loop (R28, `method` 2, adapts instead).
+    pub fn observer_active(&self) -> bool {
+        self.params.observer_enabled && self.method.has_observer()
+    }
+
+    /// The compensators A, B are in the loop (the proposed law, filtered or not).
+    pub fn compensators_active(&self) -> bool {
+        self.params.compensators_enabled && self.method.has_compensators()
+    }
+
     /// Back to the unseeded start (FMI reset).
     pub fn reset(&mut self) {
         self.state = ControllerState::initial(&self.params);
@@ -178,9 +220,9 @@ impl Controller {
             self.state = self.seed(t, &held);
         }
         let ev = self.eval(&self.state, t, &held, self.params.inner_step);
-        let d_hat = if self.params.method == 2 {
+        let d_hat = if self.method == Method::R28 {
             self.model.m * Vector6::from(self.state.adapt)
-        } else if self.params.observer_active() {
+        } else if self.observer_active() {
             self.state.observer.d_hat(&self.model.m)
         } else {
             Vector6::zeros()
@@ -259,7 +301,7 @@ impl Controller {
         let f = self.model.forces(eta, nu, nu);
         let j = jacobian(eta);
         let (mut eta_dot, mut j_inv_dot) = (Vector6::zeros(), Matrix6::zeros());
-        if self.params.method == 3 {
+        if self.method == Method::R31 {
             // The exact J^-1 differentiated along eta_dot by a central difference over 1e-4 s.
             const DT: f64 = 1e-4;
             eta_dot = j * nu;
@@ -295,106 +337,19 @@ impl Controller {
         st
     }
 
-    /// The law at `t` for state `st`, with the rates of one step of size `h`.
-    fn eval(&self, st: &ControllerState, t: f64, held: &Held, h: f64) -> Eval {
-        match self.params.method {
-            2 => return self.eval_r28(st, t, held),
-            3 => return self.eval_r31(st, t, held),
-            _ => {}
-        }
-        let p = &self.params;
-        let (eta_d, eta_d_dot) = eta_d(t);
-        let e = tracking_error(&held.eta, &eta_d);
-        let (rho, rho_dot) = self.ppf.eval(t);
-        let comp = p.compensators_enabled;
-        let a = Vector6::from(st.comp_a);
-        let b = Vector6::from(st.comp_b);
-        let (mut sigma_r, mut r2, mut k_terms) =
-            (Vector6::zeros(), Vector6::zeros(), Vector6::zeros());
-        let mut recip = Vector6::zeros();
-        let mut outside = None;
-        for i in 0..6 {
-            let x = self.tr.apply(e[i], st.c[i], rho, rho_dot);
-            if x.outside && outside.is_none() {
-                outside = Some(i);
-            }
-            sigma_r[i] = x.sigma_r;
-            r2[i] = x.r2;
-            recip[i] = regularised_reciprocal(x.r2, p.epsilon_r);
-            k_terms[i] = eta_d_dot[i] - p.k1 * x.sigma_r_over_r2 - x.r1_over_r2;
-        }
-        let z1 = sigma_r - a;
-        // v = eta_d_dot - k1 sigma_r/r2 - k_v zeta(z1)/r2 - r1/r2 (Eq. 14 before J^-1).
-        let v = k_terms - p.k_v * self.zeta.eval6(&z1).component_mul(&recip);
-        let alpha = held.j_inv * v;
-        let (alpha_f, f1) = if p.filter1_active() {
-            (st.filter1.output(), st.filter1.rates(&alpha, h))
-        } else {
-            (alpha, (self.secant(st, t, &alpha), Vector6::zeros()))
-        };
-        let sigma2 = held.nu - alpha_f;
-        let mut inner = -(held.j.tr_mul(&r2.component_mul(&z1))) - p.k2 * sigma2 + f1.0
-            - p.k_tau * self.zeta.eval6(&(sigma2 - b));
-        if p.observer_enabled {
-            inner -= Vector6::from(st.observer.s1);
-        }
-        // tau_c = M inner + F, with d_hat = M s1 folded into inner.
-        let tau_c = self.model.m * inner + held.f;
-        let tau_in = self.filter2_input(&tau_c);
-        let (tau_ac, f2) = if p.filter2_active() {
-            (st.filter2.output(), st.filter2.rates(&tau_in, h))
-        } else {
-            (tau_in, (Vector6::zeros(), Vector6::zeros()))
-        };
-        // What the plant is taken to receive: tau_ac, or what dead zone and saturation let through.
-        let tau_s = if p.thrust_feedback {
-            self.thrusters.delivered(&tau_ac, p.feedback_dead_zone)
-        } else {
-            tau_ac
-        };
-        let m_inv_tau_ac = self.model.m_inv * tau_s;
-        let (mut a_dot, mut b_dot) = (Vector6::zeros(), Vector6::zeros());
-        if comp {
-            // M^-1 q_tau = M^-1 tau_ac - inner - M^-1 F.
-            let m_inv_q_tau = m_inv_tau_ac - inner - held.m_inv_f;
-            let f_a = -p.k1 * a - p.a1 * self.zeta.eval6(&a);
-            let f_b = -p.k2 * b - p.b1 * self.zeta.eval6(&b) + m_inv_q_tau;
-            let q_ac = alpha_f - alpha;
-            (a_dot, b_dot) = compensators::rates(
-                &held.j,
-                &r2,
-                &a,
-                &b,
-                &q_ac,
-                &f_a,
-                &f_b,
-                self.q_tau_formed(),
-                h,
-            );
-        }
-        let obs_rate = m_inv_tau_ac - held.m_inv_f;
-        let adapt_rate = Vector6::zeros();
-        Eval {
-            eta_d,
-            e,
-            rho,
-            sigma_r,
-            outside,
-            alpha,
-            tau_c,
-            tau_ac,
-            f1,
-            f2,
-            a_dot,
-            b_dot,
-            obs_rate,
-            adapt_rate,
+    /// The law at `t` for state `st`, with the rates of one step of size `h`: the method's
+    /// [`Law`] on the engine's pieces.
+    pub(super) fn eval(&self, st: &ControllerState, t: f64, held: &Held, h: f64) -> Eval {
+        match self.method {
+            Method::Proposed | Method::Unfiltered => Proposed.eval(self, st, t, held, h),
+            Method::R28 => self.dead_band.eval(self, st, t, held, h),
+            Method::R31 => self.shrink.eval(self, st, t, held, h),
         }
     }
 
     /// `(alpha(t) - alpha(t_prev)) / (t - t_prev)`, the difference over the sample time from the
     /// value kept at the previous communication point (0 at the first point).
-    fn secant(&self, st: &ControllerState, t: f64, alpha: &Vector6) -> Vector6 {
+    pub(super) fn secant(&self, st: &ControllerState, t: f64, alpha: &Vector6) -> Vector6 {
         let dt = t - st.t_prev;
         if dt > 0.5 * self.params.inner_step {
             (alpha - Vector6::from(st.alpha_prev)) / dt
@@ -405,7 +360,7 @@ impl Controller {
 
     /// The unfiltered tail shared by R28 and R31: `tau_ac = tau_c`, and the observer's model
     /// rate `M^-1 (tau_s - F)` with `tau_s` what the plant is taken to receive.
-    fn unfiltered(&self, tau_c: &Vector6, held: &Held) -> (Vector6, Vector6) {
+    pub(super) fn unfiltered(&self, tau_c: &Vector6, held: &Held) -> (Vector6, Vector6) {
         let p = &self.params;
         let tau_s = if p.thrust_feedback {
             self.thrusters.delivered(tau_c, p.feedback_dead_zone)
@@ -417,7 +372,7 @@ impl Controller {
 
     /// The comparison methods' result from their law's pieces (no filters, no compensators).
     #[allow(clippy::too_many_arguments)]
-    fn comparison_eval(
+    pub(super) fn comparison_eval(
         &self,
         t: f64,
         held: &Held,
@@ -440,8 +395,8 @@ impl Controller {
             alpha,
             tau_c,
             tau_ac,
-            f1: (zero, zero),
-            f2: (zero, zero),
+            f1: FilterRates::zero(),
+            f2: FilterRates::zero(),
             a_dot: zero,
             b_dot: zero,
             obs_rate,
@@ -449,76 +404,8 @@ impl Controller {
         }
     }
 
-    /// R28, reconstructed ([`super::r28`], Eqs. R28.1-R28.9): dead-band error of `artanh(e/rho)`,
-    /// adaptive backstepping, `alpha_dot` by the secant over the sample time, unfiltered.
-    fn eval_r28(&self, st: &ControllerState, t: f64, held: &Held) -> Eval {
-        let p = &self.params;
-        let (eta_d, eta_d_dot) = eta_d(t);
-        let e = tracking_error(&held.eta, &eta_d);
-        let (rho, rho_dot) = self.ppf.eval(t);
-        let (mut s, mut gs, mut v) = (Vector6::zeros(), Vector6::zeros(), Vector6::zeros());
-        let mut outside = None;
-        for i in 0..6 {
-            let x = self.dead_band.apply(e[i], rho);
-            if x.outside && outside.is_none() {
-                outside = Some(i);
-            }
-            s[i] = x.s;
-            gs[i] = x.g * x.s;
-            // (R28.5) before J^-1.
-            v[i] = eta_d_dot[i] + e[i] * rho_dot / rho - p.k1 * x.s_over_g;
-        }
-        let alpha = held.j_inv * v;
-        let alpha_dot = self.secant(st, t, &alpha);
-        let theta = Vector6::from(st.adapt);
-        let z2 = held.nu - alpha;
-        // (R28.7), (R28.8).
-        let tau_c = self.model.m * (-(held.j.tr_mul(&gs)) - p.k2 * z2 + alpha_dot - theta) + held.f;
-        let adapt_rate = (p.adapt_omega * p.adapt_omega) * (z2 - p.adapt_sigma * theta);
-        self.comparison_eval(t, held, e, rho, s, outside, alpha, tau_c, adapt_rate)
-    }
-
-    /// R31, reconstructed ([`super::r31`], Eqs. R31.1-R31.9): shrinking transformation zero in
-    /// the band, time-varying log barrier, backstepping with the analytic `alpha_dot`, observer.
-    fn eval_r31(&self, st: &ControllerState, t: f64, held: &Held) -> Eval {
-        let p = &self.params;
-        let (eta_d, eta_d_dot) = eta_d(t);
-        let e = tracking_error(&held.eta, &eta_d);
-        let (rho, rho_dot) = self.ppf.eval(t);
-        let rho_ddot = self.ppf.second_derivative(t);
-        let (mut z, mut beta, mut w, mut w_e, mut w_t) = (
-            Vector6::zeros(),
-            Vector6::zeros(),
-            Vector6::zeros(),
-            Vector6::zeros(),
-            Vector6::zeros(),
-        );
-        let mut outside = None;
-        for i in 0..6 {
-            let x = self.shrink.apply(e[i], rho, rho_dot, rho_ddot);
-            if x.outside && outside.is_none() {
-                outside = Some(i);
-            }
-            (z[i], beta[i], w[i], w_e[i], w_t[i]) = (x.z, x.beta, x.w, x.w_e, x.w_t);
-        }
-        // (R31.5), (R31.7).
-        let v = eta_d_dot + w;
-        let alpha = held.j_inv * v;
-        let e_dot = held.eta_dot - eta_d_dot;
-        let alpha_dot =
-            held.j_inv * (eta_d_ddot(t) + w_e.component_mul(&e_dot) + w_t) + held.j_inv_dot * v;
-        let z2 = held.nu - alpha;
-        // (R31.8).
-        let mut inner = -(held.j.tr_mul(&beta)) - p.k2 * z2 + alpha_dot;
-        if p.observer_active() {
-            inner -= Vector6::from(st.observer.s1);
-        }
-        let tau_c = self.model.m * inner + held.f;
-        self.comparison_eval(t, held, e, rho, z, outside, alpha, tau_c, Vector6::zeros())
-    }
-
     /// The second filter's input: `tau_c`, or its achievable part (Farrell's magnitude limit).
-    fn filter2_input(&self, tau_c: &Vector6) -> Vector6 {
+    pub(super) fn filter2_input(&self, tau_c: &Vector6) -> Vector6 {
         if self.params.filter2_magnitude_limit {
             self.thrusters.achievable(tau_c)
         } else {
@@ -527,28 +414,27 @@ impl Controller {
     }
 
     /// `q_tau` is formed from `tau_c` (not identically zero): it then holds `-J^T (r2 A)`.
-    fn q_tau_formed(&self) -> bool {
+    pub(super) fn q_tau_formed(&self) -> bool {
         let p = &self.params;
-        p.filter2_active() || p.filter2_magnitude_limit || p.thrust_feedback
+        self.filter2_active() || p.filter2_magnitude_limit || p.thrust_feedback
     }
 
     /// Applies one step's rates to `st`.
     fn advance(&self, st: &mut ControllerState, ev: &Eval, held: &Held, h: f64) {
-        let p = &self.params;
-        if p.filter1_active() {
-            st.filter1.apply(&ev.f1.0, &ev.f1.1, h);
+        if self.filter1_active() {
+            st.filter1.apply(&ev.f1, h);
         }
-        if p.filter2_active() {
-            st.filter2.apply(&ev.f2.0, &ev.f2.1, h);
+        if self.filter2_active() {
+            st.filter2.apply(&ev.f2, h);
         }
         for i in 0..6 {
             st.comp_a[i] += h * ev.a_dot[i];
             st.comp_b[i] += h * ev.b_dot[i];
         }
-        if p.observer_active() {
+        if self.observer_active() {
             st.observer.advance(&self.obs, &ev.obs_rate, &held.nu, h);
         }
-        if p.method == 2 {
+        if self.method == Method::R28 {
             for i in 0..6 {
                 st.adapt[i] += h * ev.adapt_rate[i];
             }
@@ -576,7 +462,7 @@ impl Controller {
             sigma_r[i] = x.sigma_r;
         }
         let z1 = sigma_r - Vector6::from(st.comp_a);
-        let alpha_f = if p.filter1_active() {
+        let alpha_f = if self.filter1_active() {
             st.filter1.output()
         } else {
             ev.alpha
@@ -586,7 +472,7 @@ impl Controller {
         let t1 = m * -(held.j.tr_mul(&r2.component_mul(&z1)));
         let t2 = m * (-p.k_tau * self.zeta.eval6(&(sigma2 - Vector6::from(st.comp_b))));
         let t3 = m * (-p.k2 * sigma2);
-        let t4 = m * ev.f1.0;
+        let t4 = m * ev.f1.x_dot;
         let t6 = if p.observer_enabled {
             -(m * Vector6::from(st.observer.s1))
         } else {

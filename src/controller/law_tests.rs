@@ -212,7 +212,7 @@ fn switches() {
             let t = k as f64 * 0.01;
             let o = c.outputs(t, &eta, &nu);
             assert!(finite_outputs(&o));
-            if !p.filter2_active() {
+            if !c.filter2_active() {
                 assert_eq!(o.tau_ac, o.tau_c);
             }
             if !p.observer_enabled {

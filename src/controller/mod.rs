@@ -10,9 +10,11 @@ pub mod command_filter;
 pub mod compensators;
 pub mod fmu;
 pub mod law;
+pub mod method;
 pub mod observer;
 pub mod params;
 pub mod ppf;
+pub mod proposed;
 pub mod r28;
 pub mod r31;
 pub mod reference;
@@ -22,5 +24,6 @@ pub mod transform;
 pub mod zeta;
 
 pub use law::Controller;
+pub use method::Method;
 pub use params::ControllerParams;
 pub use state::{ControllerState, Outputs};

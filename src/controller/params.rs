@@ -7,6 +7,7 @@
 //! the README: `r5 <= 30` leaves the funnel whatever `r6`, `r5 >= 40` holds at the printed
 //! `r6 = 10`). [`ControllerParams::printed_case1`] / [`ControllerParams::printed_case2`] are the
 //! paper as printed (`r5 = 1`, `r6 = 10`), which leaves the funnel within 2 s.
+use super::method::Method;
 use serde::{Deserialize, Serialize};
 
 /// Every gain and switch of the controller. `Default` is Case 1.
@@ -176,26 +177,6 @@ impl ControllerParams {
         }
     }
 
-    /// The first filter is in the loop (only the proposed method, `method` 1, has it).
-    pub fn filter1_active(&self) -> bool {
-        self.filter1_enabled && self.method == 1
-    }
-
-    /// The second filter is in the loop (only `method` 1).
-    pub fn filter2_active(&self) -> bool {
-        self.filter2_enabled && self.method == 1
-    }
-
-    /// The disturbance observer is in the loop (R28, `method` 2, adapts instead).
-    pub fn observer_active(&self) -> bool {
-        self.observer_enabled && self.method != 2
-    }
-
-    /// The compensators A, B are in the loop (the proposed method, filtered or not).
-    pub fn compensators_active(&self) -> bool {
-        self.compensators_enabled && matches!(self.method, 1 | 4)
-    }
-
     /// Checks every parameter; the message names the first bad one and its value.
     pub fn validate(&self) -> Result<(), String> {
         let finite = [
@@ -255,12 +236,7 @@ impl ControllerParams {
         if self.delta > 1.0 {
             return Err(format!("delta = {} must lie in (0, 1]", self.delta));
         }
-        match self.method {
-            1..=4 => Ok(()),
-            m => Err(format!(
-                "method = {m} must be 1 (proposed), 2 (R28), 3 (R31) or 4 (unfiltered)"
-            )),
-        }
+        Method::try_from(self.method).map(|_| ())
     }
 }
 

@@ -27,7 +27,11 @@
 //! law (R28.8) instead of the proposed method's observer; `omega_a = adapt_omega` (default
 //! `k2/2`, the loop `z2_dot = -k2 z2 + theta_tilde`, `theta_tilde_dot = -gamma z2` critically
 //! damped) and `sigma_a = adapt_sigma` (default 0.01 s) are its only new gains.
+use super::law::{Controller, Eval, Held, Law};
+use super::reference::{eta_d, tracking_error};
+use super::state::ControllerState;
 use super::transform::THETA_MAX;
+use crate::marine::Vector6;
 
 /// The dead-band error of one axis at one instant.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -87,6 +91,38 @@ impl DeadBand {
             s_over_g: s * rho * one_minus,
             outside,
         }
+    }
+}
+
+/// The law of R28 on the engine's pieces (nominal model, secant, unfiltered tail).
+impl Law for DeadBand {
+    /// R28's law (Eqs. R28.1-R28.9): dead-band error of `artanh(e/rho)`,
+    /// adaptive backstepping, `alpha_dot` by the secant over the sample time, unfiltered.
+    fn eval(&self, c: &Controller, st: &ControllerState, t: f64, held: &Held, _h: f64) -> Eval {
+        let p = &c.params;
+        let (eta_d, eta_d_dot) = eta_d(t);
+        let e = tracking_error(&held.eta, &eta_d);
+        let (rho, rho_dot) = c.ppf.eval(t);
+        let (mut s, mut gs, mut v) = (Vector6::zeros(), Vector6::zeros(), Vector6::zeros());
+        let mut outside = None;
+        for i in 0..6 {
+            let x = self.apply(e[i], rho);
+            if x.outside && outside.is_none() {
+                outside = Some(i);
+            }
+            s[i] = x.s;
+            gs[i] = x.g * x.s;
+            // (R28.5) before J^-1.
+            v[i] = eta_d_dot[i] + e[i] * rho_dot / rho - p.k1 * x.s_over_g;
+        }
+        let alpha = held.j_inv * v;
+        let alpha_dot = c.secant(st, t, &alpha);
+        let theta = Vector6::from(st.adapt);
+        let z2 = held.nu - alpha;
+        // (R28.7), (R28.8).
+        let tau_c = c.model.m * (-(held.j.tr_mul(&gs)) - p.k2 * z2 + alpha_dot - theta) + held.f;
+        let adapt_rate = (p.adapt_omega * p.adapt_omega) * (z2 - p.adapt_sigma * theta);
+        c.comparison_eval(t, held, e, rho, s, outside, alpha, tau_c, adapt_rate)
     }
 }
 

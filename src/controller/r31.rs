@@ -28,6 +28,11 @@
 //! `1e-4 s`, not a difference of measurements). `F`, `d_hat` (the disturbance observer) and
 //! `E+` are the proposed method's. `k1`, `k2` are the case's values.
 
+use super::law::{Controller, Eval, Held, Law};
+use super::reference::{eta_d, eta_d_ddot, tracking_error};
+use super::state::ControllerState;
+use crate::marine::Vector6;
+
 /// Largest `|z| / k_b` used: beyond the funnel boundary `z` is clamped here (finite barrier).
 pub const Z_MAX: f64 = 1.0 - 1e-6;
 
@@ -112,6 +117,48 @@ impl Shrink {
             w_t: w_t + hk * sigma * self.theta_t * rho_dot,
             outside,
         }
+    }
+}
+
+/// The law of R31 on the engine's pieces (nominal model, observer, unfiltered tail).
+impl Law for Shrink {
+    /// R31's law (Eqs. R31.1-R31.9): shrinking transformation zero in
+    /// the band, time-varying log barrier, backstepping with the analytic `alpha_dot`, observer.
+    fn eval(&self, c: &Controller, st: &ControllerState, t: f64, held: &Held, _h: f64) -> Eval {
+        let p = &c.params;
+        let (eta_d, eta_d_dot) = eta_d(t);
+        let e = tracking_error(&held.eta, &eta_d);
+        let (rho, rho_dot) = c.ppf.eval(t);
+        let rho_ddot = c.ppf.second_derivative(t);
+        let (mut z, mut beta, mut w, mut w_e, mut w_t) = (
+            Vector6::zeros(),
+            Vector6::zeros(),
+            Vector6::zeros(),
+            Vector6::zeros(),
+            Vector6::zeros(),
+        );
+        let mut outside = None;
+        for i in 0..6 {
+            let x = self.apply(e[i], rho, rho_dot, rho_ddot);
+            if x.outside && outside.is_none() {
+                outside = Some(i);
+            }
+            (z[i], beta[i], w[i], w_e[i], w_t[i]) = (x.z, x.beta, x.w, x.w_e, x.w_t);
+        }
+        // (R31.5), (R31.7).
+        let v = eta_d_dot + w;
+        let alpha = held.j_inv * v;
+        let e_dot = held.eta_dot - eta_d_dot;
+        let alpha_dot =
+            held.j_inv * (eta_d_ddot(t) + w_e.component_mul(&e_dot) + w_t) + held.j_inv_dot * v;
+        let z2 = held.nu - alpha;
+        // (R31.8).
+        let mut inner = -(held.j.tr_mul(&beta)) - p.k2 * z2 + alpha_dot;
+        if c.observer_active() {
+            inner -= Vector6::from(st.observer.s1);
+        }
+        let tau_c = c.model.m * inner + held.f;
+        c.comparison_eval(t, held, e, rho, z, outside, alpha, tau_c, Vector6::zeros())
     }
 }
 

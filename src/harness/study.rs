@@ -291,10 +291,11 @@ fn budget() {
         },
         ControllerParams::case1(),
     ] {
+        let c = Controller::new(&p).unwrap();
         println!(
             "--- filter1 {} filter2 {} r6 {}",
-            p.filter1_active(),
-            p.filter2_active(),
+            c.filter1_active(),
+            c.filter2_active(),
             p.r6
         );
         noise_budget(&p, 1);

@@ -1,0 +1,108 @@
+//! The proposed law (doi 10.3390/jmse11112119, Section 3.2, Eqs. 9-22; `docs/controller.md`):
+//! the error transformation and its funnel, the first command filter on the virtual control
+//! `alpha` (Eq. 12), the control law `tau_c` (Eq. 21), the second command filter (Eq. 20), the
+//! compensators A, B (Eqs. 15, 22) and the observer's model rate. `method` 1 with the filters
+//! on, `method` 4 with both bypassed (`alpha_f_dot` then the secant over the sample time).
+//! Stepped by the engine of [`super::law`].
+use super::command_filter::FilterRates;
+use super::compensators;
+use super::law::{Controller, Eval, Held, Law};
+use super::reference::{eta_d, tracking_error};
+use super::state::ControllerState;
+use super::transform::regularised_reciprocal;
+use crate::marine::Vector6;
+
+/// The proposed law: its constants (transformation, `zeta`) are the engine's.
+#[derive(Clone, Copy, Debug)]
+pub struct Proposed;
+
+impl Law for Proposed {
+    fn eval(&self, c: &Controller, st: &ControllerState, t: f64, held: &Held, h: f64) -> Eval {
+        let p = &c.params;
+        let (eta_d, eta_d_dot) = eta_d(t);
+        let e = tracking_error(&held.eta, &eta_d);
+        let (rho, rho_dot) = c.ppf.eval(t);
+        let comp = p.compensators_enabled;
+        let a = Vector6::from(st.comp_a);
+        let b = Vector6::from(st.comp_b);
+        let (mut sigma_r, mut r2, mut k_terms) =
+            (Vector6::zeros(), Vector6::zeros(), Vector6::zeros());
+        let mut recip = Vector6::zeros();
+        let mut outside = None;
+        for i in 0..6 {
+            let x = c.tr.apply(e[i], st.c[i], rho, rho_dot);
+            if x.outside && outside.is_none() {
+                outside = Some(i);
+            }
+            sigma_r[i] = x.sigma_r;
+            r2[i] = x.r2;
+            recip[i] = regularised_reciprocal(x.r2, p.epsilon_r);
+            k_terms[i] = eta_d_dot[i] - p.k1 * x.sigma_r_over_r2 - x.r1_over_r2;
+        }
+        let z1 = sigma_r - a;
+        // v = eta_d_dot - k1 sigma_r/r2 - k_v zeta(z1)/r2 - r1/r2 (Eq. 14 before J^-1).
+        let v = k_terms - p.k_v * c.zeta.eval6(&z1).component_mul(&recip);
+        let alpha = held.j_inv * v;
+        let (alpha_f, f1) = if c.filter1_active() {
+            (st.filter1.output(), st.filter1.rates(&alpha, h))
+        } else {
+            let x_dot = c.secant(st, t, &alpha);
+            (
+                alpha,
+                FilterRates {
+                    x_dot,
+                    w_dot: Vector6::zeros(),
+                },
+            )
+        };
+        let sigma2 = held.nu - alpha_f;
+        let mut inner = -(held.j.tr_mul(&r2.component_mul(&z1))) - p.k2 * sigma2 + f1.x_dot
+            - p.k_tau * c.zeta.eval6(&(sigma2 - b));
+        if p.observer_enabled {
+            inner -= Vector6::from(st.observer.s1);
+        }
+        // tau_c = M inner + F, with d_hat = M s1 folded into inner.
+        let tau_c = c.model.m * inner + held.f;
+        let tau_in = c.filter2_input(&tau_c);
+        let (tau_ac, f2) = if c.filter2_active() {
+            (st.filter2.output(), st.filter2.rates(&tau_in, h))
+        } else {
+            (tau_in, FilterRates::zero())
+        };
+        // What the plant is taken to receive: tau_ac, or what dead zone and saturation let through.
+        let tau_s = if p.thrust_feedback {
+            c.thrusters.delivered(&tau_ac, p.feedback_dead_zone)
+        } else {
+            tau_ac
+        };
+        let m_inv_tau_ac = c.model.m_inv * tau_s;
+        let (mut a_dot, mut b_dot) = (Vector6::zeros(), Vector6::zeros());
+        if comp {
+            // M^-1 q_tau = M^-1 tau_ac - inner - M^-1 F.
+            let m_inv_q_tau = m_inv_tau_ac - inner - held.m_inv_f;
+            let f_a = -p.k1 * a - p.a1 * c.zeta.eval6(&a);
+            let f_b = -p.k2 * b - p.b1 * c.zeta.eval6(&b) + m_inv_q_tau;
+            let q_ac = alpha_f - alpha;
+            (a_dot, b_dot) =
+                compensators::rates(&held.j, &r2, &a, &b, &q_ac, &f_a, &f_b, c.q_tau_formed(), h);
+        }
+        let obs_rate = m_inv_tau_ac - held.m_inv_f;
+        let adapt_rate = Vector6::zeros();
+        Eval {
+            eta_d,
+            e,
+            rho,
+            sigma_r,
+            outside,
+            alpha,
+            tau_c,
+            tau_ac,
+            f1,
+            f2,
+            a_dot,
+            b_dot,
+            obs_rate,
+            adapt_rate,
+        }
+    }
+}
