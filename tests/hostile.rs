@@ -89,7 +89,7 @@ fn sequence(fz: &mut Fuzz, model: &str) -> usize {
                 ),
                 1 => fmi2EnterInitializationMode(h.c),
                 2 => fmi2ExitInitializationMode(h.c),
-                3 | 4 | 5 => {
+                3..=5 => {
                     let dt = fz.pick(&[
                         0.01,
                         0.01,

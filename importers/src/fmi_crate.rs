@@ -4,7 +4,7 @@
 //! path `"logger"`, level from the status; the category is dropped). A capturing logger is
 //! installed once per process and each instance gets a unique name, so messages are kept per
 //! instance.
-use crate::{LogEntry, Setup, Slave};
+use crate::{Initialize, LogEntry, Setup, Slave, StartValue};
 use fmi::fmi2::Fmi2Res;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
@@ -122,47 +122,10 @@ impl FmiCrateSlave {
         Ok(s)
     }
 
-    /// Sets the start values of `setup`, then setup experiment, enter and exit initialization.
+    /// Sets the start values of `setup`, then setup experiment, enter and exit initialization
+    /// ([`crate::apply_setup`]).
     pub fn initialize(&mut self, setup: &Setup) -> Result<(), String> {
-        for (n, v) in &setup.reals {
-            let vr = self.value_references(std::slice::from_ref(n))?;
-            check(
-                &mut self.warned,
-                self.instance.set_real(&vr, &[*v]),
-                &format!("fmi2SetReal({n})"),
-            )?;
-        }
-        for (n, v) in &setup.integers {
-            let vr = self.value_references(std::slice::from_ref(n))?;
-            check(
-                &mut self.warned,
-                self.instance.set_integer(&vr, &[*v]),
-                &format!("fmi2SetInteger({n})"),
-            )?;
-        }
-        for (n, v) in &setup.booleans {
-            let vr = self.value_references(std::slice::from_ref(n))?;
-            check(
-                &mut self.warned,
-                self.instance.set_boolean(&vr, &[*v as i32]),
-                &format!("fmi2SetBoolean({n})"),
-            )?;
-        }
-        check(
-            &mut self.warned,
-            Common::setup_experiment(&mut self.instance, None, setup.start_time, setup.stop_time),
-            "fmi2SetupExperiment",
-        )?;
-        check(
-            &mut self.warned,
-            Common::enter_initialization_mode(&mut self.instance),
-            "fmi2EnterInitializationMode",
-        )?;
-        check(
-            &mut self.warned,
-            Common::exit_initialization_mode(&mut self.instance),
-            "fmi2ExitInitializationMode",
-        )
+        crate::apply_setup(self, setup)
     }
 
     /// The instance, for calls the [`Slave`] trait does not cover.
@@ -255,5 +218,31 @@ impl Slave for FmiCrateSlave {
             .filter(|(n, _)| *n == self.name)
             .map(|(_, e)| e.clone())
             .collect()
+    }
+}
+
+impl Initialize for FmiCrateSlave {
+    fn set_start(&mut self, vrs: &[u32], value: StartValue, call: &str) -> Result<(), String> {
+        let status = match value {
+            StartValue::Real(v) => self.instance.set_real(vrs, &[v]),
+            StartValue::Integer(v) => self.instance.set_integer(vrs, &[v]),
+            StartValue::Boolean(v) => self.instance.set_boolean(vrs, &[v as i32]),
+        };
+        check(&mut self.warned, status, call)
+    }
+
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), String> {
+        let status = Common::setup_experiment(&mut self.instance, None, start, stop);
+        check(&mut self.warned, status, "fmi2SetupExperiment")
+    }
+
+    fn enter_initialization_mode(&mut self) -> Result<(), String> {
+        let status = Common::enter_initialization_mode(&mut self.instance);
+        check(&mut self.warned, status, "fmi2EnterInitializationMode")
+    }
+
+    fn exit_initialization_mode(&mut self) -> Result<(), String> {
+        let status = Common::exit_initialization_mode(&mut self.instance);
+        check(&mut self.warned, status, "fmi2ExitInitializationMode")
     }
 }

@@ -2,7 +2,7 @@
 //!
 //! fmi-rs passes the FMU's messages to a [`Logger`] of ours through `componentEnvironment`, so
 //! each instance has its own message list.
-use crate::{LogEntry, Setup, Slave};
+use crate::{Initialize, LogEntry, Setup, Slave, StartValue};
 use fmi_rs::fmi2::log::Logger;
 use fmi_rs::fmi2::types::{fmi2Boolean, fmi2Status};
 use fmi_rs::fmi2::{CS, FMU2};
@@ -75,7 +75,7 @@ impl FmiRsSlave {
     /// values of `setup`, calls `fmi2SetupExperiment`, `fmi2EnterInitializationMode` and
     /// `fmi2ExitInitializationMode`.
     pub fn load(fmu: &Path, instance_name: &str, setup: &Setup) -> Result<Self, String> {
-        let s = Self::instantiate(fmu, instance_name, setup.logging_on)?;
+        let mut s = Self::instantiate(fmu, instance_name, setup.logging_on)?;
         s.initialize(setup)?;
         Ok(s)
     }
@@ -127,48 +127,10 @@ impl FmiRsSlave {
         Ok(s)
     }
 
-    /// Sets the start values of `setup`, then setup experiment, enter and exit initialization.
-    pub fn initialize(&self, setup: &Setup) -> Result<(), String> {
-        for (n, v) in &setup.reals {
-            let vr = self.value_references(std::slice::from_ref(n))?;
-            check(
-                &self.warned,
-                self.fmu.setReal(&vr, &[*v]),
-                &format!("fmi2SetReal({n})"),
-            )?;
-        }
-        for (n, v) in &setup.integers {
-            let vr = self.value_references(std::slice::from_ref(n))?;
-            check(
-                &self.warned,
-                self.fmu.setInteger(&vr, &[*v]),
-                &format!("fmi2SetInteger({n})"),
-            )?;
-        }
-        for (n, v) in &setup.booleans {
-            let vr = self.value_references(std::slice::from_ref(n))?;
-            check(
-                &self.warned,
-                self.fmu.setBoolean(&vr, &[*v as fmi2Boolean]),
-                &format!("fmi2SetBoolean({n})"),
-            )?;
-        }
-        check(
-            &self.warned,
-            self.fmu
-                .setupExperiment(None, setup.start_time, setup.stop_time),
-            "fmi2SetupExperiment",
-        )?;
-        check(
-            &self.warned,
-            self.fmu.enterInitializationMode(),
-            "fmi2EnterInitializationMode",
-        )?;
-        check(
-            &self.warned,
-            self.fmu.exitInitializationMode(),
-            "fmi2ExitInitializationMode",
-        )
+    /// Sets the start values of `setup`, then setup experiment, enter and exit initialization
+    /// ([`crate::apply_setup`]).
+    pub fn initialize(&mut self, setup: &Setup) -> Result<(), String> {
+        crate::apply_setup(self, setup)
     }
 
     /// The instance, for calls the [`Slave`] trait does not cover.
@@ -243,5 +205,31 @@ impl Slave for FmiRsSlave {
             .lock()
             .unwrap_or_else(|e| e.into_inner())
             .clone()
+    }
+}
+
+impl Initialize for FmiRsSlave {
+    fn set_start(&mut self, vrs: &[u32], value: StartValue, call: &str) -> Result<(), String> {
+        let status = match value {
+            StartValue::Real(v) => self.fmu.setReal(vrs, &[v]),
+            StartValue::Integer(v) => self.fmu.setInteger(vrs, &[v]),
+            StartValue::Boolean(v) => self.fmu.setBoolean(vrs, &[v as fmi2Boolean]),
+        };
+        check(&self.warned, status, call)
+    }
+
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), String> {
+        let status = self.fmu.setupExperiment(None, start, stop);
+        check(&self.warned, status, "fmi2SetupExperiment")
+    }
+
+    fn enter_initialization_mode(&mut self) -> Result<(), String> {
+        let status = self.fmu.enterInitializationMode();
+        check(&self.warned, status, "fmi2EnterInitializationMode")
+    }
+
+    fn exit_initialization_mode(&mut self) -> Result<(), String> {
+        let status = self.fmu.exitInitializationMode();
+        check(&self.warned, status, "fmi2ExitInitializationMode")
     }
 }

@@ -1,6 +1,6 @@
 //! Loads the packaged FMUs (`dist/*.fmu`) through third-party Rust FMI 2.0 importers and runs
 //! them with one importer-independent master, so that the importers can be compared with each
-//! other and with the in-process simulation ([`odin_fmu::plant::Simulation`]).
+//! other and with the in-process simulation ([`odin_fmu::plant::Plant`]).
 //!
 //! - [`Slave`]: what the master needs from a Co-Simulation instance;
 //! - [`fmi_crate::FmiCrateSlave`]: the `fmi` crate (jondo2010/rust-fmi);
@@ -9,7 +9,7 @@
 //!   at every communication point so that runs can be compared bitwise ([`first_difference`]);
 //! - [`reference`](mod@reference): the same runs in-process, and a stand-in controller.
 //!
-//! The wiring and the master algorithm are those of `shared/design/interface.md`.
+//! The wiring and the master algorithm are those of `docs/interface.md`.
 pub mod fmi_crate;
 pub mod fmi_rs;
 pub mod reference;
@@ -175,6 +175,49 @@ pub trait Slave {
     fn warning_calls(&self) -> Vec<String> {
         vec![]
     }
+}
+
+/// One start value of a [`Setup`], as [`Initialize::set_start`] receives it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum StartValue {
+    /// `fmi2SetReal`.
+    Real(f64),
+    /// `fmi2SetInteger`.
+    Integer(i32),
+    /// `fmi2SetBoolean`.
+    Boolean(bool),
+}
+
+/// The initialization calls as one importer makes them; [`apply_setup`] orders them. Each
+/// returns `Err` with the failed call's message.
+pub trait Initialize: Slave {
+    /// Sets one start value; `call` names the call for the message (e.g. `"fmi2SetReal(k1)"`).
+    fn set_start(&mut self, vrs: &[u32], value: StartValue, call: &str) -> Result<(), String>;
+    /// `fmi2SetupExperiment(tolerance undefined, start, stop)`.
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), String>;
+    /// `fmi2EnterInitializationMode`.
+    fn enter_initialization_mode(&mut self) -> Result<(), String>;
+    /// `fmi2ExitInitializationMode`.
+    fn exit_initialization_mode(&mut self) -> Result<(), String>;
+}
+
+/// Sets the start values of `setup` (Reals, then Integers, then Booleans, each looked up by the
+/// importer's own model-description parser), then setup experiment, enter and exit
+/// initialization: the one sequence every adapter runs.
+pub fn apply_setup<S: Initialize + ?Sized>(slave: &mut S, setup: &Setup) -> Result<(), String> {
+    let starts = (setup.reals.iter())
+        .map(|(n, v)| (n, StartValue::Real(*v), "fmi2SetReal"))
+        .chain((setup.integers.iter()).map(|(n, v)| (n, StartValue::Integer(*v), "fmi2SetInteger")))
+        .chain(
+            (setup.booleans.iter()).map(|(n, v)| (n, StartValue::Boolean(*v), "fmi2SetBoolean")),
+        );
+    for (n, value, call) in starts {
+        let vr = slave.value_references(std::slice::from_ref(n))?;
+        slave.set_start(&vr, value, &format!("{call}({n})"))?;
+    }
+    slave.setup_experiment(setup.start_time, setup.stop_time)?;
+    slave.enter_initialization_mode()?;
+    slave.exit_initialization_mode()
 }
 
 /// Runs `f` on `slave`; fails with the slave's log when it returns an error.

@@ -73,10 +73,11 @@ unsafe fn text(s: Fmi2String) -> Option<String> {
         .map(str::to_owned)
 }
 
-/// The host's arrays as slices; NULL is an error unless the count is 0.
-unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Failure> {
+/// Checks a host array of `n` elements at `p`: NULL is an error unless `n` is 0, and so is an
+/// implausible length. `Ok(false)` for an empty array (whose pointer is never read).
+fn check_array<T>(p: *const T, n: usize, what: &str) -> Result<bool, Failure> {
     if n == 0 {
-        return Ok(&[]);
+        return Ok(false);
     }
     if p.is_null() {
         return Err(Failure::error(format!(
@@ -87,24 +88,23 @@ unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Fai
         return Err(Failure::error(format!(
             "{what} has an implausible length {n}"
         )));
+    }
+    Ok(true)
+}
+
+/// The host's array as a slice ([`check_array`]'s rules).
+unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Failure> {
+    if !check_array(p, n, what)? {
+        return Ok(&[]);
     }
     // SAFETY: the host promises n valid elements.
     Ok(unsafe { std::slice::from_raw_parts(p, n) })
 }
 
+/// The host's output array as a mutable slice ([`check_array`]'s rules).
 unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Failure> {
-    if n == 0 {
+    if !check_array(p, n, what)? {
         return Ok(&mut []);
-    }
-    if p.is_null() {
-        return Err(Failure::error(format!(
-            "{what} is NULL but its length is {n}"
-        )));
-    }
-    if n > (1 << 24) {
-        return Err(Failure::error(format!(
-            "{what} has an implausible length {n}"
-        )));
     }
     // SAFETY: the host promises n writable elements.
     Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
@@ -300,6 +300,26 @@ unsafe fn set<T: Copy>(
     })
 }
 
+/// The body of the three scalar getters: `convert` takes a value of the getter's type (the
+/// layer checked the type of every value reference before).
+unsafe fn get_scalars<T>(
+    c: Fmi2Component,
+    function: &str,
+    ty: &str,
+    (vr, n, out): (*const u32, usize, *mut T),
+    convert: fn(&Value) -> Option<T>,
+) -> c_int {
+    unsafe {
+        get(c, function, ty, vr, n, out, |_, vals, out| {
+            for (o, v) in out.iter_mut().zip(&vals) {
+                if let Some(x) = convert(v) {
+                    *o = x;
+                }
+            }
+        })
+    }
+}
+
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetReal(
     c: Fmi2Component,
@@ -307,15 +327,7 @@ pub unsafe extern "C" fn fmi2GetReal(
     n: usize,
     value: *mut f64,
 ) -> c_int {
-    unsafe {
-        get(c, "fmi2GetReal", "Real", vr, n, value, |_, vals, out| {
-            for (o, v) in out.iter_mut().zip(vals) {
-                if let Value::Real(x) = v {
-                    *o = x;
-                }
-            }
-        })
-    }
+    unsafe { get_scalars(c, "fmi2GetReal", "Real", (vr, n, value), |v| v.as_real()) }
 }
 
 #[unsafe(no_mangle)]
@@ -325,23 +337,8 @@ pub unsafe extern "C" fn fmi2GetInteger(
     n: usize,
     value: *mut Fmi2Integer,
 ) -> c_int {
-    unsafe {
-        get(
-            c,
-            "fmi2GetInteger",
-            "Integer",
-            vr,
-            n,
-            value,
-            |_, vals, out| {
-                for (o, v) in out.iter_mut().zip(vals) {
-                    if let Value::Integer(x) = v {
-                        *o = x;
-                    }
-                }
-            },
-        )
-    }
+    let integer = |v: &Value| v.as_integer();
+    unsafe { get_scalars(c, "fmi2GetInteger", "Integer", (vr, n, value), integer) }
 }
 
 #[unsafe(no_mangle)]
@@ -351,23 +348,8 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     n: usize,
     value: *mut Fmi2Boolean,
 ) -> c_int {
-    unsafe {
-        get(
-            c,
-            "fmi2GetBoolean",
-            "Boolean",
-            vr,
-            n,
-            value,
-            |_, vals, out| {
-                for (o, v) in out.iter_mut().zip(vals) {
-                    if let Value::Boolean(b) = v {
-                        *o = b as Fmi2Boolean;
-                    }
-                }
-            },
-        )
-    }
+    let boolean = |v: &Value| v.as_boolean().map(Fmi2Boolean::from);
+    unsafe { get_scalars(c, "fmi2GetBoolean", "Boolean", (vr, n, value), boolean) }
 }
 
 #[unsafe(no_mangle)]

@@ -39,6 +39,30 @@ impl Value {
             Value::String(_) => "String",
         }
     }
+
+    /// The number of a Real.
+    pub fn as_real(&self) -> Option<f64> {
+        match self {
+            Value::Real(x) => Some(*x),
+            _ => None,
+        }
+    }
+
+    /// The number of an Integer.
+    pub fn as_integer(&self) -> Option<i32> {
+        match self {
+            Value::Integer(x) => Some(*x),
+            _ => None,
+        }
+    }
+
+    /// The truth of a Boolean.
+    pub fn as_boolean(&self) -> Option<bool> {
+        match self {
+            Value::Boolean(b) => Some(*b),
+            _ => None,
+        }
+    }
 }
 
 /// One model variable.

@@ -409,8 +409,8 @@ fn methods() {
                     "{cn} method {method} seed {seed}: {:?}",
                     tr.stopped
                 );
-                for i in 0..8 {
-                    scis[i] += m.scis[i] / n as f64;
+                for (s, x) in scis.iter_mut().zip(&m.scis) {
+                    *s += x / n as f64;
                 }
                 sscs += m.sscs / n as f64;
                 sum_r += m.max_ratio / n as f64;
