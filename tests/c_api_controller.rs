@@ -1,5 +1,5 @@
 //! The C API of the RegionTrackingController FMU in-process: parameter checks, non-finite
-//! inputs, the funnel flag, state round trips and reset (issue 3, items 3, 4, 6).
+//! inputs, the funnel flag, state round trips and reset.
 mod common;
 use common::*;
 use odin_fmu::fmi::exports::*;
@@ -173,7 +173,7 @@ fn state_round_trips_and_reset_are_bitwise() {
 #[test]
 fn outputs_depend_on_the_inputs_at_the_same_instant() {
     // Before the first step the filter states are seeded from the measurement just set, so u
-    // follows it with no start-up jump (controller.md s.8).
+    // follows it with no start-up jump (`docs/controller.md`: start-up).
     let h = ready();
     let meas = h.vrs("eta_meas", 6);
     let u = h.vrs("u", 8);

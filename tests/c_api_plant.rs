@@ -1,5 +1,5 @@
 //! The C API of the OdinAuv FMU in-process: calling sequence, argument checks, state
-//! snapshots, reset and threads (issue 2, item 6).
+//! snapshots, reset and threads.
 mod common;
 use common::*;
 use odin_fmu::fmi::exports::*;

@@ -1,4 +1,4 @@
-//! Communication steps of 5 ms and 20 ms against 10 ms (issue 6, item 7): measurement noise
+//! Communication steps of 5 ms and 20 ms against 10 ms: measurement noise
 //! and current are the same whatever the step, and the closed loop agrees within measured bounds.
 use odin_fmu::controller::ControllerParams;
 use odin_fmu::harness::closed_loop;

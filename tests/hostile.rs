@@ -2,7 +2,7 @@
 //! negative and zero steps, random value references, NULL pointers, garbage serialized
 //! states) against both FMUs through the C API. No call may crash, every status must be a
 //! valid `fmi2Status`, and every call rejected with an error must say why in the log
-//! (issue 6, item 3). `HOSTILE_SEQUENCES` sets the count per FMU (default 10,000); CI also
+//! with a message. `HOSTILE_SEQUENCES` sets the count per FMU (default 10,000); CI also
 //! runs this binary under valgrind memcheck (tests/native/test_hostile_valgrind.py).
 mod common;
 use common::*;

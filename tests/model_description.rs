@@ -1,5 +1,5 @@
 //! The committed `modelDescription/*.xml` equal the XML generated from the Rust variable tables,
-//! and the tables themselves are sound (issue 2, item 3).
+//! and the tables themselves are sound.
 use odin_fmu::fmi::variables::{Causality, UNITS, Value, guid};
 use odin_fmu::fmi::xml;
 use odin_fmu::models;

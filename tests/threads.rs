@@ -1,9 +1,9 @@
 //! Eight plant and eight controller instances stepped concurrently from eight threads (as dask's
-//! thread scheduler does) equal eight sequential runs bitwise (issue 6, item 5).
+//! thread scheduler does) equal eight sequential runs bitwise.
 mod common;
 use common::*;
 
-/// A closed loop through the C API (interface.md's master algorithm); returns eta and u per step.
+/// A closed loop through the C API (the `docs/interface.md` master algorithm); returns eta and u per step.
 fn closed_loop(seed: i32, steps: usize) -> Vec<Vec<f64>> {
     let plant = Host::new("OdinAuv");
     let ctrl = Host::new("RegionTrackingController");

@@ -29,9 +29,9 @@ pub const TRAJECTORY_DIR_VAR: &str = "ODIN_TRAJECTORY_DIR";
 /// `examples/odin_cosim.py`).
 pub const DIST_VAR: &str = "ODIN_DIST";
 
-/// Default experiment of interface.md: communication step, s.
+/// Default experiment of `docs/interface.md`: communication step, s.
 pub const H: f64 = 0.01;
-/// Default experiment of interface.md: number of communication steps (100 s).
+/// Default experiment of `docs/interface.md`: number of communication steps (100 s).
 pub const STEPS: usize = 10_000;
 
 /// The workspace root (`CARGO_MANIFEST_DIR/..`).
@@ -142,7 +142,7 @@ pub struct Setup {
 }
 
 impl Default for Setup {
-    /// interface.md's default experiment, start values unchanged, debug logging off.
+    /// the `docs/interface.md` default experiment, start values unchanged, debug logging off.
     fn default() -> Self {
         Self {
             start_time: 0.0,
@@ -408,7 +408,7 @@ impl std::fmt::Display for LoopFailure {
     }
 }
 
-/// The closed loop of interface.md, `n` communication steps of `h` from `t = 0`:
+/// The closed loop of `docs/interface.md`, `n` communication steps of `h` from `t = 0`:
 /// at each `t_k = k h` (computed, not accumulated) read the plant's `eta_meas`, `nu_meas`, set
 /// them on the controller, read the controller's `u`, set it on the plant, then `doStep(t_k, h)`
 /// on the plant and then the controller. Records the plant's `eta` at every `t_k` (`k = 0..=n`)

@@ -1,4 +1,4 @@
-//! The closed loop of interface.md (plant.eta_meas/nu_meas -> ctrl, ctrl.u -> plant) through
+//! The closed loop of `docs/interface.md` (plant.eta_meas/nu_meas -> ctrl, ctrl.u -> plant) through
 //! both importers, with the plant's eta recorded at every communication point and compared
 //! bitwise across importers.
 use importers::fmi_crate::FmiCrateSlave;

@@ -71,7 +71,7 @@ impl Importer for FmiCrateSlave {
     }
 }
 
-/// The interface of interface.md parses with the crate's strict schema (unknown attributes and
+/// The interface of `docs/interface.md` parses with the crate's strict schema (unknown attributes and
 /// elements are errors there) and every contract variable is found.
 #[test]
 fn model_description_is_accepted() {

@@ -1,4 +1,4 @@
-//! The `RegionTrackingController` FMU: the controller's variable table (names of interface.md)
+//! The `RegionTrackingController` FMU: the controller's variable table (names of `docs/interface.md`)
 //! and its model hooks.
 use super::{Controller, ControllerParams, Outputs};
 use crate::fmi::encoding::{decode, encode};

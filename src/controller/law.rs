@@ -1,4 +1,4 @@
-//! The control law of paper Eqs. 9-22 in the reading of controller.md s.3-s.8, as a stepped
+//! The control law of paper Eqs. 9-22 in the reading of `docs/controller.md`, as a stepped
 //! controller: `outputs(t, eta, nu)` and `do_step(t, h, eta, nu)`.
 //!
 //! ```text
@@ -21,7 +21,7 @@
 //! With the first filter bypassed (`filter1_enabled = false` or `method = 4`) `alpha_f = alpha`
 //! and `alpha_f_dot` is the secant `(alpha(t) - alpha(t_prev)) / (t - t_prev)` from the value at
 //! the previous communication point: the difference over the sample time that an unfiltered
-//! discrete backstepping controller takes (controller.md s.9). A difference over the inner step
+//! discrete backstepping controller takes (`docs/controller.md`: comparison methods). A difference over the inner step
 //! would divide each new measurement's noise by 1 ms instead of the sample time and hold that
 //! spike in `u` for the whole communication step.
 //!
@@ -213,7 +213,7 @@ impl Controller {
     }
 
     /// The outputs at `t` for the inputs at `t`. Before the first [`Self::do_step`] the states
-    /// are (re)seeded from these inputs (controller.md s.8).
+    /// are (re)seeded from these inputs (`docs/controller.md`: start-up).
     pub fn outputs(&mut self, t: f64, eta_meas: &Vector6, nu_meas: &Vector6) -> Outputs {
         let held = self.held(eta_meas, nu_meas);
         if !self.state.seeded {

@@ -2,7 +2,7 @@
 use super::*;
 use approx::assert_relative_eq;
 
-/// The paper's initial state (odin-plant.md): `eta(0)`, `nu(0) = J^-1 eta_dot(0)`.
+/// The paper's initial state (`docs/model.md`): `eta(0)`, `nu(0) = J^-1 eta_dot(0)`.
 fn initial() -> (Vector6, Vector6) {
     use std::f64::consts::PI;
     let eta = Vector6::new(1.0, 1.0, -1.0, PI / 18.0, PI / 18.0, PI / 9.0);

@@ -1,10 +1,14 @@
-//! The region-tracking controller of the paper (Section 3.2) and the comparison methods.
+//! The region-tracking controller of the paper (doi 10.3390/jmse11112119, Section 3.2) and the
+//! comparison methods. Depends on [`crate::marine`] only, never on the plant.
 //!
-//! Pure math, no FMI: [`ppf`] (Eq. 3), [`transform`] (Eqs. 5, 8, 11), [`zeta`] (Eq. 14),
-//! [`command_filter`] (Eqs. 12, 20), [`observer`] (controller.md s.5), [`mod@reference`] (`eta_d`),
-//! [`params`] (the gains of Section 4.2), [`compensators`] (Eqs. 15, 22), [`state`] and [`law`]
-//! (Eqs. 9-22 assembled into a stepped controller; with the reconstructed comparison methods
-//! [`r28`] and [`r31`] on the same nominal model, observer and allocation).
+//! Pure math, no FMI (but [`fmu`], the FMU's variable table and hooks): [`ppf`] (Eq. 3),
+//! [`transform`] (Eqs. 5, 8, 11), [`zeta`] (Eq. 14), [`command_filter`] (Eqs. 12, 20),
+//! [`observer`] (`docs/controller.md`: the observer), [`mod@reference`] (`eta_d`), [`params`]
+//! (the gains of Section 4.2), [`compensators`] (Eqs. 15, 22), [`thrust`] (the controller's
+//! thrust model), [`state`]. [`law`] is the stepping engine ([`Controller`]: seeding, inner
+//! steps, rates applied); it runs one `Law` per [`Method`], each in its own file:
+//! [`proposed`] (Eqs. 9-22; methods 1 and 4) and the reconstructed comparison methods [`r28`]
+//! and [`r31`] on the same nominal model, observer and allocation.
 //! The in-process closed loop against the plant is [`crate::harness`], outside the controller.
 pub mod command_filter;
 pub mod compensators;

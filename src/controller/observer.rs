@@ -1,4 +1,4 @@
-//! The finite-time disturbance observer (controller.md s.5; a substitute for the paper's
+//! The finite-time disturbance observer (`docs/controller.md`: the observer; a substitute for the paper's
 //! ref. 48): Levant's robust differentiator on the velocity dynamics, per axis,
 //!
 //! ```text

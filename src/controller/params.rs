@@ -1,5 +1,6 @@
 //! The controller's parameters: the gains of paper Section 4.2 (Case 1 and Case 2), the
-//! substitutes of controller.md s.7, the working second-filter gains (issue 3), with checks.
+//! substitutes of `docs/controller.md`: gains, the working second-filter gain `r5` (the printed one
+//! cannot follow `tau_c`), with checks.
 //!
 //! [`ControllerParams::case1`] / [`ControllerParams::case2`] are the working defaults: the
 //! paper's structure and gains except one number, the square-root gain `r5` of Eq. 20, raised
@@ -54,7 +55,7 @@ pub struct ControllerParams {
     pub p_exp: f64,
     /// `omega` of `zeta^P`.
     pub omega: f64,
-    /// `L` of the disturbance observer (substitute, controller.md s.5).
+    /// `L` of the disturbance observer (substitute, `docs/controller.md`: the observer).
     pub observer_l: f64,
     /// `eps_r` of the regularised reciprocal `r2 / (r2^2 + eps_r^2)` (not in the paper).
     pub epsilon_r: f64,
@@ -154,7 +155,7 @@ impl ControllerParams {
     }
 
     /// Case 2, working default: [`Self::case1`] with a narrower funnel and higher gains
-    /// (interface.md).
+    /// (`docs/interface.md`).
     pub fn case2() -> Self {
         Self::case2_of(Self::case1())
     }

@@ -1,5 +1,5 @@
-//! Comparison method R28 (paper ref. 28), **reconstructed from the paper's description**
-//! (Section 2.1, Section 3.1.2 and Fig. 2a; controller.md s.9): prescribed performance in the
+//! Comparison method R28 (ref. 28 of the paper, doi 10.3390/jmse11112119), **reconstructed from the paper's description**
+//! (Section 2.1, Section 3.1.2 and Fig. 2a; `docs/controller.md`: comparison methods): prescribed performance in the
 //! error transformation, region tracking through a piecewise (dead-band) Lyapunov function,
 //! adaptive backstepping, the control law sent to the thrusters unfiltered. Per axis, with the
 //! symmetric funnel (`delta = 1`, the cases' setting):

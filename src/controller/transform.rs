@@ -1,5 +1,5 @@
 //! The error transformation of paper Eqs. 5 and 8 with its exact partial derivatives
-//! (controller.md s.2), per axis.
+//! (`docs/controller.md`: the error transformation), per axis.
 //!
 //! `theta = 2 e / ((1 + delta) rho) + c`, `sigma = artanh(theta)`,
 //! `sigma_r = eps sign(sigma) (|sigma| - sigma_max)^2` outside the band `|sigma| <= sigma_max`

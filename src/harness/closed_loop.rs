@@ -1,4 +1,4 @@
-//! The controller and the plant in one process, with the master algorithm of interface.md:
+//! The controller and the plant in one process, with the master algorithm of `docs/interface.md`:
 //! at `t_k = k h` read the plant's measurements, get the controller's `u` for them, set it on
 //! the plant, step both. Records the tracking error, the funnel and the thrust.
 use crate::controller::Controller;
@@ -41,7 +41,7 @@ pub struct Metrics {
     pub first_exit_axis: Option<usize>,
     /// First time the controller reported `constraint_violated` (from measured errors).
     pub first_violation_reported: Option<f64>,
-    /// `SCIS_i = sum_k |u_s,i[k] - u_s,i[k-1]|` per thruster (controller.md s.10), N.
+    /// `SCIS_i = sum_k |u_s,i[k] - u_s,i[k-1]|` per thruster (`docs/controller.md`: comparison metrics), N.
     pub scis: [f64; 8],
     /// `sum_k sum_i u_s,i[k]^2`, N^2 (Tables 1, 2 report it in 1e7 N^2).
     pub sscs: f64,
@@ -147,7 +147,7 @@ mod tests {
     #[test]
     fn unfiltered_ablation_holds_the_funnel() {
         // Both command filters bypassed (method 4): the funnel holds on the default plant (noise,
-        // current, fault on), as in the independent prototype (controller.md s.11).
+        // current, fault on), as in the independent prototype (`docs/controller.md`: reproduction).
         for p in [ControllerParams::case1(), ControllerParams::case2()] {
             let tr = run(
                 &PlantParams::default(),
@@ -264,7 +264,7 @@ mod tests {
     #[test]
     fn printed_gains_leave_the_funnel_with_finite_outputs() {
         // The paper's r5 = 1, r6 = 10: tau_ac cannot follow tau_c, the heave overshoots out of
-        // the funnel within 2 s (issue 3). The controller keeps running: finite, flagged.
+        // the funnel within 2 s. The controller keeps running: finite, flagged.
         for p in [
             ControllerParams::printed_case1(),
             ControllerParams::printed_case2(),

@@ -1,5 +1,5 @@
-//! Diagnostic sweeps of the closed loop for issue 3 ("the finding"): the table of the report,
-//! the noise budget of `tau_c` and time traces. Ignored tests only; release mode.
+//! Diagnostic sweeps of the closed loop behind the working `r5` (the printed second filter cannot
+//! follow `tau_c`): the gain table, the noise budget of `tau_c` and time traces. Ignored tests only; release mode.
 use super::closed_loop::run;
 use crate::controller::Controller;
 use crate::controller::ControllerParams;
@@ -186,7 +186,7 @@ fn cases() -> [(&'static str, ControllerParams); 2] {
     ]
 }
 
-/// The report's table: `cargo test --release --lib study::table -- --ignored --nocapture`
+/// The report's table: `cargo test --release --lib harness::study::table -- --ignored --nocapture`
 /// (`CASE=1` or `2` for one case; `SEEDS=n`, default 20).
 #[test]
 #[ignore]
@@ -280,7 +280,7 @@ fn table() {
     }
 }
 
-/// Where the noise in `tau_c` comes from: `cargo test --release --lib study::budget -- --ignored --nocapture`.
+/// Where the noise in `tau_c` comes from: `cargo test --release --lib harness::study::budget -- --ignored --nocapture`.
 #[test]
 #[ignore]
 fn budget() {
@@ -366,9 +366,9 @@ fn robustness() {
     }
 }
 
-/// Issue 5: SCIS (per thruster and total), SSCS and margin of methods 1..=4, both cases, means
+/// The comparison of Tables 1 and 2: SCIS (per thruster and total), SSCS and margin of methods 1..=4, both cases, means
 /// over seeds 1..=SEEDS (default 20):
-/// `cargo test --release --lib study::methods -- --ignored --nocapture` (`NOISE=0`: measurement
+/// `cargo test --release --lib harness::study::methods -- --ignored --nocapture` (`NOISE=0`: measurement
 /// noise off, to see how much of each method's SCIS the noise makes; `OBSERVER=0`: observer off).
 #[test]
 #[ignore]

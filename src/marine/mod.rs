@@ -1,4 +1,5 @@
-//! Marine-craft math in Fossen's notation, shared by the plant and the controller's nominal model.
+//! Marine-craft math in Fossen's notation and ODIN's vehicle facts ([`odin`]: `M`, `C`, `D`,
+//! `g`, `E`; [`thrusters`]: dead zone and saturation), shared by the plant and the controller.
 pub mod kinematics;
 pub mod odin;
 pub mod thrusters;

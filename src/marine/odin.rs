@@ -5,7 +5,7 @@
 use super::{Matrix3, Matrix6, Matrix6x8, Matrix8x6, Vector3, Vector6, smtrx};
 use serde::{Deserialize, Serialize};
 
-/// Physical parameters. `Default` is the S1 set of `odin-plant.md` (a substitute: sphere
+/// Physical parameters. `Default` is the S1 set of `docs/model.md` (a substitute: sphere
 /// physics sized to ODIN, since the paper's cited numbers could not be found).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct OdinParams {
@@ -118,7 +118,7 @@ impl OdinModel {
         coriolis_force(&self.m_a, nu_r)
     }
 
-    /// `D(nu_r) nu_r` with linear and quadratic diagonal damping (odin-plant.md).
+    /// `D(nu_r) nu_r` with linear and quadratic diagonal damping (`docs/model.md`).
     pub fn damping(&self, nu_r: &Vector6) -> Vector6 {
         Vector6::from_fn(|i, _| (self.d_lin[i] + self.d_quad[i] * nu_r[i].abs()) * nu_r[i])
     }

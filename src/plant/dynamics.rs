@@ -15,7 +15,7 @@ pub fn nu(x: &State) -> Vector6 {
     x.fixed_rows::<6>(6).into_owned()
 }
 
-/// The body-frame current `nu_c = [R_zyx^T V_c (cos psi_c, sin psi_c, 0); 0]` (odin-plant.md).
+/// The body-frame current `nu_c = [R_zyx^T V_c (cos psi_c, sin psi_c, 0); 0]` (`docs/model.md`).
 pub fn current_body(eta: &Vector6, speed: f64, direction: f64) -> Vector6 {
     current_body_at(&Attitude::of(eta), speed, direction)
 }

@@ -1,5 +1,5 @@
 //! Ocean current (Gauss-Markov speed, random-walk direction) and filtered measurement noise,
-//! sampled on fixed grids so that both depend only on time and seed (odin-plant.md).
+//! sampled on fixed grids so that both depend only on time and seed (`docs/model.md`).
 use crate::rng::Rng;
 use serde::{Deserialize, Serialize};
 
@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 const STREAM_CURRENT: u64 = 1;
 const STREAM_NOISE: u64 = 2;
 
-/// Ocean current parameters (paper Section 4.1 (3), interpretation of odin-plant.md).
+/// Ocean current parameters (paper Section 4.1 (3), interpretation of `docs/model.md`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct CurrentParams {
     /// Gauss-Markov rate `mu`, 1/s (2).
@@ -43,7 +43,7 @@ impl Default for CurrentParams {
     }
 }
 
-/// Measurement-noise parameters (paper Section 4.1 (4), interpretation of odin-plant.md).
+/// Measurement-noise parameters (paper Section 4.1 (4), interpretation of `docs/model.md`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct NoiseParams {
     /// Variance of the white noise on `eta` (0.05).

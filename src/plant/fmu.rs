@@ -1,4 +1,4 @@
-//! The `OdinAuv` FMU: the plant's variable table (names of interface.md) and its model hooks.
+//! The `OdinAuv` FMU: the plant's variable table (names of `docs/interface.md`) and its model hooks.
 use super::{Plant, PlantParams, PlantState};
 use crate::fmi::encoding::{decode, encode};
 use crate::fmi::params::{self, Param, boolean, integer, real};
@@ -19,7 +19,7 @@ pub struct Layout {
     pub params: u32,
 }
 
-/// Every number of odin-plant.md, with its source.
+/// Every number of `docs/model.md`, with its source.
 #[rustfmt::skip]
 pub const PARAMETERS: &[Param<PlantParams>] = &[
     real("m", "kg", "Mass (S1 substitute: often quoted ODIN mass)", |p| &mut p.odin.m),

@@ -1,5 +1,5 @@
-//! The ODIN AUV plant: parameters, the simulation (RK4 at a fixed step inside each
-//! communication step, inputs held) and its FMU [`OdinAuv`].
+//! The ODIN AUV plant (`docs/model.md`): parameters, the [`Plant`] (RK4 at a fixed step inside
+//! each communication step, inputs held) and its FMU [`OdinAuv`].
 pub mod dynamics;
 pub mod environment;
 pub mod fmu;
@@ -15,7 +15,7 @@ use environment::{Current, CurrentParams, Noise, NoiseParams};
 use serde::{Deserialize, Serialize};
 use thrusters::{Fault, ThrusterLimits};
 
-/// Every number of the plant; `Default` is the set of odin-plant.md (S1 and the paper's set-up).
+/// Every number of the plant; `Default` is the set of `docs/model.md` (S1 and the paper's set-up).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PlantParams {
     /// Vehicle physics (S1).
@@ -161,8 +161,8 @@ impl PlantParams {
     }
 }
 
-/// The vehicle in its environment, stepped in time. No FMI here: tests and the in-process
-/// closed loop use it directly.
+/// The plant: the vehicle in its environment, stepped in time. No FMI here: the FMU
+/// [`OdinAuv`], tests and the in-process closed loop ([`crate::harness`]) use it.
 #[derive(Clone, Debug)]
 pub struct Plant {
     params: PlantParams,

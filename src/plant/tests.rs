@@ -1,4 +1,4 @@
-//! Dynamics against analytic results (issue 2, item 6).
+//! Dynamics against analytic results.
 use super::*;
 use crate::marine::Vector8;
 

@@ -37,7 +37,7 @@ impl Default for Fault {
 impl Fault {
     /// `k_f(t)`: 0 before `t_start`; a ramp to `k_final` with ripple until `t_full`; then
     /// `k_final` with ripple. As printed the ramp is `(t - 30)` (negative on [20, 30)) and the
-    /// last ripple `sin(pi/(t - 50))` is singular: the continuous reading of odin-plant.md.
+    /// last ripple `sin(pi/(t - 50))` is singular: the continuous reading of `docs/model.md`.
     pub fn k_f(&self, t: f64) -> f64 {
         if t < self.t_start {
             0.0

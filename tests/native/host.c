@@ -1,6 +1,6 @@
 /* A minimal native FMI 2.0 Co-Simulation master in C: loads the two FMUs' shared libraries,
- * wires them as interface.md says and runs the closed loop, with a real variadic logger.
- * Used under valgrind memcheck (issue 6, item 4) and as a check that the C ABI is what a C
+ * wires them as `docs/interface.md` says and runs the closed loop, with a real variadic logger.
+ * Used under valgrind memcheck and as a check that the C ABI is what a C
  * host expects. Usage: host PLANT.so PLANT_GUID CTRL.so CTRL_GUID STOP_TIME [CSV_OUT] */
 #include <dlfcn.h>
 #include <stdarg.h>
@@ -78,7 +78,7 @@ int main(int argc, char **argv) {
     plant.c = plant.instantiate("plant", 1, argv[2], NULL, &cb, 0, 0);
     ctrl.c = ctrl.instantiate("controller", 1, argv[4], NULL, &cb, 0, 0);
     if (!plant.c || !ctrl.c) { fprintf(stderr, "instantiate failed\n"); return 3; }
-    /* Value references of interface.md, as the generated modelDescription.xml numbers them:
+    /* Value references of `docs/interface.md`, as the generated modelDescription.xml numbers them:
      * plant u[1..8] = 0..7, eta_meas 20..25, nu_meas 26..31, eta 8..13;
      * controller eta_meas 0..5, nu_meas 6..11, u 12..19. */
     fmi2ValueReference p_u[8], p_meas[12], p_eta[6], c_meas[12], c_u[8];

@@ -44,7 +44,7 @@ pub trait Importer: Slave + Sized {
     fn free_states(&mut self, _saved: Self::State, _restored: Self::State) {}
 }
 
-/// The variables of interface.md's contract.
+/// The variables of the `docs/interface.md` contract.
 pub fn contract_variables() -> Vec<String> {
     [
         indexed("u", 8),
