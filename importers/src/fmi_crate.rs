@@ -113,19 +113,7 @@ impl FmiCrateSlave {
             name,
             warned: vec![],
         };
-        if s.messages().iter().any(LogEntry::is_complaint) {
-            return Err(format!(
-                "fmi2Instantiate logged complaints:\n{}",
-                crate::format_log(&s.messages())
-            ));
-        }
-        Ok(s)
-    }
-
-    /// Sets the start values of `setup`, then setup experiment, enter and exit initialization
-    /// ([`crate::apply_setup`]).
-    pub fn initialize(&mut self, setup: &Setup) -> Result<(), String> {
-        crate::apply_setup(self, setup)
+        crate::without_complaints(s)
     }
 
     /// The instance, for calls the [`Slave`] trait does not cover.

@@ -199,6 +199,23 @@ pub trait Initialize: Slave {
     fn enter_initialization_mode(&mut self) -> Result<(), String>;
     /// `fmi2ExitInitializationMode`.
     fn exit_initialization_mode(&mut self) -> Result<(), String>;
+
+    /// Sets the start values of `setup`, then setup experiment, enter and exit initialization
+    /// ([`apply_setup`]).
+    fn initialize(&mut self, setup: &Setup) -> Result<(), String> {
+        apply_setup(self, setup)
+    }
+}
+
+/// `slave` as instantiated, unless `fmi2Instantiate` logged a complaint (a warning or worse).
+pub fn without_complaints<S: Slave>(slave: S) -> Result<S, String> {
+    if slave.messages().iter().any(LogEntry::is_complaint) {
+        return Err(format!(
+            "fmi2Instantiate logged complaints:\n{}",
+            format_log(&slave.messages())
+        ));
+    }
+    Ok(slave)
 }
 
 /// Sets the start values of `setup` (Reals, then Integers, then Booleans, each looked up by the

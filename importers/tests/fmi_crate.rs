@@ -27,7 +27,7 @@ impl Importer for FmiCrateSlave {
     }
 
     fn initialize(&mut self, setup: &Setup) -> Result<(), String> {
-        FmiCrateSlave::initialize(self, setup)
+        importers::apply_setup(self, setup)
     }
 
     fn version_and_types_platform(&self) -> (String, String) {

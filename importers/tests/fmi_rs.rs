@@ -30,7 +30,7 @@ impl Importer for FmiRsSlave {
     }
 
     fn initialize(&mut self, setup: &Setup) -> Result<(), String> {
-        FmiRsSlave::initialize(self, setup)
+        importers::apply_setup(self, setup)
     }
 
     fn version_and_types_platform(&self) -> (String, String) {

@@ -4,9 +4,8 @@ use super::{Controller, ControllerParams, Outputs};
 use crate::fmi::encoding::{decode, encode};
 use crate::fmi::params::{self, Param, boolean, integer, real};
 use crate::fmi::variables::{Store, VarTable, Variable};
-use crate::fmi::{self, HookResult, Model, ModelInfo};
+use crate::fmi::{HookResult, Model};
 use crate::marine::Vector6;
-use std::sync::OnceLock;
 
 /// First value references of the blocks.
 #[derive(Clone, Copy, Debug)]
@@ -132,27 +131,13 @@ fn table() -> (Vec<Variable>, Layout) {
     )
 }
 
-/// The layout of the table.
-pub fn layout() -> Layout {
-    static L: OnceLock<Layout> = OnceLock::new();
-    fmi::layout_of(&L, table)
-}
-
-/// The model's static facts.
-pub fn info() -> ModelInfo {
-    ModelInfo::new(
-        "RegionTrackingController",
-        "Command-filter-based region-tracking control for the ODIN AUV (J. Mar. Sci. Eng. 2023), with comparison methods",
-        table().0,
-        || {
-            Box::new(RegionTrackingController {
-                ctrl: None,
-                layout: layout(),
-            })
-        },
-        (0.0, 100.0, 0.01),
-        include_str!("equations.html"),
-    )
+crate::model_info! {
+    identifier: "RegionTrackingController",
+    description: "Command-filter-based region-tracking control for the ODIN AUV (J. Mar. Sci. Eng. 2023), with comparison methods",
+    table: table,
+    new: || Box::new(RegionTrackingController { ctrl: None, layout: layout() }),
+    default_experiment: (0.0, 100.0, 0.01),
+    equations: include_str!("equations.html"),
 }
 
 /// The warning for a first measurement outside the funnel, if it is.

@@ -3,7 +3,8 @@
 //!
 //! The layer names no model. A model plugs in behind [`Model`], describes itself with a
 //! [`ModelInfo`] (its [`variables`] table, parameters through [`params`]) and encodes its state
-//! with [`encoding`]; that is the whole model-facing API. The composition root registers the
+//! with [`encoding`]; with [`crate::model_info!`] for its `layout()` and `info()`, that is the
+//! whole model-facing API. The composition root registers the
 //! models with [`crate::export_models!`], and `fmi2Instantiate` finds them through
 //! [`registered`]. The rest ([`exports`], `instance`, [`states`], [`xml`]) is the layer's own.
 pub mod encoding;
@@ -15,7 +16,6 @@ pub mod types;
 pub mod variables;
 pub mod xml;
 
-use std::sync::OnceLock;
 use variables::{Store, Variable};
 
 /// What a model tells the layer: the result of a hook, with at most one warning to log.
@@ -83,10 +83,38 @@ impl ModelInfo {
     }
 }
 
-/// The layout half of a model's `table()`, computed once and kept in `cell`: the first value
-/// references of its variable blocks, which the model's hooks read and write by.
-pub fn layout_of<L: Copy>(cell: &'static OnceLock<L>, table: fn() -> (Vec<Variable>, L)) -> L {
-    *cell.get_or_init(|| table().1)
+/// Defines a model module's `layout()` (the first value references of the blocks of its
+/// `table()`, computed once) and `info()` (its [`ModelInfo`], the variables from the same
+/// `table()`). `table` is a `fn() -> (Vec<Variable>, Layout)`; `new` makes a fresh model and
+/// may call `layout()`.
+#[macro_export]
+macro_rules! model_info {
+    (
+        identifier: $identifier:expr,
+        description: $description:expr,
+        table: $table:path,
+        new: $new:expr,
+        default_experiment: $experiment:expr,
+        equations: $equations:expr $(,)?
+    ) => {
+        /// The layout of the table (built once).
+        pub fn layout() -> Layout {
+            static L: ::std::sync::OnceLock<Layout> = ::std::sync::OnceLock::new();
+            *L.get_or_init(|| $table().1)
+        }
+
+        /// The model's static facts.
+        pub fn info() -> $crate::fmi::ModelInfo {
+            $crate::fmi::ModelInfo::new(
+                $identifier,
+                $description,
+                $table().0,
+                $new,
+                $experiment,
+                $equations,
+            )
+        }
+    };
 }
 
 /// The models this library serves, as registered by [`crate::export_models!`] at the

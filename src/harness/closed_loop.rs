@@ -169,31 +169,7 @@ mod tests {
     /// 100 s with noise, current and fault on. Seeds 1..=3 here; 1..=20 in
     /// [`defaults_hold_the_funnel_20_seeds`].
     fn defaults_hold(seeds: std::ops::RangeInclusive<i32>) {
-        for p in [ControllerParams::case1(), ControllerParams::case2()] {
-            for seed in seeds.clone() {
-                let tr = run(
-                    &PlantParams {
-                        seed,
-                        ..PlantParams::default()
-                    },
-                    &p,
-                    100.0,
-                    0.01,
-                )
-                .unwrap();
-                let m = &tr.metrics;
-                assert!(
-                    tr.stopped.is_none() && m.first_exit.is_none(),
-                    "seed {seed} {p:?}: {m:?}"
-                );
-                assert!(
-                    m.max_ratio <= 0.9,
-                    "seed {seed}, rho_final {}: {m:?}",
-                    p.rho_final
-                );
-                assert!(m.first_violation_reported.is_none(), "seed {seed}: {m:?}");
-            }
-        }
+        holds(1, seeds, 0.9);
     }
 
     #[test]
@@ -208,9 +184,10 @@ mod tests {
         defaults_hold(1..=20);
     }
 
-    /// The reconstructed comparison methods (2 R28, 3 R31) with the case gains hold the funnel:
-    /// `max |e|/rho <= bound` after 1 s over 100 s, noise, current and fault on.
-    fn comparison_holds(method: i32, seeds: std::ops::RangeInclusive<i32>, bound: f64) {
+    /// `method` (1 proposed; the reconstructed comparison methods 2 R28, 3 R31) with the case
+    /// gains holds the funnel: `max |e|/rho <= bound` after 1 s over 100 s, noise, current and
+    /// fault on, no funnel exit reported.
+    fn holds(method: i32, seeds: std::ops::RangeInclusive<i32>, bound: f64) {
         for p in [ControllerParams::case1(), ControllerParams::case2()] {
             let p = ControllerParams { method, ..p };
             for seed in seeds.clone() {
@@ -244,12 +221,12 @@ mod tests {
 
     #[test]
     fn r28_holds_the_funnel() {
-        comparison_holds(2, 1..=3, 0.9);
+        holds(2, 1..=3, 0.9);
     }
 
     #[test]
     fn r31_holds_the_funnel() {
-        comparison_holds(3, 1..=3, 0.9);
+        holds(3, 1..=3, 0.9);
     }
 
     /// `cargo test --release --lib comparison_methods_hold_the_funnel_20_seeds -- --ignored`.
@@ -257,8 +234,8 @@ mod tests {
     #[test]
     #[ignore]
     fn comparison_methods_hold_the_funnel_20_seeds() {
-        comparison_holds(2, 1..=20, 1.0);
-        comparison_holds(3, 1..=20, 0.9);
+        holds(2, 1..=20, 1.0);
+        holds(3, 1..=20, 0.9);
     }
 
     #[test]

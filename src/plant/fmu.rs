@@ -3,9 +3,8 @@ use super::{Plant, PlantParams, PlantState};
 use crate::fmi::encoding::{decode, encode};
 use crate::fmi::params::{self, Param, boolean, integer, real};
 use crate::fmi::variables::{Store, VarTable, Variable};
-use crate::fmi::{self, HookResult, Model, ModelInfo};
+use crate::fmi::{HookResult, Model};
 use crate::marine::Vector8;
-use std::sync::OnceLock;
 
 /// First value references of the blocks (the table below is their only source).
 #[derive(Clone, Copy, Debug)]
@@ -163,27 +162,13 @@ fn table() -> (Vec<Variable>, Layout) {
     )
 }
 
-/// The layout of the table.
-pub fn layout() -> Layout {
-    static L: OnceLock<Layout> = OnceLock::new();
-    fmi::layout_of(&L, table)
-}
-
-/// The model's static facts.
-pub fn info() -> ModelInfo {
-    ModelInfo::new(
-        "OdinAuv",
-        "ODIN AUV, 6 DOF (Fossen), eight thrusters with dead zone, saturation and a T2 fault, ocean current and measurement noise",
-        table().0,
-        || {
-            Box::new(OdinAuv {
-                sim: None,
-                layout: layout(),
-            })
-        },
-        (0.0, 100.0, 0.01),
-        include_str!("equations.html"),
-    )
+crate::model_info! {
+    identifier: "OdinAuv",
+    description: "ODIN AUV, 6 DOF (Fossen), eight thrusters with dead zone, saturation and a T2 fault, ocean current and measurement noise",
+    table: table,
+    new: || Box::new(OdinAuv { sim: None, layout: layout() }),
+    default_experiment: (0.0, 100.0, 0.01),
+    equations: include_str!("equations.html"),
 }
 
 /// The plant FMU's model: a [`Plant`] once initialized.
