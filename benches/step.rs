@@ -3,6 +3,7 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use odin_fmu::fmi::exports::*;
 use odin_fmu::fmi::types::CallbackFunctions;
+use odin_fmu::fmi2Instantiate;
 use odin_fmu::marine::Vector8;
 use odin_fmu::model;
 use odin_fmu::plant::{Plant, PlantParams};

@@ -13,12 +13,13 @@
 //! Layers and call chain (`docs/architecture.md`):
 //!
 //! ```text
-//! C host -> fmi::exports        34 extern "C" fmi2* shims: pointers, the one state guard
-//!                               (fmi::states), panic guard, status conversion
+//! C host -> fmi::exports        33 extern "C" fmi2* shims: pointers, the one state guard
+//!                               (fmi::states), panic guard, status conversion; the 34th,
+//!                               fmi2Instantiate, comes from export_models! below and calls
+//!                               fmi::exports::instantiate(models(), ..)
 //!        -> fmi::instance       Instance: calling sequence, argument checks, logging, the
 //!                               variable Store, FMU state snapshots and serialization, reset
-//!        -> dyn fmi::Model      found by GUID in fmi::registered(), i.e. the models()
-//!                               registered below
+//!        -> dyn fmi::Model      the registered model with the host's GUID
 //!        -> plant::fmu::OdinAuv, controller::fmu::RegionTrackingController
 //!                               variable tables and hooks, on fmi's model-facing API only
 //!                               (Model, ModelInfo, Store, Variable tables, params, encoding)
@@ -42,8 +43,8 @@ pub mod rng;
 
 /// Registers the models this library serves, in the spirit of rust-fmi's `export_fmu!`: each
 /// argument is a `fn() -> fmi::ModelInfo`. Defines, at the place of the call, `models()` (every
-/// registered model, built once, in order), `model(identifier)`, and the registry symbol that
-/// [`fmi::registered`] looks up. Called once, here.
+/// registered model, built once, in order), `model(identifier)`, and the C export
+/// `fmi2Instantiate`, which picks among `models()` by GUID. Called once, here.
 #[macro_export]
 macro_rules! export_models {
     ($($info:path),+ $(,)?) => {
@@ -59,11 +60,35 @@ macro_rules! export_models {
             models().iter().find(|m| m.identifier == identifier)
         }
 
-        /// The registry [`fmi::registered`]($crate::fmi::registered) calls.
-        #[doc(hidden)]
+        /// `fmi2Instantiate`: the registered model with the host's GUID
+        /// ([`fmi::exports::instantiate`]($crate::fmi::exports::instantiate)).
+        ///
+        /// # Safety
+        /// As FMI 2.0 says: NULL or NUL-terminated strings, `functions` NULL or valid.
+        #[allow(non_snake_case)]
         #[unsafe(no_mangle)]
-        pub fn odin_fmu_registered_models() -> &'static [$crate::fmi::ModelInfo] {
-            models()
+        pub unsafe extern "C" fn fmi2Instantiate(
+            instance_name: $crate::fmi::types::Fmi2String,
+            fmu_type: ::std::ffi::c_int,
+            guid: $crate::fmi::types::Fmi2String,
+            resource_location: $crate::fmi::types::Fmi2String,
+            functions: *const $crate::fmi::types::CallbackFunctions,
+            visible: $crate::fmi::types::Fmi2Boolean,
+            logging_on: $crate::fmi::types::Fmi2Boolean,
+        ) -> $crate::fmi::types::Fmi2Component {
+            // SAFETY: the host's arguments, passed on unchanged.
+            unsafe {
+                $crate::fmi::exports::instantiate(
+                    models(),
+                    instance_name,
+                    fmu_type,
+                    guid,
+                    resource_location,
+                    functions,
+                    visible,
+                    logging_on,
+                )
+            }
         }
     };
 }

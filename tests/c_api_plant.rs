@@ -4,6 +4,7 @@ mod common;
 use common::*;
 use odin_fmu::fmi::exports::*;
 use odin_fmu::fmi::states::{ALL_STATES, Call, State};
+use odin_fmu::fmi2Instantiate;
 use std::ffi::c_int;
 
 /// Runs `steps` communication steps of 0.01 s from `k0` with thrust `u` and returns the outputs.

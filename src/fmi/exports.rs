@@ -1,7 +1,10 @@
-//! The 34 `fmi2*` C entry points: thin shims that check pointers, run the one state guard,
-//! catch panics and convert results to `fmi2Status`. Nothing else is exported.
+//! The `fmi2*` C entry points: thin shims that check pointers, run the one state guard, catch
+//! panics and convert results to `fmi2Status`. 33 are here; the 34th, `fmi2Instantiate`, is
+//! defined by [`crate::export_models!`] over its registry and calls [`instantiate`]. Nothing
+//! else is exported.
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
+use super::ModelInfo;
 use super::instance::{CallResult, Failure, INSTANCE_MAGIC, Instance, Snapshot};
 use super::states::Call;
 use super::types::*;
@@ -154,8 +157,16 @@ fn log_without_instance(functions: &CallbackFunctions, name: &str, message: &str
     }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2Instantiate(
+/// The body of `fmi2Instantiate` over the models a library serves: the model with the host's
+/// GUID, Co-Simulation only. The export itself is defined by [`crate::export_models!`] at the
+/// composition root, which passes its registry here (so this layer names no model).
+///
+/// # Safety
+/// The arguments of `fmi2Instantiate` as a host passes them: NULL or NUL-terminated strings,
+/// `functions` NULL or a valid callback struct.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn instantiate(
+    models: &'static [ModelInfo],
     instance_name: Fmi2String,
     fmu_type: c_int,
     guid: Fmi2String,
@@ -181,10 +192,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let Some(guid) = (unsafe { text(guid) }) else {
             return fail("GUID is NULL".into());
         };
-        let Some(info) = super::registered().iter().find(|m| m.guid == guid) else {
+        let Some(info) = models.iter().find(|m| m.guid == guid) else {
             return fail(format!(
                 "unknown GUID {guid}: this library serves {}",
-                super::registered()
+                models
                     .iter()
                     .map(|m| format!("{} {}", m.identifier, m.guid))
                     .collect::<Vec<_>>()

@@ -5,8 +5,8 @@
 //! [`ModelInfo`] (its [`variables`] table, parameters through [`params`]) and encodes its state
 //! with [`encoding`]; with [`crate::model_info!`] for its `layout()` and `info()`, that is the
 //! whole model-facing API. The composition root registers the
-//! models with [`crate::export_models!`], and `fmi2Instantiate` finds them through
-//! [`registered`]. The rest ([`exports`], `instance`, [`states`], [`xml`]) is the layer's own.
+//! models with [`crate::export_models!`], which defines `fmi2Instantiate` over them (the
+//! body is [`exports::instantiate`]). The rest ([`exports`], `instance`, [`states`], [`xml`]) is the layer's own.
 pub mod encoding;
 pub mod exports;
 pub(crate) mod instance;
@@ -115,18 +115,6 @@ macro_rules! model_info {
             )
         }
     };
-}
-
-/// The models this library serves, as registered by [`crate::export_models!`] at the
-/// composition root; `fmi2Instantiate` looks them up by GUID.
-pub fn registered() -> &'static [ModelInfo] {
-    unsafe extern "Rust" {
-        // Defined by `export_models!`.
-        fn odin_fmu_registered_models() -> &'static [ModelInfo];
-    }
-    // SAFETY: `export_models!` defines this symbol with exactly this signature; a library
-    // without it, or with two, fails to link.
-    unsafe { odin_fmu_registered_models() }
 }
 
 /// Log categories (`LogCategories` in the XML), in order.

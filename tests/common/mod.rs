@@ -5,6 +5,7 @@ use odin_fmu::fmi::ModelInfo;
 use odin_fmu::fmi::exports::*;
 use odin_fmu::fmi::types::{CallbackFunctions, Fmi2Component, Logger};
 use odin_fmu::fmi::variables::find;
+use odin_fmu::fmi2Instantiate;
 use odin_fmu::model;
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::sync::Mutex;
