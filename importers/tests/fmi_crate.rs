@@ -71,8 +71,8 @@ impl Importer for FmiCrateSlave {
     }
 }
 
-/// The interface of `docs/interface.md` parses with the crate's strict schema (unknown attributes and
-/// elements are errors there) and every contract variable is found.
+/// The interface of `docs/interface.md` parses with the crate's strict schema (unknown
+/// attributes and elements are errors there) and every contract variable is found.
 #[test]
 fn model_description_is_accepted() {
     let s = <FmiCrateSlave as Importer>::instantiate("md", false);

@@ -1,5 +1,5 @@
-//! The `RegionTrackingController` FMU: the controller's variable table (names of `docs/interface.md`)
-//! and its model hooks.
+//! The `RegionTrackingController` FMU: the controller's variable table (names of
+//! `docs/interface.md`) and its model hooks.
 use super::{Controller, ControllerParams, Outputs};
 use crate::fmi::encoding::{decode, encode};
 use crate::fmi::params::{self, Param, boolean, integer, real};

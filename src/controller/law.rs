@@ -21,16 +21,17 @@
 //! With the first filter bypassed (`filter1_enabled = false` or `method = 4`) `alpha_f = alpha`
 //! and `alpha_f_dot` is the secant `(alpha(t) - alpha(t_prev)) / (t - t_prev)` from the value at
 //! the previous communication point: the difference over the sample time that an unfiltered
-//! discrete backstepping controller takes (`docs/controller.md`: comparison methods). A difference over the inner step
-//! would divide each new measurement's noise by 1 ms instead of the sample time and hold that
-//! spike in `u` for the whole communication step.
+//! discrete backstepping controller takes (`docs/controller.md`: comparison methods). A
+//! difference over the inner step would divide each new measurement's noise by 1 ms instead of
+//! the sample time and hold that spike in `u` for the whole communication step.
 //!
-//! The engine runs one [`Law`] per [`Method`], each in its own file: [`super::proposed`]
-//! (methods 1 and 4), and the reconstructed comparison methods [`super::r28`] (2) and
-//! [`super::r31`] (3), which bring their own transformations and laws on the same pieces as the proposed method: the inputs' [`Held`] quantities (nominal model `F`, `M`, `J`),
-//! the observer (R31; R28 adapts instead), the thrust feedback switch and the allocation
-//! `u = E+ tau_ac`, with `tau_ac = tau_c` (no filters, no compensators). R28's `alpha_dot` is the
-//! same secant over the sample time as the bypassed first filter's.
+//! The engine runs one [`Law`] per [`Method`], each in its own file: [`super::proposed`] (the
+//! equations above; methods 1 and 4), and the reconstructed comparison methods [`super::r28`]
+//! (2) and [`super::r31`] (3), which bring their own transformations and laws on the same
+//! pieces as the proposed method: the inputs' [`Held`] quantities (nominal model `F`, `M`,
+//! `J`), the observer (R31; R28 adapts instead), the thrust feedback switch and the allocation
+//! `u = E+ tau_ac`, with `tau_ac = tau_c` (no filters, no compensators). R28's `alpha_dot` is
+//! the same secant over the sample time as the bypassed first filter's.
 use super::command_filter::FilterRates;
 use super::method::Method;
 use super::observer::{Observer, ObserverGains};

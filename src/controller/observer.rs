@@ -1,5 +1,5 @@
-//! The finite-time disturbance observer (`docs/controller.md`: the observer; a substitute for the paper's
-//! ref. 48): Levant's robust differentiator on the velocity dynamics, per axis,
+//! The finite-time disturbance observer (`docs/controller.md`: the observer; a substitute for the
+//! paper's ref. 48): Levant's robust differentiator on the velocity dynamics, per axis,
 //!
 //! ```text
 //! s0_dot = M^-1 (tau - F) + v0,   v0 = -1.5 L^(1/2) |s0 - nu|^(1/2) sign(s0 - nu) + s1

@@ -1,4 +1,5 @@
-//! The prescribed performance function `rho(t)` of paper Eq. 3, in closed form (`docs/controller.md`: the funnel).
+//! The prescribed performance function `rho(t)` of paper Eq. 3, in closed form
+//! (`docs/controller.md`: the funnel).
 //!
 //! With `kappa = q1/q2` (the paper's `tau`) and `kappa lambda = rho0^kappa / T`, Eq. 3
 //! `(rho0^kappa - kappa lambda t)^(1/kappa) + rho_T` reduces to

@@ -1,8 +1,8 @@
-//! Comparison method R28 (ref. 28 of the paper, doi 10.3390/jmse11112119), **reconstructed from the paper's description**
-//! (Section 2.1, Section 3.1.2 and Fig. 2a; `docs/controller.md`: comparison methods): prescribed performance in the
-//! error transformation, region tracking through a piecewise (dead-band) Lyapunov function,
-//! adaptive backstepping, the control law sent to the thrusters unfiltered. Per axis, with the
-//! symmetric funnel (`delta = 1`, the cases' setting):
+//! Comparison method R28 (ref. 28 of the paper, doi 10.3390/jmse11112119), **reconstructed from the
+//! paper's description** (Section 2.1, Section 3.1.2 and Fig. 2a; `docs/controller.md`: comparison
+//! methods): prescribed performance in the error transformation, region tracking through a
+//! piecewise (dead-band) Lyapunov function, adaptive backstepping, the control law sent to the
+//! thrusters unfiltered. Per axis, with the symmetric funnel (`delta = 1`, the cases' setting):
 //!
 //! ```text
 //! xi = e / rho,   eps = artanh(xi),   b = artanh(theta_t)                                  (R28.1)

@@ -1,8 +1,9 @@
-//! Comparison method R31 (ref. 31 of the paper, doi 10.3390/jmse11112119), **reconstructed from the paper's description**
-//! (Section 2.1, Section 3.1.2 and Fig. 2b; `docs/controller.md`: comparison methods): region tracking in the error
-//! transformation (a nonlinear map that shrinks the error and is zero inside the band), the
-//! performance constraint through a barrier Lyapunov function on the transformed error,
-//! backstepping, no command filters. Per axis (`sigma = sign(e)`, `a = |e| - theta_t rho`):
+//! Comparison method R31 (ref. 31 of the paper, doi 10.3390/jmse11112119), **reconstructed from the
+//! paper's description** (Section 2.1, Section 3.1.2 and Fig. 2b; `docs/controller.md`: comparison
+//! methods): region tracking in the error transformation (a nonlinear map that shrinks the error
+//! and is zero inside the band), the performance constraint through a barrier Lyapunov function on
+//! the transformed error, backstepping, no command filters. Per axis (`sigma = sign(e)`, `a = |e| -
+//! theta_t rho`):
 //!
 //! ```text
 //! z = sigma a^2 / (2 rho)  for a > 0,   z = 0  inside the band |e| <= theta_t rho           (R31.1)
