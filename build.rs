@@ -4,7 +4,7 @@ fn main() {
     match std::env::var("CARGO_CFG_TARGET_OS").as_deref() {
         Ok("linux") => {
             // fmpy dlcloses the library in fmi2FreeInstance; keep it mapped so that no code or
-            // thread-local destructor of ours can be called after the unmap (docs: fmi.md).
+            // thread-local destructor of ours can be called after the unmap (`docs/fmi.md`).
             // ELF only: the PE linkers (mingw's ld, lld) reject `-z`.
             println!("cargo:rustc-cdylib-link-arg=-Wl,-z,nodelete");
         }

@@ -1,9 +1,10 @@
 //! The C API of the OdinAuv FMU in-process: calling sequence, argument checks, state
-//! snapshots, reset and threads (issue 2, item 6).
+//! snapshots, reset and threads.
 mod common;
 use common::*;
 use odin_fmu::fmi::exports::*;
 use odin_fmu::fmi::states::{ALL_STATES, Call, State};
+use odin_fmu::fmi2Instantiate;
 use std::ffi::c_int;
 
 /// Runs `steps` communication steps of 0.01 s from `k0` with thrust `u` and returns the outputs.
@@ -164,7 +165,7 @@ fn wrong_guid_or_type_gives_null_and_a_message() {
             .iter()
             .any(|m| m.2.contains("unknown GUID {not-a-guid}"))
     );
-    let guid = std::ffi::CString::new(odin_fmu::fmi::model("OdinAuv").unwrap().guid).unwrap();
+    let guid = std::ffi::CString::new(odin_fmu::model("OdinAuv").unwrap().guid).unwrap();
     let c = unsafe { fmi2Instantiate(c"x".as_ptr(), 0, guid.as_ptr(), std::ptr::null(), &f, 0, 0) };
     assert!(c.is_null());
     assert!(

@@ -1,9 +1,10 @@
-//! The `RegionTrackingController` FMU: the controller's variable table (names of interface.md)
-//! and its model hooks.
+//! The `RegionTrackingController` FMU: the controller's variable table (names of
+//! `docs/interface.md`) and its model hooks.
 use super::{Controller, ControllerParams, Outputs};
+use crate::fmi::encoding::{decode, encode};
 use crate::fmi::params::{self, Param, boolean, integer, real};
-use crate::fmi::variables::{Store, VarTable, Variable, guid};
-use crate::fmi::{HookResult, Model, ModelInfo, instance};
+use crate::fmi::variables::{Store, VarTable, Variable};
+use crate::fmi::{HookResult, Model};
 use crate::marine::Vector6;
 
 /// First value references of the blocks.
@@ -130,30 +131,13 @@ fn table() -> (Vec<Variable>, Layout) {
     )
 }
 
-/// The layout of the table.
-pub fn layout() -> Layout {
-    static L: std::sync::OnceLock<Layout> = std::sync::OnceLock::new();
-    *L.get_or_init(|| table().1)
-}
-
-/// The model's static facts.
-pub fn info() -> ModelInfo {
-    let vars = table().0;
-    ModelInfo {
-        identifier: "RegionTrackingController",
-        name: "RegionTrackingController",
-        guid: Box::leak(guid("RegionTrackingController", &vars).into_boxed_str()),
-        description: "Command-filter-based region-tracking control for the ODIN AUV (J. Mar. Sci. Eng. 2023), with comparison methods",
-        variables: vars,
-        new: || {
-            Box::new(RegionTrackingController {
-                ctrl: None,
-                layout: layout(),
-            })
-        },
-        default_experiment: (0.0, 100.0, 0.01),
-        equations: include_str!("equations.html"),
-    }
+crate::model_info! {
+    identifier: "RegionTrackingController",
+    description: "Command-filter-based region-tracking control for the ODIN AUV (J. Mar. Sci. Eng. 2023), with comparison methods",
+    table: table,
+    new: || Box::new(RegionTrackingController { ctrl: None, layout: layout() }),
+    default_experiment: (0.0, 100.0, 0.01),
+    equations: include_str!("equations.html"),
 }
 
 /// The warning for a first measurement outside the funnel, if it is.
@@ -249,11 +233,11 @@ impl Model for RegionTrackingController {
     }
 
     fn save(&self) -> Vec<u8> {
-        self.ctrl.as_ref().map(instance::encode).unwrap_or_default()
+        self.ctrl.as_ref().map(encode).unwrap_or_default()
     }
 
     fn restore(&mut self, bytes: &[u8]) -> Result<(), String> {
-        self.ctrl = Some(instance::decode(bytes)?);
+        self.ctrl = Some(decode(bytes)?);
         Ok(())
     }
 

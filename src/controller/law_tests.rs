@@ -2,7 +2,7 @@
 use super::*;
 use approx::assert_relative_eq;
 
-/// The paper's initial state (odin-plant.md): `eta(0)`, `nu(0) = J^-1 eta_dot(0)`.
+/// The paper's initial state (`docs/model.md`): `eta(0)`, `nu(0) = J^-1 eta_dot(0)`.
 fn initial() -> (Vector6, Vector6) {
     use std::f64::consts::PI;
     let eta = Vector6::new(1.0, 1.0, -1.0, PI / 18.0, PI / 18.0, PI / 9.0);
@@ -212,7 +212,7 @@ fn switches() {
             let t = k as f64 * 0.01;
             let o = c.outputs(t, &eta, &nu);
             assert!(finite_outputs(&o));
-            if !p.filter2_active() {
+            if !c.filter2_active() {
                 assert_eq!(o.tau_ac, o.tau_c);
             }
             if !p.observer_enabled {

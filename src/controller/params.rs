@@ -1,5 +1,6 @@
 //! The controller's parameters: the gains of paper Section 4.2 (Case 1 and Case 2), the
-//! substitutes of controller.md s.7, the working second-filter gains (issue 3), with checks.
+//! substitutes of `docs/controller.md`: gains, the working second-filter gain `r5` (the printed one
+//! cannot follow `tau_c`), with checks.
 //!
 //! [`ControllerParams::case1`] / [`ControllerParams::case2`] are the working defaults: the
 //! paper's structure and gains except one number, the square-root gain `r5` of Eq. 20, raised
@@ -7,6 +8,7 @@
 //! the README: `r5 <= 30` leaves the funnel whatever `r6`, `r5 >= 40` holds at the printed
 //! `r6 = 10`). [`ControllerParams::printed_case1`] / [`ControllerParams::printed_case2`] are the
 //! paper as printed (`r5 = 1`, `r6 = 10`), which leaves the funnel within 2 s.
+use super::method::Method;
 use serde::{Deserialize, Serialize};
 
 /// Every gain and switch of the controller. `Default` is Case 1.
@@ -53,7 +55,7 @@ pub struct ControllerParams {
     pub p_exp: f64,
     /// `omega` of `zeta^P`.
     pub omega: f64,
-    /// `L` of the disturbance observer (substitute, controller.md s.5).
+    /// `L` of the disturbance observer (substitute, `docs/controller.md`: the observer).
     pub observer_l: f64,
     /// `eps_r` of the regularised reciprocal `r2 / (r2^2 + eps_r^2)` (not in the paper).
     pub epsilon_r: f64,
@@ -153,7 +155,7 @@ impl ControllerParams {
     }
 
     /// Case 2, working default: [`Self::case1`] with a narrower funnel and higher gains
-    /// (interface.md).
+    /// (`docs/interface.md`).
     pub fn case2() -> Self {
         Self::case2_of(Self::case1())
     }
@@ -174,26 +176,6 @@ impl ControllerParams {
             adapt_omega: 2.5,
             ..c1
         }
-    }
-
-    /// The first filter is in the loop (only the proposed method, `method` 1, has it).
-    pub fn filter1_active(&self) -> bool {
-        self.filter1_enabled && self.method == 1
-    }
-
-    /// The second filter is in the loop (only `method` 1).
-    pub fn filter2_active(&self) -> bool {
-        self.filter2_enabled && self.method == 1
-    }
-
-    /// The disturbance observer is in the loop (R28, `method` 2, adapts instead).
-    pub fn observer_active(&self) -> bool {
-        self.observer_enabled && self.method != 2
-    }
-
-    /// The compensators A, B are in the loop (the proposed method, filtered or not).
-    pub fn compensators_active(&self) -> bool {
-        self.compensators_enabled && matches!(self.method, 1 | 4)
     }
 
     /// Checks every parameter; the message names the first bad one and its value.
@@ -255,12 +237,7 @@ impl ControllerParams {
         if self.delta > 1.0 {
             return Err(format!("delta = {} must lie in (0, 1]", self.delta));
         }
-        match self.method {
-            1..=4 => Ok(()),
-            m => Err(format!(
-                "method = {m} must be 1 (proposed), 2 (R28), 3 (R31) or 4 (unfiltered)"
-            )),
-        }
+        Method::try_from(self.method).map(|_| ())
     }
 }
 

@@ -1,8 +1,9 @@
-//! Comparison method R31 (paper ref. 31), **reconstructed from the paper's description**
-//! (Section 2.1, Section 3.1.2 and Fig. 2b; controller.md s.9): region tracking in the error
-//! transformation (a nonlinear map that shrinks the error and is zero inside the band), the
-//! performance constraint through a barrier Lyapunov function on the transformed error,
-//! backstepping, no command filters. Per axis (`sigma = sign(e)`, `a = |e| - theta_t rho`):
+//! Comparison method R31 (ref. 31 of the paper, doi 10.3390/jmse11112119), **reconstructed from the
+//! paper's description** (Section 2.1, Section 3.1.2 and Fig. 2b; `docs/controller.md`: comparison
+//! methods): region tracking in the error transformation (a nonlinear map that shrinks the error
+//! and is zero inside the band), the performance constraint through a barrier Lyapunov function on
+//! the transformed error, backstepping, no command filters. Per axis (`sigma = sign(e)`, `a = |e| -
+//! theta_t rho`):
 //!
 //! ```text
 //! z = sigma a^2 / (2 rho)  for a > 0,   z = 0  inside the band |e| <= theta_t rho           (R31.1)
@@ -27,6 +28,11 @@
 //! the analytic `J^-1` along `eta_dot = J nu` (a central difference of the exact function over
 //! `1e-4 s`, not a difference of measurements). `F`, `d_hat` (the disturbance observer) and
 //! `E+` are the proposed method's. `k1`, `k2` are the case's values.
+
+use super::law::{Controller, Eval, Held, Law};
+use super::reference::{eta_d, eta_d_ddot, tracking_error};
+use super::state::ControllerState;
+use crate::marine::Vector6;
 
 /// Largest `|z| / k_b` used: beyond the funnel boundary `z` is clamped here (finite barrier).
 pub const Z_MAX: f64 = 1.0 - 1e-6;
@@ -112,6 +118,48 @@ impl Shrink {
             w_t: w_t + hk * sigma * self.theta_t * rho_dot,
             outside,
         }
+    }
+}
+
+/// The law of R31 on the engine's pieces (nominal model, observer, unfiltered tail).
+impl Law for Shrink {
+    /// R31's law (Eqs. R31.1-R31.9): shrinking transformation zero in
+    /// the band, time-varying log barrier, backstepping with the analytic `alpha_dot`, observer.
+    fn eval(&self, c: &Controller, st: &ControllerState, t: f64, held: &Held, _h: f64) -> Eval {
+        let p = &c.params;
+        let (eta_d, eta_d_dot) = eta_d(t);
+        let e = tracking_error(&held.eta, &eta_d);
+        let (rho, rho_dot) = c.ppf.eval(t);
+        let rho_ddot = c.ppf.second_derivative(t);
+        let (mut z, mut beta, mut w, mut w_e, mut w_t) = (
+            Vector6::zeros(),
+            Vector6::zeros(),
+            Vector6::zeros(),
+            Vector6::zeros(),
+            Vector6::zeros(),
+        );
+        let mut outside = None;
+        for i in 0..6 {
+            let x = self.apply(e[i], rho, rho_dot, rho_ddot);
+            if x.outside && outside.is_none() {
+                outside = Some(i);
+            }
+            (z[i], beta[i], w[i], w_e[i], w_t[i]) = (x.z, x.beta, x.w, x.w_e, x.w_t);
+        }
+        // (R31.5), (R31.7).
+        let v = eta_d_dot + w;
+        let alpha = held.j_inv * v;
+        let e_dot = held.eta_dot - eta_d_dot;
+        let alpha_dot =
+            held.j_inv * (eta_d_ddot(t) + w_e.component_mul(&e_dot) + w_t) + held.j_inv_dot * v;
+        let z2 = held.nu - alpha;
+        // (R31.8).
+        let mut inner = -(held.j.tr_mul(&beta)) - p.k2 * z2 + alpha_dot;
+        if c.observer_active() {
+            inner -= Vector6::from(st.observer.s1);
+        }
+        let tau_c = c.model.m * inner + held.f;
+        c.comparison_eval(t, held, e, rho, z, outside, alpha, tau_c, Vector6::zeros())
     }
 }
 

@@ -1,7 +1,10 @@
-//! The 34 `fmi2*` C entry points: thin shims that check pointers, run the one state guard,
-//! catch panics and convert results to `fmi2Status`. Nothing else is exported.
+//! The `fmi2*` C entry points: thin shims that check pointers, run the one state guard, catch
+//! panics and convert results to `fmi2Status`. 33 are here; the 34th, `fmi2Instantiate`, is
+//! defined by [`crate::export_models!`] over its registry and calls [`instantiate`]. Nothing
+//! else is exported.
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
+use super::ModelInfo;
 use super::instance::{CallResult, Failure, INSTANCE_MAGIC, Instance, Snapshot};
 use super::states::Call;
 use super::types::*;
@@ -73,10 +76,11 @@ unsafe fn text(s: Fmi2String) -> Option<String> {
         .map(str::to_owned)
 }
 
-/// The host's arrays as slices; NULL is an error unless the count is 0.
-unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Failure> {
+/// Checks a host array of `n` elements at `p`: NULL is an error unless `n` is 0, and so is an
+/// implausible length. `Ok(false)` for an empty array (whose pointer is never read).
+fn check_array<T>(p: *const T, n: usize, what: &str) -> Result<bool, Failure> {
     if n == 0 {
-        return Ok(&[]);
+        return Ok(false);
     }
     if p.is_null() {
         return Err(Failure::error(format!(
@@ -87,24 +91,23 @@ unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Fai
         return Err(Failure::error(format!(
             "{what} has an implausible length {n}"
         )));
+    }
+    Ok(true)
+}
+
+/// The host's array as a slice ([`check_array`]'s rules).
+unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Failure> {
+    if !check_array(p, n, what)? {
+        return Ok(&[]);
     }
     // SAFETY: the host promises n valid elements.
     Ok(unsafe { std::slice::from_raw_parts(p, n) })
 }
 
+/// The host's output array as a mutable slice ([`check_array`]'s rules).
 unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Failure> {
-    if n == 0 {
+    if !check_array(p, n, what)? {
         return Ok(&mut []);
-    }
-    if p.is_null() {
-        return Err(Failure::error(format!(
-            "{what} is NULL but its length is {n}"
-        )));
-    }
-    if n > (1 << 24) {
-        return Err(Failure::error(format!(
-            "{what} has an implausible length {n}"
-        )));
     }
     // SAFETY: the host promises n writable elements.
     Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
@@ -154,12 +157,20 @@ fn log_without_instance(functions: &CallbackFunctions, name: &str, message: &str
     }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2Instantiate(
+/// The body of `fmi2Instantiate` over the models a library serves: the model with the host's
+/// GUID, Co-Simulation only. The export itself is defined by [`crate::export_models!`] at the
+/// composition root, which passes its registry here (so this layer names no model).
+///
+/// # Safety
+/// The arguments of `fmi2Instantiate` as a host passes them: NULL or NUL-terminated strings,
+/// `functions` NULL or a valid callback struct.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn instantiate(
+    models: &'static [ModelInfo],
     instance_name: Fmi2String,
     fmu_type: c_int,
     guid: Fmi2String,
-    resource_location: Fmi2String,
+    _resource_location: Fmi2String,
     functions: *const CallbackFunctions,
     _visible: Fmi2Boolean,
     logging_on: Fmi2Boolean,
@@ -181,10 +192,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let Some(guid) = (unsafe { text(guid) }) else {
             return fail("GUID is NULL".into());
         };
-        let Some(info) = super::models().iter().find(|m| m.guid == guid) else {
+        let Some(info) = models.iter().find(|m| m.guid == guid) else {
             return fail(format!(
                 "unknown GUID {guid}: this library serves {}",
-                super::models()
+                models
                     .iter()
                     .map(|m| format!("{} {}", m.identifier, m.guid))
                     .collect::<Vec<_>>()
@@ -197,8 +208,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 info.identifier
             ));
         }
-        let resources = unsafe { text(resource_location) };
-        let inst = Instance::new(info, &name, functions, logging_on != FMI2_FALSE, resources);
+        // The models need no resources: `fmuResourceLocation` is not read.
+        let inst = Instance::new(info, &name, functions, logging_on != FMI2_FALSE);
         Box::into_raw(Box::new(inst)) as Fmi2Component
     });
     made.unwrap_or(std::ptr::null_mut())
@@ -300,6 +311,26 @@ unsafe fn set<T: Copy>(
     })
 }
 
+/// The body of the three scalar getters: `convert` takes a value of the getter's type (the
+/// layer checked the type of every value reference before).
+unsafe fn get_scalars<T>(
+    c: Fmi2Component,
+    function: &str,
+    ty: &str,
+    (vr, n, out): (*const u32, usize, *mut T),
+    convert: fn(&Value) -> Option<T>,
+) -> c_int {
+    unsafe {
+        get(c, function, ty, vr, n, out, |_, vals, out| {
+            for (o, v) in out.iter_mut().zip(&vals) {
+                if let Some(x) = convert(v) {
+                    *o = x;
+                }
+            }
+        })
+    }
+}
+
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetReal(
     c: Fmi2Component,
@@ -307,15 +338,7 @@ pub unsafe extern "C" fn fmi2GetReal(
     n: usize,
     value: *mut f64,
 ) -> c_int {
-    unsafe {
-        get(c, "fmi2GetReal", "Real", vr, n, value, |_, vals, out| {
-            for (o, v) in out.iter_mut().zip(vals) {
-                if let Value::Real(x) = v {
-                    *o = x;
-                }
-            }
-        })
-    }
+    unsafe { get_scalars(c, "fmi2GetReal", "Real", (vr, n, value), |v| v.as_real()) }
 }
 
 #[unsafe(no_mangle)]
@@ -325,23 +348,8 @@ pub unsafe extern "C" fn fmi2GetInteger(
     n: usize,
     value: *mut Fmi2Integer,
 ) -> c_int {
-    unsafe {
-        get(
-            c,
-            "fmi2GetInteger",
-            "Integer",
-            vr,
-            n,
-            value,
-            |_, vals, out| {
-                for (o, v) in out.iter_mut().zip(vals) {
-                    if let Value::Integer(x) = v {
-                        *o = x;
-                    }
-                }
-            },
-        )
-    }
+    let integer = |v: &Value| v.as_integer();
+    unsafe { get_scalars(c, "fmi2GetInteger", "Integer", (vr, n, value), integer) }
 }
 
 #[unsafe(no_mangle)]
@@ -351,23 +359,8 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     n: usize,
     value: *mut Fmi2Boolean,
 ) -> c_int {
-    unsafe {
-        get(
-            c,
-            "fmi2GetBoolean",
-            "Boolean",
-            vr,
-            n,
-            value,
-            |_, vals, out| {
-                for (o, v) in out.iter_mut().zip(vals) {
-                    if let Value::Boolean(b) = v {
-                        *o = b as Fmi2Boolean;
-                    }
-                }
-            },
-        )
-    }
+    let boolean = |v: &Value| v.as_boolean().map(Fmi2Boolean::from);
+    unsafe { get_scalars(c, "fmi2GetBoolean", "Boolean", (vr, n, value), boolean) }
 }
 
 #[unsafe(no_mangle)]

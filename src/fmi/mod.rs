@@ -1,16 +1,21 @@
 //! The one FMI 2.0 Co-Simulation layer shared by both FMUs: C exports, the state table and its
 //! guard, logging, the variable store, FMU state snapshots and the model description.
 //!
-//! A model plugs in behind [`Model`] and describes itself with a [`ModelInfo`].
+//! The layer names no model. A model plugs in behind [`Model`], describes itself with a
+//! [`ModelInfo`] (its [`variables`] table, parameters through [`params`]) and encodes its state
+//! with [`encoding`]; with [`crate::model_info!`] for its `layout()` and `info()`, that is the
+//! whole model-facing API. The composition root registers the
+//! models with [`crate::export_models!`], which defines `fmi2Instantiate` over them (the
+//! body is [`exports::instantiate`]). The rest ([`exports`], `instance`, [`states`], [`xml`]) is the layer's own.
+pub mod encoding;
 pub mod exports;
-pub mod instance;
+pub(crate) mod instance;
 pub mod params;
 pub mod states;
 pub mod types;
 pub mod variables;
 pub mod xml;
 
-use std::sync::OnceLock;
 use variables::{Store, Variable};
 
 /// What a model tells the layer: the result of a hook, with at most one warning to log.
@@ -54,15 +59,62 @@ pub struct ModelInfo {
     pub equations: &'static str,
 }
 
-/// Every model this library serves, looked up by GUID in `fmi2Instantiate`.
-pub fn models() -> &'static [ModelInfo] {
-    static MODELS: OnceLock<Vec<ModelInfo>> = OnceLock::new();
-    MODELS.get_or_init(|| vec![crate::plant::fmu::info(), crate::controller::fmu::info()])
+impl ModelInfo {
+    /// A model whose `modelName` is its `modelIdentifier`, with the GUID hashed from its
+    /// variable table ([`variables::guid`]).
+    pub fn new(
+        identifier: &'static str,
+        description: &'static str,
+        variables: Vec<Variable>,
+        new: fn() -> Box<dyn Model>,
+        default_experiment: (f64, f64, f64),
+        equations: &'static str,
+    ) -> Self {
+        Self {
+            identifier,
+            name: identifier,
+            guid: Box::leak(variables::guid(identifier, &variables).into_boxed_str()),
+            description,
+            variables,
+            new,
+            default_experiment,
+            equations,
+        }
+    }
 }
 
-/// The model with this `modelIdentifier`.
-pub fn model(identifier: &str) -> Option<&'static ModelInfo> {
-    models().iter().find(|m| m.identifier == identifier)
+/// Defines a model module's `layout()` (the first value references of the blocks of its
+/// `table()`, computed once) and `info()` (its [`ModelInfo`], the variables from the same
+/// `table()`). `table` is a `fn() -> (Vec<Variable>, Layout)`; `new` makes a fresh model and
+/// may call `layout()`.
+#[macro_export]
+macro_rules! model_info {
+    (
+        identifier: $identifier:expr,
+        description: $description:expr,
+        table: $table:path,
+        new: $new:expr,
+        default_experiment: $experiment:expr,
+        equations: $equations:expr $(,)?
+    ) => {
+        /// The layout of the table (built once).
+        pub fn layout() -> Layout {
+            static L: ::std::sync::OnceLock<Layout> = ::std::sync::OnceLock::new();
+            *L.get_or_init(|| $table().1)
+        }
+
+        /// The model's static facts.
+        pub fn info() -> $crate::fmi::ModelInfo {
+            $crate::fmi::ModelInfo::new(
+                $identifier,
+                $description,
+                $table().0,
+                $new,
+                $experiment,
+                $equations,
+            )
+        }
+    };
 }
 
 /// Log categories (`LogCategories` in the XML), in order.

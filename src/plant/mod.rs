@@ -1,5 +1,5 @@
-//! The ODIN AUV plant: parameters, the simulation (RK4 at a fixed step inside each
-//! communication step, inputs held) and its FMU [`OdinAuv`].
+//! The ODIN AUV plant (`docs/model.md`): parameters, the [`Plant`] (RK4 at a fixed step inside
+//! each communication step, inputs held) and its FMU [`OdinAuv`].
 pub mod dynamics;
 pub mod environment;
 pub mod fmu;
@@ -15,7 +15,7 @@ use environment::{Current, CurrentParams, Noise, NoiseParams};
 use serde::{Deserialize, Serialize};
 use thrusters::{Fault, ThrusterLimits};
 
-/// Every number of the plant; `Default` is the set of odin-plant.md (S1 and the paper's set-up).
+/// Every number of the plant; `Default` is the set of `docs/model.md` (S1 and the paper's set-up).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PlantParams {
     /// Vehicle physics (S1).
@@ -161,18 +161,18 @@ impl PlantParams {
     }
 }
 
-/// The vehicle in its environment, stepped in time. No FMI here: tests and the in-process
-/// closed loop use it directly.
+/// The plant: the vehicle in its environment, stepped in time. No FMI here: the FMU
+/// [`OdinAuv`], tests and the in-process closed loop ([`crate::harness`]) use it.
 #[derive(Clone, Debug)]
-pub struct Simulation {
+pub struct Plant {
     params: PlantParams,
     model: OdinModel,
-    state: SimState,
+    state: PlantState,
 }
 
-/// The part of a [`Simulation`] that changes in time (what an FMU state snapshot holds).
+/// The part of a [`Plant`] that changes in time (what an FMU state snapshot holds).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct SimState {
+pub struct PlantState {
     /// `[eta; nu]`.
     pub x: [f64; 12],
     /// Current process.
@@ -183,7 +183,7 @@ pub struct SimState {
     pub time: f64,
 }
 
-impl Simulation {
+impl Plant {
     /// The vehicle at `t = 0` in the paper's initial state. `params` must be valid.
     pub fn new(params: &PlantParams) -> Self {
         let model = OdinModel::new(&params.odin);
@@ -193,7 +193,7 @@ impl Simulation {
         x[..6].copy_from_slice(eta0.as_slice());
         x[6..].copy_from_slice(nu0.as_slice());
         let seed = params.seed as u32 as u64;
-        let state = SimState {
+        let state = PlantState {
             x,
             current: Current::new(&params.current, seed),
             noise: Noise::new(seed),
@@ -212,12 +212,12 @@ impl Simulation {
     }
 
     /// The time-varying state.
-    pub fn state(&self) -> &SimState {
+    pub fn state(&self) -> &PlantState {
         &self.state
     }
 
     /// Replaces the time-varying state (FMU state restore).
-    pub fn set_state(&mut self, s: SimState) {
+    pub fn set_state(&mut self, s: PlantState) {
         self.state = s;
     }
 

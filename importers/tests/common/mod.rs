@@ -44,7 +44,7 @@ pub trait Importer: Slave + Sized {
     fn free_states(&mut self, _saved: Self::State, _restored: Self::State) {}
 }
 
-/// The variables of interface.md's contract.
+/// The variables of the `docs/interface.md` contract.
 pub fn contract_variables() -> Vec<String> {
     [
         indexed("u", 8),
@@ -98,7 +98,7 @@ pub fn open_loop_equals_in_process_simulation<S: Importer>() {
     let want = reference::open_loop(&PlantParams::default(), &reference::OPEN_LOOP_U, H, STEPS);
     if let Err(d) = bitwise_eq6(&eta, &want) {
         panic!(
-            "FMU via {} vs in-process Simulation: {d}\nFMU:        {eta:?}\nin-process: {want:?}\n(if src/ changed since dist/ was built, rebuild: `cargo run -p fmu-build --release`)",
+            "FMU via {} vs in-process Plant: {d}\nFMU:        {eta:?}\nin-process: {want:?}\n(if src/ changed since dist/ was built, rebuild: `cargo run -p fmu-build --release`)",
             plant.importer()
         );
     }

@@ -34,7 +34,7 @@ pub const INSTANCE_MAGIC: u64 = 0x4F44_494E_464D_5532; // "ODINFMU2"
 mod clock;
 mod snapshot;
 use clock::Clock;
-pub use snapshot::{Snapshot, decode, encode};
+pub use snapshot::Snapshot;
 
 /// Everything of an instance but the model that an FMU state restores.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -58,7 +58,6 @@ pub struct Instance {
     categories: [bool; LOG_CATEGORIES.len()],
     core: Core,
     model: Box<dyn Model>,
-    resource_location: Option<String>,
     strings: Vec<CString>,
     snapshots: HashSet<usize>,
 }
@@ -73,7 +72,6 @@ impl Instance {
         name: &str,
         callbacks: CallbackFunctions,
         logging_on: bool,
-        resource_location: Option<String>,
     ) -> Self {
         let mut inst = Self {
             magic: INSTANCE_MAGIC,
@@ -84,7 +82,6 @@ impl Instance {
             categories: [false; LOG_CATEGORIES.len()],
             core: Self::fresh_core(info),
             model: (info.new)(),
-            resource_location,
             strings: Vec::new(),
             snapshots: HashSet::new(),
         };
@@ -110,11 +107,6 @@ impl Instance {
         }
     }
 
-    /// The model's static facts.
-    pub fn info(&self) -> &'static ModelInfo {
-        self.info
-    }
-
     /// The current state of the calling sequence.
     pub fn state(&self) -> State {
         self.core.state
@@ -132,11 +124,6 @@ impl Instance {
     /// The instance's time.
     pub fn time(&self) -> f64 {
         self.core.clock.now()
-    }
-
-    /// Where the host unpacked the FMU's resources, as given.
-    pub fn resource_location(&self) -> Option<&str> {
-        self.resource_location.as_deref()
     }
 
     /// Sends a message to the host's logger if its category is on (errors always).

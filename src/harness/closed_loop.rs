@@ -1,11 +1,11 @@
-//! The controller and the plant in one process, with the master algorithm of interface.md:
+//! The controller and the plant in one process, with the master algorithm of `docs/interface.md`:
 //! at `t_k = k h` read the plant's measurements, get the controller's `u` for them, set it on
 //! the plant, step both. Records the tracking error, the funnel and the thrust.
-use super::law::Controller;
-use super::params::ControllerParams;
-use super::reference::{eta_d, tracking_error};
+use crate::controller::Controller;
+use crate::controller::ControllerParams;
+use crate::controller::reference::{eta_d, tracking_error};
 use crate::marine::{Vector6, Vector8};
-use crate::plant::{PlantParams, Simulation};
+use crate::plant::{Plant, PlantParams};
 
 /// A closed-loop run: one sample per communication point `t_k`, `k = 0..=N`.
 #[derive(Clone, Debug, Default)]
@@ -41,7 +41,7 @@ pub struct Metrics {
     pub first_exit_axis: Option<usize>,
     /// First time the controller reported `constraint_violated` (from measured errors).
     pub first_violation_reported: Option<f64>,
-    /// `SCIS_i = sum_k |u_s,i[k] - u_s,i[k-1]|` per thruster (controller.md s.10), N.
+    /// `SCIS_i = sum_k |u_s,i[k] - u_s,i[k-1]|` per thruster (`docs/controller.md`: comparison metrics), N.
     pub scis: [f64; 8],
     /// `sum_k sum_i u_s,i[k]^2`, N^2 (Tables 1, 2 report it in 1e7 N^2).
     pub sscs: f64,
@@ -58,7 +58,7 @@ pub fn run(
     if !(h > 0.0 && t_end >= 0.0 && t_end.is_finite()) {
         return Err(format!("closed loop: t_end = {t_end}, h = {h}"));
     }
-    let mut plant = Simulation::new(plant_params);
+    let mut plant = Plant::new(plant_params);
     let mut ctrl = Controller::new(ctrl_params)?;
     let n = (t_end / h + 1e-9).floor() as usize;
     let mut tr = Trajectory {
@@ -147,7 +147,7 @@ mod tests {
     #[test]
     fn unfiltered_ablation_holds_the_funnel() {
         // Both command filters bypassed (method 4): the funnel holds on the default plant (noise,
-        // current, fault on), as in the independent prototype (controller.md s.11).
+        // current, fault on), as in the independent prototype (`docs/controller.md`: reproduction).
         for p in [ControllerParams::case1(), ControllerParams::case2()] {
             let tr = run(
                 &PlantParams::default(),
@@ -169,31 +169,7 @@ mod tests {
     /// 100 s with noise, current and fault on. Seeds 1..=3 here; 1..=20 in
     /// [`defaults_hold_the_funnel_20_seeds`].
     fn defaults_hold(seeds: std::ops::RangeInclusive<i32>) {
-        for p in [ControllerParams::case1(), ControllerParams::case2()] {
-            for seed in seeds.clone() {
-                let tr = run(
-                    &PlantParams {
-                        seed,
-                        ..PlantParams::default()
-                    },
-                    &p,
-                    100.0,
-                    0.01,
-                )
-                .unwrap();
-                let m = &tr.metrics;
-                assert!(
-                    tr.stopped.is_none() && m.first_exit.is_none(),
-                    "seed {seed} {p:?}: {m:?}"
-                );
-                assert!(
-                    m.max_ratio <= 0.9,
-                    "seed {seed}, rho_final {}: {m:?}",
-                    p.rho_final
-                );
-                assert!(m.first_violation_reported.is_none(), "seed {seed}: {m:?}");
-            }
-        }
+        holds(1, seeds, 0.9);
     }
 
     #[test]
@@ -208,9 +184,10 @@ mod tests {
         defaults_hold(1..=20);
     }
 
-    /// The reconstructed comparison methods (2 R28, 3 R31) with the case gains hold the funnel:
-    /// `max |e|/rho <= bound` after 1 s over 100 s, noise, current and fault on.
-    fn comparison_holds(method: i32, seeds: std::ops::RangeInclusive<i32>, bound: f64) {
+    /// `method` (1 proposed; the reconstructed comparison methods 2 R28, 3 R31) with the case
+    /// gains holds the funnel: `max |e|/rho <= bound` after 1 s over 100 s, noise, current and
+    /// fault on, no funnel exit reported.
+    fn holds(method: i32, seeds: std::ops::RangeInclusive<i32>, bound: f64) {
         for p in [ControllerParams::case1(), ControllerParams::case2()] {
             let p = ControllerParams { method, ..p };
             for seed in seeds.clone() {
@@ -244,12 +221,12 @@ mod tests {
 
     #[test]
     fn r28_holds_the_funnel() {
-        comparison_holds(2, 1..=3, 0.9);
+        holds(2, 1..=3, 0.9);
     }
 
     #[test]
     fn r31_holds_the_funnel() {
-        comparison_holds(3, 1..=3, 0.9);
+        holds(3, 1..=3, 0.9);
     }
 
     /// `cargo test --release --lib comparison_methods_hold_the_funnel_20_seeds -- --ignored`.
@@ -257,14 +234,14 @@ mod tests {
     #[test]
     #[ignore]
     fn comparison_methods_hold_the_funnel_20_seeds() {
-        comparison_holds(2, 1..=20, 1.0);
-        comparison_holds(3, 1..=20, 0.9);
+        holds(2, 1..=20, 1.0);
+        holds(3, 1..=20, 0.9);
     }
 
     #[test]
     fn printed_gains_leave_the_funnel_with_finite_outputs() {
         // The paper's r5 = 1, r6 = 10: tau_ac cannot follow tau_c, the heave overshoots out of
-        // the funnel within 2 s (issue 3). The controller keeps running: finite, flagged.
+        // the funnel within 2 s. The controller keeps running: finite, flagged.
         for p in [
             ControllerParams::printed_case1(),
             ControllerParams::printed_case2(),

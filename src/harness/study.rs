@@ -1,17 +1,17 @@
-//! Diagnostic sweeps of the closed loop for issue 3 ("the finding"): the table of the report,
-//! the noise budget of `tau_c` and time traces. Ignored tests only; release mode.
+//! Diagnostic sweeps of the closed loop behind the working `r5` (the printed second filter cannot
+//! follow `tau_c`): the gain table, the noise budget of `tau_c` and time traces. Ignored tests only; release mode.
 use super::closed_loop::run;
-use super::law::Controller;
-use super::params::ControllerParams;
-use super::reference::{eta_d, tracking_error};
-use crate::plant::{PlantParams, Simulation};
+use crate::controller::Controller;
+use crate::controller::ControllerParams;
+use crate::controller::reference::{eta_d, tracking_error};
+use crate::plant::{Plant, PlantParams};
 
 fn trace(p: &ControllerParams, seed: i32, t_end: f64, every: usize) {
     let pp = PlantParams {
         seed,
         ..PlantParams::default()
     };
-    let mut plant = Simulation::new(&pp);
+    let mut plant = Plant::new(&pp);
     let mut c = Controller::new(p).unwrap();
     let h = 0.01;
     let n = (t_end / h) as usize;
@@ -135,7 +135,7 @@ fn noise_budget(p: &ControllerParams, seed: i32) {
         seed,
         ..PlantParams::default()
     };
-    let mut plant = Simulation::new(&pp);
+    let mut plant = Plant::new(&pp);
     let mut c = Controller::new(p).unwrap();
     let h = 0.01;
     let mut prev: Option<[crate::marine::Vector6; 6]> = None;
@@ -186,7 +186,7 @@ fn cases() -> [(&'static str, ControllerParams); 2] {
     ]
 }
 
-/// The report's table: `cargo test --release --lib study::table -- --ignored --nocapture`
+/// The report's table: `cargo test --release --lib harness::study::table -- --ignored --nocapture`
 /// (`CASE=1` or `2` for one case; `SEEDS=n`, default 20).
 #[test]
 #[ignore]
@@ -280,7 +280,7 @@ fn table() {
     }
 }
 
-/// Where the noise in `tau_c` comes from: `cargo test --release --lib study::budget -- --ignored --nocapture`.
+/// Where the noise in `tau_c` comes from: `cargo test --release --lib harness::study::budget -- --ignored --nocapture`.
 #[test]
 #[ignore]
 fn budget() {
@@ -291,10 +291,11 @@ fn budget() {
         },
         ControllerParams::case1(),
     ] {
+        let c = Controller::new(&p).unwrap();
         println!(
             "--- filter1 {} filter2 {} r6 {}",
-            p.filter1_active(),
-            p.filter2_active(),
+            c.filter1_active(),
+            c.filter2_active(),
             p.r6
         );
         noise_budget(&p, 1);
@@ -365,9 +366,9 @@ fn robustness() {
     }
 }
 
-/// Issue 5: SCIS (per thruster and total), SSCS and margin of methods 1..=4, both cases, means
+/// The comparison of Tables 1 and 2: SCIS (per thruster and total), SSCS and margin of methods 1..=4, both cases, means
 /// over seeds 1..=SEEDS (default 20):
-/// `cargo test --release --lib study::methods -- --ignored --nocapture` (`NOISE=0`: measurement
+/// `cargo test --release --lib harness::study::methods -- --ignored --nocapture` (`NOISE=0`: measurement
 /// noise off, to see how much of each method's SCIS the noise makes; `OBSERVER=0`: observer off).
 #[test]
 #[ignore]
@@ -408,8 +409,8 @@ fn methods() {
                     "{cn} method {method} seed {seed}: {:?}",
                     tr.stopped
                 );
-                for i in 0..8 {
-                    scis[i] += m.scis[i] / n as f64;
+                for (s, x) in scis.iter_mut().zip(&m.scis) {
+                    *s += x / n as f64;
                 }
                 sscs += m.sscs / n as f64;
                 sum_r += m.max_ratio / n as f64;
