@@ -70,16 +70,19 @@ impl Attitude {
             cth,
             ..
         } = *self;
+        // One division: 1/cos(theta) and tan(theta) serve the four entries.
+        let sec = 1.0 / cth;
+        let tan = sth * sec;
         Matrix3::new(
             1.0,
-            sphi * sth / cth,
-            cphi * sth / cth,
+            sphi * tan,
+            cphi * tan,
             0.0,
             cphi,
             -sphi,
             0.0,
-            sphi / cth,
-            cphi / cth,
+            sphi * sec,
+            cphi * sec,
         )
     }
 }

@@ -109,13 +109,31 @@ impl OdinModel {
     }
 
     /// `C_RB(nu) nu` (Fossen Eq. 3.46, the `m2c` parametrization).
+    ///
+    /// `M_RB = [m I, -m S(r_G); m S(r_G), I_O]` (Eq. 3.44), so the blocks of Eq. 3.46 are
+    /// `a = M11 nu1 + M12 nu2 = m (nu1 + nu2 x r_G)`, `b = M21 nu1 + M22 nu2 = m r_G x nu1 + I_O nu2`
+    /// and `C_RB(nu) nu = [nu2 x a; nu1 x a + nu2 x b]`: the product without the 6x6 matrix.
+    #[inline]
     pub fn coriolis_rb(&self, nu: &Vector6) -> Vector6 {
-        coriolis_force(&self.m_rb, nu)
+        let (nu1, nu2) = split(nu);
+        let m = self.m_rb[(0, 0)];
+        let i_o = self.m_rb.fixed_view::<3, 3>(3, 3);
+        let a = m * (nu1 + nu2.cross(&self.r_g));
+        let b = m * self.r_g.cross(&nu1) + i_o * nu2;
+        join(&nu2.cross(&a), &(nu1.cross(&a) + nu2.cross(&b)))
     }
 
     /// `C_A(nu_r) nu_r` (Fossen Eq. 6.43, the same parametrization on `M_A`).
+    ///
+    /// `M_A = diag(m_A1, m_A2)` is diagonal, so `a = m_A1 nu1`, `b = m_A2 nu2` (componentwise)
+    /// and `C_A(nu_r) nu_r = [nu2 x a; nu1 x a + nu2 x b]` (Eq. 3.46 on `M_A`).
+    #[inline]
     pub fn coriolis_a(&self, nu_r: &Vector6) -> Vector6 {
-        coriolis_force(&self.m_a, nu_r)
+        let (nu1, nu2) = split(nu_r);
+        let d = self.m_a.diagonal();
+        let a = Vector3::new(d[0] * nu1.x, d[1] * nu1.y, d[2] * nu1.z);
+        let b = Vector3::new(d[3] * nu2.x, d[4] * nu2.y, d[5] * nu2.z);
+        join(&nu2.cross(&a), &(nu1.cross(&a) + nu2.cross(&b)))
     }
 
     /// `D(nu_r) nu_r` with linear and quadratic diagonal damping (odin-plant.md).
@@ -179,15 +197,18 @@ impl OdinModel {
     }
 }
 
-/// `C(nu) nu` for a 6x6 inertia matrix `M` (Fossen Eq. 3.46):
-/// `C = [[0, -S(M11 nu1 + M12 nu2)], [-S(M11 nu1 + M12 nu2), -S(M21 nu1 + M22 nu2)]]`.
-fn coriolis_force(m: &Matrix6, nu: &Vector6) -> Vector6 {
-    let nu1 = nu.fixed_rows::<3>(0);
-    let nu2 = nu.fixed_rows::<3>(3);
-    let a = m.fixed_view::<3, 3>(0, 0) * nu1 + m.fixed_view::<3, 3>(0, 3) * nu2;
-    let b = m.fixed_view::<3, 3>(3, 0) * nu1 + m.fixed_view::<3, 3>(3, 3) * nu2;
-    let f1 = -a.cross(&Vector3::from(nu2));
-    let f2 = -a.cross(&Vector3::from(nu1)) - b.cross(&Vector3::from(nu2));
+/// `nu = [nu1; nu2]`, linear and angular parts.
+#[inline]
+fn split(nu: &Vector6) -> (Vector3, Vector3) {
+    (
+        Vector3::new(nu[0], nu[1], nu[2]),
+        Vector3::new(nu[3], nu[4], nu[5]),
+    )
+}
+
+/// `[f1; f2]`.
+#[inline]
+fn join(f1: &Vector3, f2: &Vector3) -> Vector6 {
     Vector6::new(f1.x, f1.y, f1.z, f2.x, f2.y, f2.z)
 }
 
@@ -233,6 +254,37 @@ mod tests {
             assert_relative_eq!(nu.dot(&md.coriolis_rb(&nu)), 0.0, epsilon = 1e-12);
             assert_relative_eq!(nu.dot(&md.coriolis_a(&nu)), 0.0, epsilon = 1e-12);
         }
+    }
+
+    /// Fossen Eq. 3.46 assembled as a 6x6 matrix from the blocks of `M`, times `nu`.
+    fn m2c_times(m: &Matrix6, nu: &Vector6) -> Vector6 {
+        let nu1 = nu.fixed_rows::<3>(0);
+        let nu2 = nu.fixed_rows::<3>(3);
+        let a = m.fixed_view::<3, 3>(0, 0) * nu1 + m.fixed_view::<3, 3>(0, 3) * nu2;
+        let b = m.fixed_view::<3, 3>(3, 0) * nu1 + m.fixed_view::<3, 3>(3, 3) * nu2;
+        let mut c = Matrix6::zeros();
+        c.fixed_view_mut::<3, 3>(0, 3).copy_from(&-smtrx(&a));
+        c.fixed_view_mut::<3, 3>(3, 0).copy_from(&-smtrx(&a));
+        c.fixed_view_mut::<3, 3>(3, 3).copy_from(&-smtrx(&b));
+        c * nu
+    }
+
+    #[test]
+    fn coriolis_products_are_the_m2c_matrices_times_nu() {
+        let p = OdinParams {
+            r_g: [0.02, -0.03, 0.05],
+            inertia: [5.0, 6.0, 7.0],
+            added_mass: [-62.5, -50.0, -40.0, -1.0, -2.0, -3.0],
+            ..OdinParams::default()
+        };
+        let md = OdinModel::new(&p);
+        let nu = Vector6::new(0.5, -0.2, 0.3, 0.1, -0.4, 0.7);
+        assert_relative_eq!(
+            md.coriolis_rb(&nu),
+            m2c_times(&md.m_rb, &nu),
+            epsilon = 1e-12
+        );
+        assert_relative_eq!(md.coriolis_a(&nu), m2c_times(&md.m_a, &nu), epsilon = 1e-12);
     }
 
     #[test]
