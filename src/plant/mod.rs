@@ -9,7 +9,7 @@ pub use fmu::OdinAuv;
 
 use crate::integrator::{inner_steps, rk4_step_from};
 use crate::marine::odin::OdinParams;
-use crate::marine::{Attitude, OdinModel, Vector6, Vector8, jacobian_inverse};
+use crate::marine::{Attitude, OdinModel, Vector3, Vector6, Vector8, jacobian_inverse};
 use dynamics::State;
 use environment::{Current, CurrentParams, Noise, NoiseParams};
 use serde::{Deserialize, Serialize};
@@ -249,13 +249,25 @@ impl Simulation {
         (eta, nu)
     }
 
-    /// The body-frame current at `t` for the attitude `att`.
-    fn nu_c(&mut self, t: f64, att: &Attitude) -> Vector6 {
+    /// The body-frame current at `t` for the attitude `att`:
+    /// `nu_c = [R_zyx^T V_c (cos psi_c, sin psi_c, 0); 0]` ([`dynamics::current_body_at`]).
+    /// `ned` keeps the NED vector of the last `(V_c, psi_c)`: they change only at the current's
+    /// samples, so its sine and cosine are taken once per sample, not once per solver step.
+    fn nu_c(&mut self, t: f64, att: &Attitude, ned: &mut Option<((f64, f64), Vector3)>) -> Vector6 {
         if !self.params.current_enabled {
             return Vector6::zeros();
         }
         let (v, psi) = self.state.current.at(&self.params.current, t);
-        dynamics::current_body_at(att, v, psi)
+        let ned = match *ned {
+            Some((key, n)) if key == (v, psi) => n,
+            _ => {
+                let n = Vector3::new(v * psi.cos(), v * psi.sin(), 0.0);
+                *ned = Some(((v, psi), n));
+                n
+            }
+        };
+        let body = att.rzyx().transpose() * ned;
+        Vector6::new(body.x, body.y, body.z, 0.0, 0.0, 0.0)
     }
 
     /// Integrates from `t` to `t + h` with RK4 at the solver step, `u` held. The current is
@@ -273,12 +285,16 @@ impl Simulation {
         };
         let (n, dt) = inner_steps(h, self.params.solver_step);
         let mut x = State::from_column_slice(&self.state.x);
+        let mut ned = None;
+        // tau at the last stage of the previous solver step, with its time: the first stage
+        // of the next step is at the same time when the grid lands on it (one k_f fewer).
+        let mut last: Option<(f64, Vector6)> = None;
         for k in 0..n {
             let tk = t + k as f64 * dt;
             // One set of attitude sines and cosines serves the current's transform and the
             // first RK4 stage; the two middle stages share their time, so k_f is taken once.
             let att = Attitude::of(&dynamics::eta(&x));
-            let nu_c = self.nu_c(tk, &att);
+            let nu_c = self.nu_c(tk, &att, &mut ned);
             let (model, params) = (&self.model, &self.params);
             let tau_at = |ts: f64| {
                 if params.fault_enabled {
@@ -287,14 +303,26 @@ impl Simulation {
                     tau0
                 }
             };
-            let t_mid = tk + 0.5 * dt;
-            let tau_mid = tau_at(t_mid);
+            let tau_k = match last {
+                Some((tl, tau)) if tl == tk => tau,
+                _ => tau_at(tk),
+            };
+            // The stage times exactly as `rk4_step_from` forms them.
+            let (t_mid, t_end) = (tk + 0.5 * dt, tk + dt);
+            let (tau_mid, tau_end) = (tau_at(t_mid), tau_at(t_end));
             let f = |ts: f64, xs: &State| {
-                let tau = if ts == t_mid { tau_mid } else { tau_at(ts) };
+                let tau = if ts == t_mid {
+                    tau_mid
+                } else if ts == t_end {
+                    tau_end
+                } else {
+                    tau_at(ts)
+                };
                 dynamics::derivative(model, xs, &tau, &nu_c)
             };
-            let k1 = dynamics::derivative_at(model, &att, &x, &tau_at(tk), &nu_c);
+            let k1 = dynamics::derivative_at(model, &att, &x, &tau_k, &nu_c);
             x = rk4_step_from(f, tk, &x, dt, k1);
+            last = Some((t_end, tau_end));
         }
         self.state.x.copy_from_slice(x.as_slice());
         self.state.time = t + h;
