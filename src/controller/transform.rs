@@ -84,6 +84,17 @@ impl Transformation {
         // artanh(theta) = sign(theta) 0.5 ln(1 + 2|theta|/(1 - |theta|)): exactly odd, accurate
         // near 0, and finite because |theta| <= THETA_MAX.
         let a = theta.abs();
+        // Inside the band (|sigma| <= sigma_max) the result needs no logarithm. The series
+        // artanh(a) = a + a^3/3 + a^5/5 + .. is at most a + a^3 / (3 (1 - a^2)); below
+        // sigma_max with a margin far above rounding, the excess of Eq. 8 is <= 0, as below.
+        if a + a * a * a / (3.0 * (1.0 - a * a)) < self.sigma_max * (1.0 - 1e-12) {
+            return Transformed {
+                theta,
+                r1_over_r2,
+                outside,
+                ..Default::default()
+            };
+        }
         let sigma = (0.5 * (2.0 * a / (1.0 - a)).ln_1p()).copysign(theta);
         let excess = sigma.abs() - self.sigma_max;
         if excess.is_nan() || excess <= 0.0 {
