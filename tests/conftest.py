@@ -1,17 +1,18 @@
-"""Fixtures shared by the Python tests: the FMUs in dist/, built if missing (CI builds them first)."""
-import os
-import subprocess
+"""Fixtures shared by all Python tests. ONE fixture builds the FMUs: `dist`.
+
+`dist` is the directory of both FMUs (`odin_fmu.paths.dist_dir()`): the checkout's dist/,
+built once per session by `cargo run --locked -p fmu-build --release` when an FMU is missing or
+older than the Rust sources (CI builds them first, so this is then a no-op); `ODIN_DIST=/dir`
+points every test at FMUs elsewhere (never rebuilt). Other fixtures derive from it.
+"""
 from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
-DIST = ROOT / "dist"
-FMUS = ["OdinAuv", "RegionTrackingController"]
+from odin_fmu import paths
 
 
 @pytest.fixture(scope="session")
-def dist():
-    if not all((DIST / f"{m}.fmu").exists() for m in FMUS):
-        subprocess.run(["cargo", "run", "-q", "--locked", "-p", "fmu-build", "--release"], cwd=ROOT, check=True)
-    return DIST
+def dist() -> Path:
+    plant, _ = paths.build_fmus(quiet=True)
+    return plant.parent

@@ -1,5 +1,6 @@
 """The packaged FMUs as a tool would see them: fmpy's validation, the FMI 2 XSD, the exported
-symbols, fmpy simulate alone, and the archive layout (issue 2, item 6; issue 3, item 6)."""
+symbols, fmpy simulate alone, and the archive layout (docs/fmi.md)."""
+
 import subprocess
 import zipfile
 from pathlib import Path
@@ -36,7 +37,9 @@ def test_model_description_passes_the_fmi2_xsd(dist, model):
     r = subprocess.run(["xmllint", "--noout", "--schema", str(XSD), str(xml)], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     with zipfile.ZipFile(dist / f"{model}.fmu") as z:
-        assert z.read("modelDescription.xml").decode() == xml.read_text(), "the archive carries the committed XML"
+        assert z.read("modelDescription.xml").decode() == xml.read_text(), (
+            "the archive carries the committed XML"
+        )
 
 
 @pytest.mark.parametrize("model", FMUS)
@@ -44,7 +47,9 @@ def test_exactly_the_34_fmi2_functions_are_exported(dist, model, tmp_path):
     with zipfile.ZipFile(dist / f"{model}.fmu") as z:
         so = tmp_path / f"{model}.so"
         so.write_bytes(z.read(f"binaries/linux64/{model}.so"))
-    out = subprocess.run(["nm", "-D", "--defined-only", str(so)], capture_output=True, text=True, check=True).stdout
+    out = subprocess.run(
+        ["nm", "-D", "--defined-only", str(so)], capture_output=True, text=True, check=True
+    ).stdout
     symbols = sorted(line.split()[-1] for line in out.splitlines() if line.strip())
     assert symbols == FMI2_FUNCTIONS
 
@@ -69,19 +74,28 @@ def test_fmpy_simulate_runs_the_plant_for_100_s_with_its_defaults(dist):
 
 def test_fmpy_simulate_runs_the_controller_alone_with_constant_inputs(dist):
     start = {f"eta_meas[{i}]": v for i, v in enumerate([1.0, 1.0, -1.0, 0.17, 0.17, 0.35], 1)}
-    res = fmpy.simulate_fmu(str(dist / "RegionTrackingController.fmu"), start_values=start, stop_time=10.0, output_interval=0.01, output=["u[1]", "u[5]", "rho"])
+    res = fmpy.simulate_fmu(
+        str(dist / "RegionTrackingController.fmu"),
+        start_values=start,
+        stop_time=10.0,
+        output_interval=0.01,
+        output=["u[1]", "u[5]", "rho"],
+    )
     assert np.all(np.isfinite(res["u[1]"])) and np.all(np.isfinite(res["u[5]"]))
     assert res["rho"][0] == pytest.approx(1.5)
 
 
 @pytest.mark.parametrize("model", FMUS)
 def test_binary_needs_no_glibc_newer_than_2_17(dist, model, tmp_path):
-    """fmu-build links with `cargo zigbuild --target x86_64-unknown-linux-gnu.2.17` (issue 6, item 6)."""
+    """fmu-build links with `cargo zigbuild --target x86_64-unknown-linux-gnu.2.17`, so that the
+    FMU loads on any Linux since glibc 2.17 (docs/fmi.md)."""
     with zipfile.ZipFile(dist / f"{model}.fmu") as z:
         so = tmp_path / f"{model}.so"
         so.write_bytes(z.read(f"binaries/linux64/{model}.so"))
     out = subprocess.run(["objdump", "-T", str(so)], capture_output=True, text=True, check=True).stdout
-    versions = {tuple(int(x) for x in v.split(".")) for v in __import__("re").findall(r"GLIBC_([0-9.]+)", out)}
+    versions = {
+        tuple(int(x) for x in v.split(".")) for v in __import__("re").findall(r"GLIBC_([0-9.]+)", out)
+    }
     assert versions, "no glibc symbol versions found"
     assert max(versions) <= (2, 17), f"needs glibc {'.'.join(map(str, max(versions)))}"
     dyn = subprocess.run(["readelf", "-d", str(so)], capture_output=True, text=True, check=True).stdout

@@ -1,5 +1,7 @@
-"""Two builds of one commit give byte-identical .fmu files (issue 2, item 5): the committed HEAD
+"""Two builds of one commit give byte-identical .fmu files (so an FMU can be audited against
+its commit): the committed HEAD
 is cloned into a different directory and built with its own target directory."""
+
 import os
 import subprocess
 from pathlib import Path
@@ -9,11 +11,15 @@ FMUS = ["OdinAuv", "RegionTrackingController"]
 
 
 def test_a_second_build_in_another_directory_is_byte_identical(dist, tmp_path):
-    dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=ROOT, capture_output=True, text=True).stdout
+    dirty = subprocess.run(
+        ["git", "status", "--porcelain", "--untracked-files=no"], cwd=ROOT, capture_output=True, text=True
+    ).stdout
     clone = tmp_path / "clone"
     subprocess.run(["git", "clone", "-q", str(ROOT), str(clone)], check=True)
     env = dict(os.environ, CARGO_TARGET_DIR=str(tmp_path / "target"))
-    subprocess.run(["cargo", "run", "-q", "--locked", "-p", "fmu-build", "--release"], cwd=clone, env=env, check=True)
+    subprocess.run(
+        ["cargo", "run", "-q", "--locked", "-p", "fmu-build", "--release"], cwd=clone, env=env, check=True
+    )
     for m in FMUS:
         a = (dist / f"{m}.fmu").read_bytes()
         b = (clone / "dist" / f"{m}.fmu").read_bytes()
@@ -23,6 +29,8 @@ def test_a_second_build_in_another_directory_is_byte_identical(dist, tmp_path):
         assert a == b, f"{m}.fmu differs between two builds of one commit"
     # Always: two packagings in the clone are identical (fixed order, times, permissions).
     first = {m: (clone / "dist" / f"{m}.fmu").read_bytes() for m in FMUS}
-    subprocess.run(["cargo", "run", "-q", "--locked", "-p", "fmu-build", "--release"], cwd=clone, env=env, check=True)
+    subprocess.run(
+        ["cargo", "run", "-q", "--locked", "-p", "fmu-build", "--release"], cwd=clone, env=env, check=True
+    )
     for m in FMUS:
         assert (clone / "dist" / f"{m}.fmu").read_bytes() == first[m]

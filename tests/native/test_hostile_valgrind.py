@@ -1,6 +1,6 @@
 """The hostile-host campaign (tests/hostile.rs: 10,000 random call sequences per FMU) under
-valgrind memcheck: no invalid access, no use of uninitialised memory, nothing lost
-(issue 6, item 3)."""
+valgrind memcheck: no invalid access, no use of uninitialised memory, nothing lost."""
+
 import json
 import os
 import re
@@ -17,14 +17,28 @@ ROOT = Path(__file__).resolve().parents[2]
 def test_hostile_host_under_valgrind():
     out = subprocess.run(
         ["cargo", "test", "--locked", "--release", "--test", "hostile", "--no-run", "--message-format=json"],
-        cwd=ROOT, capture_output=True, text=True, check=True,
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=True,
     ).stdout
-    exe = [json.loads(l)["executable"] for l in out.splitlines() if '"executable":"' in l and "hostile" in l][-1]
+    exes = [json.loads(line)["executable"] for line in out.splitlines()
+            if '"executable":"' in line and "hostile" in line]
+    exe = exes[-1]
     env = dict(os.environ, HOSTILE_SEQUENCES="10000")
     # "possibly lost" is not counted here: libtest's own main-thread channel context (48 bytes)
     # shows up as possibly lost; the C-host test (test_native_host.py) counts all three kinds.
-    cmd = ["valgrind", "--tool=memcheck", "--leak-check=full", "--show-leak-kinds=definite,indirect",
-           "--errors-for-leak-kinds=definite,indirect", "--error-exitcode=9", exe, "--test-threads=1", "--nocapture"]
+    cmd = [
+        "valgrind",
+        "--tool=memcheck",
+        "--leak-check=full",
+        "--show-leak-kinds=definite,indirect",
+        "--errors-for-leak-kinds=definite,indirect",
+        "--error-exitcode=9",
+        exe,
+        "--test-threads=1",
+        "--nocapture",
+    ]
     r = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=1500)
     assert r.returncode == 0, r.stderr[-4000:]
     assert "10000 sequences" in r.stderr

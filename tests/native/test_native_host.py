@@ -1,6 +1,6 @@
 """A native C master runs the closed loop through dlopen'ed FMU binaries: the C ABI as a C host
-sees it (variadic logger included), and under valgrind memcheck with no error and no byte lost
-(issue 6, item 4)."""
+sees it (variadic logger included), and under valgrind memcheck with no error and no byte lost."""
+
 import re
 import shutil
 import subprocess
@@ -31,7 +31,9 @@ def vr(md, name):
 def host(dist, tmp_path_factory):
     tmp = tmp_path_factory.mktemp("native")
     exe = tmp / "host"
-    subprocess.run(["gcc", "-O1", "-g", "-Wall", "-Werror", "-o", str(exe), str(HERE / "host.c"), "-ldl"], check=True)
+    subprocess.run(
+        ["gcc", "-O1", "-g", "-Wall", "-Werror", "-o", str(exe), str(HERE / "host.c"), "-ldl"], check=True
+    )
     plant, pmd = unpack(dist, tmp, "OdinAuv")
     ctrl, cmd = unpack(dist, tmp, "RegionTrackingController")
     # host.c hard-codes the value references of interface.md's variables; they must match.
@@ -51,7 +53,18 @@ def test_closed_loop_from_a_c_host(host, tmp_path):
 
 @pytest.mark.skipif(shutil.which("valgrind") is None, reason="valgrind is installed by scripts/setup")
 def test_valgrind_memcheck_full_closed_loop_no_errors_no_leaks(host):
-    cmd = ["valgrind", "--tool=memcheck", "--leak-check=full", "--show-leak-kinds=definite,indirect,possible", "--errors-for-leak-kinds=definite,indirect,possible", "--error-exitcode=9"] + host + ["100"]
+    cmd = (
+        [
+            "valgrind",
+            "--tool=memcheck",
+            "--leak-check=full",
+            "--show-leak-kinds=definite,indirect,possible",
+            "--errors-for-leak-kinds=definite,indirect,possible",
+            "--error-exitcode=9",
+        ]
+        + host
+        + ["100"]
+    )
     r = subprocess.run(cmd, capture_output=True, text=True, timeout=900)
     log = r.stderr
     assert r.returncode == 0, log[-4000:]

@@ -4,26 +4,24 @@ import math
 import numpy as np
 import pytest
 
-import metrics
-import odin_cosim
-import reproduce
+from odin_fmu import master, metrics, reproduce
 
 H = 0.01
 
 
 def sat(u):
-    """Dead zone and saturation of odin-plant.md."""
+    """Dead zone and saturation of the thrusters (docs/model.md)."""
     return np.select([u >= 160, u >= 10, u >= -15, u > -115], [150.0, u - 10, 0.0, u + 15], -100.0)
 
 
 def eta_d(t):
-    """The paper's desired trajectory (Section 4.1 (6))."""
+    """The paper's desired trajectory (doi 10.3390/jmse11112119, Section 4.1)."""
     z = np.zeros_like(t)
     return np.stack([3 * (1 - np.cos(0.15 * t)), 3 * np.sin(0.15 * t), -0.2 * t, z, z, z], axis=1)
 
 
 def rho(t, rho_init, rho_final, T=40.0):
-    """Eq. 3 in closed form with q1/q2 = 1/2 (controller.md s. 1)."""
+    """Eq. 3 of the paper in closed form with q1/q2 = 1/2 (docs/controller.md)."""
     return np.where(t < T, (rho_init - rho_final) * np.clip(1 - t / T, 0, None) ** 2 + rho_final,
                     rho_final)
 
@@ -44,7 +42,7 @@ def test_interface_variables(cosim):
 def test_methods_include_proposed(cosim):
     methods = cosim.methods()
     assert 1 in methods
-    assert set(methods) <= set(odin_cosim.METHODS)
+    assert set(methods) <= set(master.METHODS)
 
 
 @pytest.mark.parametrize("case", [1, 2])
@@ -53,7 +51,8 @@ def test_closed_loop_10s_funnel_holds(cosim, case):
     assert r.t.shape == (1001,) and r.e.shape == (1001, 6) and r.u_s.shape == (1001, 8)
     assert np.all(np.isfinite(r.e)) and np.all(np.isfinite(r.u_s))
     margin = metrics.funnel_margin(r.t, r.e, r.rho, t_from=1.0)
-    assert margin < 1.0, f"funnel left: margin {margin:.3f}, first at t = {metrics.first_exit(r.t, r.e, r.rho)}"
+    first = metrics.first_exit(r.t, r.e, r.rho)
+    assert margin < 1.0, f"funnel left: margin {margin:.3f}, first at t = {first}"
 
 
 # The plumbing tests below run 1 s only: they check the master, not the controller's quality.
@@ -130,9 +129,40 @@ def test_reproduce_cli_quick(cosim, tmp_path):
 
 
 def test_bad_parameter_raises_and_next_run_recovers(cosim):
-    with pytest.raises(odin_cosim.CoSimError, match="method"):
+    with pytest.raises(master.CoSimError, match="method"):
         cosim.run(case=1, method=0, stop=1.0)  # rejected at exitInitializationMode
     r = cosim.run(case=1, method=1, stop=1.0)  # fmi2Reset from the error state
     assert r.t[-1] == 1.0
     with pytest.raises(KeyError, match="no_such_parameter"):
         cosim.run(case=1, stop=1.0, ctrl_params={"no_such_parameter": 1.0})
+
+
+def test_timed_run_records_the_same_and_times_every_group(cosim):
+    """One loop for both: `timing=True` only wraps the FMU calls."""
+    a = cosim.run(case=2, seed=4, stop=1.0)
+    b = cosim.run(case=2, seed=4, stop=1.0, timing=True)
+    for side in ("plant", "ctrl"):
+        for k in getattr(a, side):
+            assert np.array_equal(getattr(a, side)[k], getattr(b, side)[k]), k
+    tm = b.timing
+    assert a.timing is None and tm["steps"] == 100 and tm["record_rows"] == 101
+    assert all(tm[k] > 0 for k in ("fmi_get_set", "doStep_plant", "doStep_ctrl", "init", "loop"))
+    assert tm["loop"] >= tm["fmi_get_set"] + tm["doStep_plant"] + tm["doStep_ctrl"]
+
+
+def test_cli_lists_the_subcommands(capsys):
+    from odin_fmu import cli
+    with pytest.raises(SystemExit):
+        cli.main(["--help"])
+    out = capsys.readouterr().out
+    for name in ("reproduce", "sweep", "gain-study", "ssp", "simulate"):
+        assert name in out
+
+
+def test_cli_simulate(cosim, capsys):
+    from odin_fmu import cli
+    dist = str(cosim.plant.path.parent)
+    assert cli.main(["simulate", "--stop", "1", "--repeat", "1", "--timing", "--no-build",
+                     "--dist", dist]) == 0
+    out = capsys.readouterr().out
+    assert "instrumented run" in out and "SCIS total" in out

@@ -1,12 +1,11 @@
-"""examples/gain_study.py (the r5 x r6 study on the sweep) and reproduce.py's `--preset printed`:
+"""odin_fmu.gain_study (the r5 x r6 study on the sweep) and reproduce.py's `--preset printed`:
 the paper's printed second-filter gains leave the funnel (within 2 s), the defaults do not."""
 import csv
 import math
 
 import pytest
 
-import gain_study
-import reproduce
+from odin_fmu import gain_study, reproduce
 
 PNG = b"\x89PNG\r\n\x1a\n"
 
@@ -65,7 +64,7 @@ def test_reproduce_preset_printed_shows_the_funnel_failure(fmus, tmp_path):
     assert "Preset `printed`" in md and "r5 = 1, r6 = 10" in md
     for case in (1, 2):
         section = md.split(f"## Case {case}")[1].split("## Case")[0]
-        line = next(l for l in section.splitlines() if l.startswith("| proposed | 0 of 1"))
+        line = next(line for line in section.splitlines() if line.startswith("| proposed | 0 of 1"))
         cells = [c.strip() for c in line.strip("|").split("|")]
         assert float(cells[3].replace(",", "")) > 1.0   # worst seed: outside the funnel
         assert cells[5] == "1"                           # seeds out

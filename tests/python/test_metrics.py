@@ -1,11 +1,11 @@
-"""Metrics on synthetic signals against hand-computed values (examples/metrics.py)."""
+"""Metrics on synthetic signals against hand-computed values (odin_fmu.metrics)."""
 import math
 from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
-import metrics
+from odin_fmu import metrics
 
 H = 0.01
 T = np.arange(10001) * H  # 0..100 s inclusive, as a co-simulation records it

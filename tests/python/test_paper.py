@@ -1,7 +1,7 @@
-"""The paper's Tables 1 and 2 as data (examples/paper.py)."""
+"""The paper's Tables 1 and 2 as data (odin_fmu.paper)."""
 import pytest
 
-import paper
+from odin_fmu import paper
 
 
 def test_rows_sum_to_printed_totals():

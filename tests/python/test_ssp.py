@@ -1,4 +1,4 @@
-"""The SSP 1.0 package of the closed loop (examples/ssp.py): build, schema, layout, wiring,
+"""The SSP 1.0 package of the closed loop (odin_fmu.ssp): build, schema, layout, wiring,
 and runs through the package bitwise equal to the master's own runs."""
 import shutil
 import subprocess
@@ -7,12 +7,11 @@ import zipfile
 import numpy as np
 import pytest
 
-import odin_cosim
-import ssp
+from odin_fmu import master, ssp
 
 STOP = 10.0
 
-# interface.md, "Wiring": the 20 connections, written out here independently of ssp.py
+# docs/interface.md, "Wiring": the 20 connections, written out here independently of ssp.py
 WIRING = ({("plant", f"eta_meas[{i}]", "ctrl", f"eta_meas[{i}]") for i in range(1, 7)}
           | {("plant", f"nu_meas[{i}]", "ctrl", f"nu_meas[{i}]") for i in range(1, 7)}
           | {("ctrl", f"u[{j}]", "plant", f"u[{j}]") for j in range(1, 9)})
@@ -70,7 +69,7 @@ def test_schema_valid(package, tmp_path):
     assert errs and any("sideways" in e for e in errs), errs
 
 
-@pytest.mark.parametrize("case", sorted(odin_cosim.CASES))
+@pytest.mark.parametrize("case", sorted(master.CASES))
 def test_ssd_wiring_and_parameters(package, fmus, case):
     spec = ssp.read(package, ssp.variant(case))
     assert spec.system == "OdinClosedLoop" and (spec.start, spec.stop, spec.step) == (0.0, 100.0, 0.01)
@@ -83,25 +82,25 @@ def test_ssd_wiring_and_parameters(package, fmus, case):
         out, inp = spec.components[se].connectors[sc], spec.components[ee].connectors[ec]
         assert (out.kind, out.type, inp.kind, inp.type) == ("output", "Real", "input", "Real")
     # the bound values: Case 1 = the controller's start values, Case N = Case 1 + CASES[N]
-    with odin_cosim.CoSim(*fmus) as cs:
+    with master.CoSim(*fmus) as cs:
         start = cs.ctrl.start_values()
     want = {p: float(start[p]) for p in ssp.CTRL_PARAMETERS if p != "method"}
-    want.update(odin_cosim.CASES[case])
+    want.update(master.CASES[case])
     got = {n: float(v) for n, (t, v) in spec.parameters["ctrl"].items() if t == "Real"}
     assert got == want
     assert spec.parameters["ctrl"]["method"] == ("Integer", "1")
     assert spec.parameters["plant"] == {"noise_seed": ("Integer", "1")} and spec.ignored == []
 
 
-@pytest.mark.parametrize("case", sorted(odin_cosim.CASES))
+@pytest.mark.parametrize("case", sorted(master.CASES))
 def test_run_through_ssp_bitwise_equals_master(package, fmus, case):
     via = ssp.run(package, case=case, stop=STOP)
-    ref = odin_cosim.run(*fmus, case=case, seed=1, stop=STOP, step=0.01)
+    ref = master.run(*fmus, case=case, seed=1, stop=STOP, step=0.01)
     assert via.t.shape == (1001,) and via.seed == 1 and via.method == 1
     assert np.array_equal(via.eta, ref.eta) and np.array_equal(via.u_s, ref.u_s)
     assert ssp.bitwise_equal(via, ref) == []  # t and every output of both FMUs
     assert via.params == ref.params and via.plant_params == ref.plant_params
-    other = odin_cosim.run(*fmus, case=3 - case, seed=1, stop=STOP, step=0.01)
+    other = master.run(*fmus, case=3 - case, seed=1, stop=STOP, step=0.01)
     assert not np.array_equal(via.eta, other.eta)  # the case really came from the package
 
 
@@ -120,7 +119,7 @@ def test_wrong_wiring_is_refused(package, tmp_path):
 
 def test_fmpy_ssp_runs_but_is_another_master(package, fmus):
     fm = ssp.fmpy_run(package, case=1, stop=STOP, step=0.01)
-    ref = odin_cosim.run(*fmus, case=1, seed=1, stop=STOP, step=0.01)
+    ref = master.run(*fmus, case=1, seed=1, stop=STOP, step=0.01)
     c = ssp.fmpy_compare(fm, ref)
     # `while time < stop: ...; time += step`: 1000 x 0.01 sums to 9.99999999999983 < 10
     assert c["rows"] == 1001 and c["master_steps"] == 1000 and not c["time_equal_kh"]

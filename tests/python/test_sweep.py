@@ -1,4 +1,4 @@
-"""examples/sweep.py: a Dask sweep equals the same runs made one by one on fresh instances,
+"""odin_fmu.sweep: a Dask sweep equals the same runs made one by one on fresh instances,
 bitwise (every metric and a SHA-256 of every recorded array), and leaves no cluster behind.
 
 The FMUs are copied to a private directory first, so a rebuild of dist/ during the test
@@ -13,9 +13,7 @@ from pathlib import Path
 import psutil
 import pytest
 
-import metrics
-import odin_cosim
-import sweep
+from odin_fmu import master, metrics, sweep
 
 STOP = 10.0
 
@@ -33,7 +31,7 @@ def bits(x):
 
 def reference(run, plant, ctrl):
     """One run on a brand-new CoSim: (metrics, record digest)."""
-    with odin_cosim.CoSim(plant, ctrl) as cs:
+    with master.CoSim(plant, ctrl) as cs:
         res = cs.run(case=run["case"], method=run["method"], seed=run["seed"], stop=run["stop"],
                      ctrl_params=run.get("ctrl_params") or None,
                      plant_params=run.get("plant_params") or None)
@@ -124,8 +122,7 @@ def test_inline_reused_instance_in_any_order_equals_fresh(fmu_copy):
 
 def test_cli_inline_csv(fmu_copy, tmp_path, monkeypatch, capsys):
     plant, ctrl = fmu_copy
-    monkeypatch.setattr(odin_cosim, "PLANT_FMU", plant)
-    monkeypatch.setattr(odin_cosim, "CTRL_FMU", ctrl)
+    monkeypatch.setenv("ODIN_DIST", str(plant.parent))  # the CLI finds the FMUs there
     out = tmp_path / "s.csv"
     assert sweep.main(["--seeds", "1", "--cases", "1", "--methods", "1", "--stop", "1",
                        "--grid", "theta_t=0.2,0.3", "--grid", "current_enabled=true,false",

@@ -1,12 +1,12 @@
-"""The table generator of examples/reproduce.py on synthetic runs: simulated values and the
+"""The table generator odin_fmu.tables on synthetic runs: simulated values and the
 paper's values land in the right cells."""
 import csv
 import math
 
 import pytest
 
-import metrics
-import reproduce
+from odin_fmu import metrics
+from odin_fmu import tables as reproduce_tables
 
 SEEDS = (1, 2, 3)
 
@@ -29,9 +29,9 @@ def _metrics(case, method, seed):
 def tables():
     rows = [dict(case=c, method=m, seed=s, wall_s=1.0, error="", **_metrics(c, m, s))
             for c in (1, 2) for m in (1, 2, 3, 4) for s in SEEDS]
-    stats, ratios = reproduce.aggregate(rows)
-    md = reproduce.markdown(stats, ratios, [1, 2, 3, 4], [1, 2], len(SEEDS), 100.0)
-    return stats, ratios, md, reproduce.summary_rows(stats), reproduce.ratio_rows(ratios)
+    stats, ratios = reproduce_tables.aggregate(rows)
+    md = reproduce_tables.markdown(stats, ratios, [1, 2, 3, 4], [1, 2], len(SEEDS), 100.0)
+    return stats, ratios, md, reproduce_tables.summary_rows(stats), reproduce_tables.ratio_rows(ratios)
 
 
 def _md_row(md, case, first, second):
@@ -89,7 +89,7 @@ def test_ratios_beside_paper_ratios(tables):
     assert ratios[(2, "R28/R31", "scis_total")]["paper"] == pytest.approx(170434 / 55025)
     assert ratios[(1, "unfiltered/proposed", "sscs")]["paper"] == ""
     md = tables[2]
-    assert f"| R28 / proposed | " in md and f"{95976 / 14621:.2f}" in md
+    assert "| R28 / proposed | " in md and f"{95976 / 14621:.2f}" in md
 
 
 def test_funnel_table(tables):
@@ -97,7 +97,8 @@ def test_funnel_table(tables):
     assert stats[(1, 4)]["first_exit"][2] == 1          # one seed of method 4 left the funnel
     assert stats[(1, 1)]["first_exit"][2] == 0
     assert stats[(1, 3)]["funnel_margin_max"][0] == pytest.approx(0.33)
-    line = next(l for l in md.split("## Case 1")[1].splitlines() if l.startswith("| unfiltered | 0 of 3"))
+    section = md.split("## Case 1")[1].splitlines()
+    line = next(line for line in section if line.startswith("| unfiltered | 0 of 3"))
     cells = [c.strip() for c in line.strip("|").split("|")]
     assert cells[2].startswith("0.4")     # funnel margin: 0.4 + 0.01 seed, mean 0.42
     assert cells[3] == "0.430"            # worst seed
@@ -109,10 +110,10 @@ def test_failed_runs_reported():
     ok = dict(case=1, method=1, seed=1, wall_s=1.0, error="", **_metrics(1, 1, 1))
     bad = dict(case=1, method=1, seed=2, wall_s=1.0, error="boom", failed_at=1.87)
     allbad = dict(case=1, method=4, seed=1, wall_s=1.0, error="boom", failed_at=0.5)
-    stats, ratios = reproduce.aggregate([ok, bad, allbad])
+    stats, ratios = reproduce_tables.aggregate([ok, bad, allbad])
     assert stats[(1, 1)]["runs_failed"][:1] == (1.0,) and stats[(1, 1)]["runs_failed"][2] == 2
     assert stats[(1, 1)]["scis_total"][2] == 1 and stats[(1, 4)]["failed_at"][0] == 0.5
-    md = reproduce.markdown(stats, ratios, [1, 4], [1], 2, 100.0)
+    md = reproduce_tables.markdown(stats, ratios, [1, 4], [1], 2, 100.0)
     assert "| unfiltered | sim (all 1 runs failed, first at t = 0.50 s) |" in md
     assert "| proposed | 1 of 2 (first at 1.87 s) |" in md
     assert "no pair of methods" in md
@@ -120,7 +121,7 @@ def test_failed_runs_reported():
 
 def test_write_csv_roundtrip(tmp_path, tables):
     p = tmp_path / "summary.csv"
-    reproduce.write_csv(p, tables[3])
+    reproduce_tables.write_csv(p, tables[3])
     got = list(csv.DictReader(p.open()))
     assert any(r["case"] == "2" and r["method"] == "3" and r["metric"] == "scis_T7"
                and r["paper"] == "3848" for r in got)

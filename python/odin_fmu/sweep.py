@@ -1,15 +1,16 @@
 """Monte Carlo sweeps of seeds x methods x cases (x controller/plant parameter grids) on Dask.
 
-    python examples/sweep.py --seeds 100                      # every method the FMU has, cases 1 2
-    python examples/sweep.py --seeds 20 --cases 2 --methods 1 4 --grid r5=1,3,10 --grid r6=10,100
-    python examples/sweep.py --seeds 1-50 --stop 40 --out results/sweep.csv
-    python examples/sweep.py --seeds 100 --scheduler tcp://10.0.0.5:8786   # an existing cluster
+    odin-fmu sweep --seeds 100                      # every method the FMU has, cases 1 2
+    odin-fmu sweep --seeds 20 --cases 2 --methods 1 4 --grid r5=1,3,10 --grid r6=10,100
+    odin-fmu sweep --seeds 1-50 --stop 40 --out results/sweep.csv
+    odin-fmu sweep --seeds 100 --scheduler tcp://10.0.0.5:8786   # an existing cluster
 
 By default the runs go to a `dask.distributed.LocalCluster` of worker processes (as many as
 CPUs, one thread each) that lives for the sweep; `--scheduler ADDRESS` uses a running
-cluster instead (its workers need the FMU paths, e.g. a shared file system; the example
-modules are sent to them with `Client.upload_file`), `--scheduler inline` runs in this
-process without Dask. Each worker thread keeps ONE `odin_cosim.CoSim` (one instance of each
+cluster instead (its workers need the FMU paths, e.g. a shared file system, and this package
+installed: the tasks are `odin_fmu.sweep` functions, which a worker imports like any other
+installed package; nothing is uploaded), `--scheduler inline` runs in this process without
+Dask. Each worker thread keeps ONE `odin_fmu.master.CoSim` (one instance of each
 FMU), made lazily on its first run and reused through fmi2Reset for every later run; a
 different FMU file (path, mtime or size) replaces it.
 
@@ -17,7 +18,8 @@ Output (`--out`, default `results/sweep.parquet`; `.csv` writes CSV): one row pe
 `run_index`, `case`, `method`, `method_name`, `seed`, `start`, `stop`, `step`, every
 controller parameter the run overrides (a grid's or `--set`'s; column = the parameter's
 name, `ctrl.NAME` if that name is also a result column) and every plant one (`plant.NAME`),
-then `error` ('' or the CoSimError's message), `failed_at` (NaN or the failure time), every
+then `error` ('' or the CoSimError's message, which quotes the FMU's own log messages),
+`failed_at` (NaN or the failure time), every
 metric of `metrics.summarize`, `wall_s` and `cpu_s` (the run's wall and thread CPU time on
 its worker), `worker` (host:pid), `instance_runs` (runs that worker's CoSim had made before
 this one: > 0 means reused through fmi2Reset) and, with `--digest`, `record_sha256` (SHA-256
@@ -30,9 +32,9 @@ schema metadata (key `odin_sweep`). The FMUs are copied to a private directory f
 sweep (LocalCluster or inline), so a rebuild of dist/ meanwhile does not mix FMU versions;
 their SHA-256 are in the JSON.
 
-Python API (what `reproduce.py` can call):
+Python API (what `odin_fmu.reproduce` calls):
 
-    import sweep
+    from odin_fmu import sweep
     runs = sweep.make_runs(seeds=range(1, 21), methods=[1, 4], cases=[1, 2],
                            grid={"r5": [1, 3, 10]}, stop=100.0)
     df = sweep.sweep(runs)            # LocalCluster; or scheduler="tcp://...", a Client, "inline"
@@ -41,7 +43,7 @@ Python API (what `reproduce.py` can call):
 
 A run is a dict: `case` (1, 2 or None), `method`, `seed`, `stop`, `step`, `start` (defaults
 1, 1, 1, 100.0, 0.01, 0.0), `ctrl_params` / `plant_params` (overrides), `keep` (True: the row
-also holds the `odin_cosim.Result` under "result"; shipped back whole, so keep few), and any
+also holds the `odin_fmu.master.Result` under "result"; shipped back whole, so keep few), and any
 other scalar keys (labels), copied into its row unchanged.
 """
 from __future__ import annotations
@@ -63,16 +65,11 @@ from pathlib import Path
 
 import numpy as np
 
-EXAMPLES = Path(__file__).resolve().parent
-if str(EXAMPLES) not in sys.path:
-    sys.path.insert(0, str(EXAMPLES))
-import metrics  # noqa: E402
-import odin_cosim  # noqa: E402
-from odin_cosim import METHODS, CoSimError  # noqa: E402
+from . import metrics, paths
+from .master import CASES, METHODS, CoSim, CoSimError
 
 RUN_KEYS = ("case", "method", "seed", "start", "stop", "step")
 DEFAULTS = dict(case=1, method=1, seed=1, start=0.0, stop=100.0, step=0.01)
-MODULES = ("fmu_slave.py", "odin_cosim.py", "metrics.py", "sweep.py")  # sent to remote workers
 RESERVED = {"run_index", *RUN_KEYS, "method_name", "error", "failed_at", "wall_s", "cpu_s",
             "worker", "instance_runs", "record_sha256", "result"}
 
@@ -144,7 +141,7 @@ def worker_cosim(plant_fmu, ctrl_fmu) -> list:
     if entry is None:
         for k in [k for k in _COSIMS if k[0] == tid]:
             _drop(k)
-        entry = _COSIMS[key] = [odin_cosim.CoSim(plant_fmu, ctrl_fmu), 0]
+        entry = _COSIMS[key] = [CoSim(plant_fmu, ctrl_fmu), 0]
     return entry
 
 
@@ -251,10 +248,10 @@ def _snapshot(plant_fmu, ctrl_fmu):
 
 def _local_cluster(n_workers, threads_per_worker):
     from distributed import LocalCluster
-    pythonpath = os.pathsep.join([str(EXAMPLES), *filter(None, [os.environ.get("PYTHONPATH")])])
+    # the workers run this interpreter and import odin_fmu as installed (no upload, no path)
     return LocalCluster(n_workers=n_workers or os.cpu_count() or 1,
                         threads_per_worker=threads_per_worker, processes=True,
-                        dashboard_address=None, env={"PYTHONPATH": pythonpath},
+                        dashboard_address=None,
                         # no dashboard; the scheduler's HTTP routes on a free port, not 8787
                         scheduler_kwargs={"dashboard": False, "dashboard_address": "127.0.0.1:0"})
 
@@ -262,22 +259,24 @@ def _local_cluster(n_workers, threads_per_worker):
 def sweep(runs: list[dict], scheduler=None, *, plant_fmu=None, ctrl_fmu=None,
           n_workers: int | None = None, threads_per_worker: int = 1, progress: bool = True,
           digest: bool = False, frame: bool = True, out=None, snapshot: bool | None = None,
-          upload: bool | None = None, info: dict | None = None):
+          info: dict | None = None, dist=None):
     """Run every run dict (see the module doc) and return one row per run, in the order of
     `runs`: a pandas DataFrame (`frame=True`; `df.attrs["sweep"]` holds the throughput and
     environment) or a list of dicts.
 
     scheduler: None -> a LocalCluster (processes, `n_workers` default CPU count,
     `threads_per_worker`), closed on return; an address "tcp://host:port" -> that cluster
-    (left running; the example modules are uploaded unless `upload=False`); a
-    `distributed.Client` -> used as is; "inline" -> this process, no Dask.
-    plant_fmu / ctrl_fmu: default `odin_cosim.PLANT_FMU` / `CTRL_FMU` (dist/ or ODIN_DIST).
+    (left running; its workers must have odin_fmu installed); a `distributed.Client` -> used
+    as is; "inline" -> this process, no Dask.
+    plant_fmu / ctrl_fmu: default the FMUs of `dist` (`odin_fmu.paths`: ODIN_DIST or dist/).
     snapshot: copy the FMUs to a private directory first (default: unless the workers are
     remote, which need paths they can read). digest: add `record_sha256`. out: also write the
     table (.parquet or .csv) and `<stem>.json`. info: a dict to fill with the same summary."""
     runs = [_normalize(r, i) for i, r in enumerate(runs)]
-    plant_fmu = Path(plant_fmu or odin_cosim.PLANT_FMU).resolve()
-    ctrl_fmu = Path(ctrl_fmu or odin_cosim.CTRL_FMU).resolve()
+    if plant_fmu is None or ctrl_fmu is None:
+        p_def, c_def = paths.require_fmus(dist)
+        plant_fmu, ctrl_fmu = plant_fmu or p_def, ctrl_fmu or c_def
+    plant_fmu, ctrl_fmu = Path(plant_fmu).resolve(), Path(ctrl_fmu).resolve()
     remote = scheduler is not None and scheduler != "inline"
     remote = remote and not (hasattr(scheduler, "cluster") and _is_local(scheduler))
     snapshot = (not remote) if snapshot is None else snapshot
@@ -307,9 +306,6 @@ def sweep(runs: list[dict], scheduler=None, *, plant_fmu=None, ctrl_fmu=None,
                 client = Client(scheduler)
             else:
                 client = scheduler
-            if upload if upload is not None else remote:
-                for m in MODULES:
-                    client.upload_file(str(EXAMPLES / m))
             nthreads = client.nthreads()
             summary.update(scheduler=client.scheduler.address if scheduler is not None else "LocalCluster",
                            n_workers=len(nthreads), threads_per_worker=max(nthreads.values(), default=0))
@@ -501,11 +497,11 @@ def _has(slave, name) -> bool:
         return False
 
 
-def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+def add_arguments(ap: argparse.ArgumentParser) -> argparse.ArgumentParser:
+    """The options of `odin-fmu sweep`."""
     ap.add_argument("--seeds", type=_seeds, default=_seeds("10"),
                     help="N (1..N), A-B or a,b,c (default 10)")
-    ap.add_argument("--cases", type=int, nargs="+", default=[1, 2], choices=sorted(odin_cosim.CASES))
+    ap.add_argument("--cases", type=int, nargs="+", default=[1, 2], choices=sorted(CASES))
     ap.add_argument("--methods", type=int, nargs="+", default=None,
                     help="controller methods (default: every one the FMU accepts)")
     ap.add_argument("--grid", action="append", default=[], metavar="NAME=V1,V2,...",
@@ -517,28 +513,38 @@ def main(argv=None) -> int:
     ap.add_argument("--scheduler", default=None,
                     help="address of a running Dask scheduler, or 'inline' (default: LocalCluster)")
     ap.add_argument("--workers", type=int, default=None, help="LocalCluster workers (default: CPUs)")
-    ap.add_argument("--out", type=Path, default=odin_cosim.REPO / "results" / "sweep.parquet")
+    ap.add_argument("--out", type=Path, default=None,
+                    help="output table, .parquet or .csv (default results/sweep.parquet)")
     ap.add_argument("--digest", action="store_true", help="add record_sha256 (bitwise checks)")
     ap.add_argument("--no-progress", action="store_true")
+    ap.add_argument("--dist", type=Path, default=None,
+                    help="directory of the two FMUs (default: ODIN_DIST, else the checkout's dist/)")
     ap.add_argument("--no-build", action="store_true", help="do not rebuild stale FMUs")
-    a = ap.parse_args(argv)
+    return ap
+
+
+def run_sweep(a: argparse.Namespace) -> int:
+    """`odin-fmu sweep` with parsed options."""
+    if a.out is None:
+        a.out = paths.results_dir() / "sweep.parquet"
     if a.out.suffix not in (".parquet", ".pq", ".csv"):
-        ap.error("--out must end in .parquet or .csv")
+        raise SystemExit("--out must end in .parquet or .csv")
     if not a.no_build:
-        odin_cosim.build_fmus()
+        paths.build_fmus(dist=a.dist)
+    plant_fmu, ctrl_fmu = paths.require_fmus(a.dist)
     grid = {}
     for g in a.grid:
         name, _, vals = g.partition("=")
         if not vals:
-            ap.error(f"--grid {g}: not NAME=V1,V2,...")
+            raise SystemExit(f"--grid {g}: not NAME=V1,V2,...")
         grid[name.strip()] = [_value(v) for v in vals.split(",") if v.strip()]
     fixed = {}
     for s in a.set:
         name, _, val = s.partition("=")
         if not val:
-            ap.error(f"--set {s}: not NAME=VALUE")
+            raise SystemExit(f"--set {s}: not NAME=VALUE")
         fixed[name.strip()] = _value(val)
-    with odin_cosim.CoSim() as cs:
+    with CoSim(plant_fmu, ctrl_fmu) as cs:
         have = cs.methods()
         g_ctrl, g_plant = split_params(grid, cs)
         f_ctrl, f_plant = split_params(fixed, cs)
@@ -547,7 +553,7 @@ def main(argv=None) -> int:
     if missing:
         print(f"methods {missing} are not in the FMU (it has {have}); skipped", file=sys.stderr)
     if not methods:
-        ap.error("no method to run")
+        raise SystemExit("no method to run")
     runs = make_runs(seeds=a.seeds, methods=methods, cases=a.cases, grid=g_ctrl,
                      plant_grid=g_plant, ctrl_params=f_ctrl, plant_params=f_plant,
                      stop=a.stop, step=a.step)
@@ -555,14 +561,14 @@ def main(argv=None) -> int:
     print(f"{len(runs)} runs: {len(a.cases)} cases x {len(methods)} methods {methods} x "
           f"{n_points} grid points x {len(a.seeds)} seeds, {a.stop:g} s each", file=sys.stderr)
     summary: dict = {}
-    df = sweep(runs, a.scheduler, n_workers=a.workers, progress=not a.no_progress,
-               digest=a.digest, out=a.out, info=summary)
+    df = sweep(runs, a.scheduler, plant_fmu=plant_fmu, ctrl_fmu=ctrl_fmu, n_workers=a.workers,
+               progress=not a.no_progress, digest=a.digest, out=a.out, info=summary)
     print(f"throughput {summary['runs_per_s']:.2f} runs/s ({summary['wall_s']:.1f} s for "
           f"{len(df)} runs, {summary['n_failed']} failed); wrote {a.out} and "
           f"{a.out.with_suffix('.json')}")
     return 0
 
 
-if __name__ == "__main__":
-    import sweep as _sweep  # run as the importable module: workers unpickle `sweep._task`
-    sys.exit(_sweep.main())
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    return run_sweep(add_arguments(ap).parse_args(argv))

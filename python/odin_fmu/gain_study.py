@@ -1,10 +1,15 @@
-"""The second command filter's gains r5, r6: SCIS, SSCS and funnel margin over a grid (issue 4, item 3).
+"""The second command filter's gains r5, r6: SCIS, SSCS and funnel margin over a grid.
 
-    python examples/gain_study.py                     # 8 x 8 grid + ratio panel, cases 1 2, 3 seeds
-    python examples/gain_study.py --seeds 10 --scheduler tcp://10.0.0.5:8786
-    python examples/gain_study.py --r5 1 58.09 --r6 10 1500 --ratios --seeds 1 --stop 10 --out /tmp/g
+    odin-fmu gain-study                     # 8 x 8 grid + ratio panel, cases 1 2, 3 seeds
+    odin-fmu gain-study --seeds 10 --scheduler tcp://10.0.0.5:8786
+    odin-fmu gain-study --r5 1 58.09 --r6 10 1500 --ratios --seeds 1 --stop 10 --out /tmp/g
 
-Method 1 (proposed) in both cases, on `sweep.sweep` (a Dask LocalCluster of `--workers`
+Why: the paper (doi 10.3390/jmse11112119, Section 4.1) prints r5 = 1, r6 = 10 for the second
+command filter, with which the error leaves the funnel within 2 s; this repository's default
+r5 = 58.09 keeps it inside (docs/controller.md). The study shows where in the (r5, r6) plane
+the funnel holds, and what smoothness (SCIS) and energy (SSCS) each choice costs.
+
+Method 1 (proposed) in both cases, on `odin_fmu.sweep.sweep` (a Dask LocalCluster of `--workers`
 processes, default the CPUs; `--scheduler ADDRESS` a running cluster, `inline` this process).
 Two panels, both over `--r6`:
 
@@ -39,13 +44,11 @@ from pathlib import Path
 
 import numpy as np
 
-EXAMPLES = Path(__file__).resolve().parent
-if str(EXAMPLES) not in sys.path:
-    sys.path.insert(0, str(EXAMPLES))
-import metrics  # noqa: E402
-import odin_cosim  # noqa: E402
-import sweep  # noqa: E402
-from reproduce import _plt, write_csv  # noqa: E402  (one CSV writer, one matplotlib set-up)
+from . import metrics, paths, sweep
+from .figures import pyplot
+from .master import CASES
+from .slave import Slave
+from .tables import write_csv
 
 R5 = (1, 3, 10, 20, 40, 58.09, 80, 120)
 R6 = (10, 100, 300, 700, 1000, 1500, 2500, 4000)
@@ -55,7 +58,8 @@ PRINTED = (1.0, 10.0)
 DEFAULT = (58.09, 10.0)
 """The FMU's working defaults (r5, r6), used when the FMU cannot be asked."""
 BOUND = 0.9
-"""The issue's bound on the funnel margin (1.0 is the funnel itself)."""
+"""The bound a good setting keeps the funnel margin under: 10 % of rho in reserve for seeds
+and disturbances the study does not run (1.0 is the funnel itself)."""
 METHOD = 1
 SNAP = 0.005
 
@@ -64,8 +68,7 @@ SNAP = 0.005
 def default_gains(ctrl_fmu=None) -> tuple[float, float]:
     """(r5, r6) the controller FMU starts with (58.09, 10 unless changed)."""
     try:
-        from fmu_slave import Slave
-        s = Slave(ctrl_fmu or odin_cosim.CTRL_FMU, "controller")
+        s = Slave(ctrl_fmu or paths.fmu_paths()[1], "controller")
         try:
             sv = s.start_values()
             return float(sv["r5"]), float(sv["r6"])
@@ -135,7 +138,7 @@ def cell_stats(rows) -> dict:
     st["margin_worst_seed"] = ok[int(np.argmax(margins))]["seed"] if ok else None
     st["margin_mean"] = float(np.mean(margins)) if margins else math.nan
     st["band_share_all_mean"] = float(np.mean([r["band_share_all"] for r in ok])) if ok else math.nan
-    # the funnel held on every seed, and with the issue's margin
+    # the funnel held on every seed, and with the BOUND's reserve
     st["holds"] = bool(n_fail == 0 and st["seeds_out"] == 0 and st["margin_worst"] < 1.0)
     st["within_bound"] = bool(st["holds"] and st["margin_worst"] < BOUND)
     return st
@@ -197,7 +200,7 @@ def markdown(tab, cases, n_seeds, stop, timing, default) -> str:
          f"{timing['sweep']['threads_per_worker']} workers, mean run "
          f"{timing['sweep']['run_cpu_mean_s']:.3f} s CPU).", "",
          "Funnel margin: max over axes and t >= 1 s of |e_i|/rho (< 1: inside the funnel; the "
-         f"issue's bound {BOUND}); worst = the largest over seeds. SCIS total (N) and SSCS "
+         f"bound {BOUND}); worst = the largest over seeds. SCIS total (N) and SSCS "
          "(10^7 N^2): means over seeds (a run that failed has none). Printed gains: "
          f"r5 = {PRINTED[0]:g}, r6 = {PRINTED[1]:g}; defaults: r5 = {d5:.2f}, "
          f"r6 = {d6:g}. Cells: `!` some seed left the funnel, `F` some run failed. Where the "
@@ -261,7 +264,7 @@ def heatmaps(tab, case, path, default) -> None:
     """One figure per case: a row per panel; SCIS, SSCS (log colour scales) and the worst
     margin (colours log10, diverging at 1; contours at 1.0 and the bound). The printed
     gains' cell is framed magenta, the defaults' cyan."""
-    plt = _plt()
+    plt = pyplot()
     from matplotlib.colors import LogNorm, TwoSlopeNorm
     from matplotlib.patches import Patch, Rectangle
     panels = list(dict.fromkeys(c["panel"] for c in tab))
@@ -336,11 +339,10 @@ def heatmaps(tab, case, path, default) -> None:
 
 
 # ------------------------------------------------------------------ main
-def main(argv=None) -> int:
-    t_start = time.perf_counter()
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+def add_arguments(ap: argparse.ArgumentParser) -> argparse.ArgumentParser:
+    """The options of `odin-fmu gain-study`."""
     ap.add_argument("--seeds", type=int, default=3, help="seeds 1..N (default 3)")
-    ap.add_argument("--cases", type=int, nargs="+", default=[1, 2], choices=sorted(odin_cosim.CASES))
+    ap.add_argument("--cases", type=int, nargs="+", default=[1, 2], choices=sorted(CASES))
     ap.add_argument("--r5", type=float, nargs="+", default=list(R5))
     ap.add_argument("--r6", type=float, nargs="+", default=list(R6))
     ap.add_argument("--ratios", type=float, nargs="*", default=list(RATIOS),
@@ -351,15 +353,26 @@ def main(argv=None) -> int:
                     help="address of a running Dask scheduler, or 'inline' (default: LocalCluster)")
     ap.add_argument("--workers", "--jobs", type=int, default=None,
                     help="LocalCluster workers (default: CPUs)")
-    ap.add_argument("--out", type=Path, default=odin_cosim.REPO / "results" / "gain_study")
+    ap.add_argument("--out", type=Path, default=None,
+                    help="output directory (default results/gain_study)")
     ap.add_argument("--no-figures", action="store_true")
     ap.add_argument("--no-progress", action="store_true")
+    ap.add_argument("--dist", type=Path, default=None,
+                    help="directory of the two FMUs (default: ODIN_DIST, else the checkout's dist/)")
     ap.add_argument("--no-build", action="store_true", help="do not rebuild stale FMUs")
-    a = ap.parse_args(argv)
+    return ap
+
+
+def gain_study(a: argparse.Namespace) -> int:
+    """`odin-fmu gain-study` with parsed options."""
+    t_start = time.perf_counter()
+    if a.out is None:
+        a.out = paths.results_dir() / "gain_study"
     if not a.no_build:
-        odin_cosim.build_fmus()
+        paths.build_fmus(dist=a.dist)
+    plant_fmu, ctrl_fmu = paths.require_fmus(a.dist)
     t0 = time.perf_counter()
-    default = default_gains()
+    default = default_gains(ctrl_fmu)
     seeds = list(range(1, a.seeds + 1))
     points = cells(a.r5, a.r6, a.ratios, default)
     runs = make_runs(points, a.cases, seeds, a.stop, a.step)
@@ -369,8 +382,9 @@ def main(argv=None) -> int:
           file=sys.stderr)
     a.out.mkdir(parents=True, exist_ok=True)
     info: dict = {}
-    df = sweep.sweep(runs, a.scheduler, n_workers=a.workers, progress=not a.no_progress,
-                     out=a.out / "runs.csv", info=info)
+    df = sweep.sweep(runs, a.scheduler, plant_fmu=plant_fmu, ctrl_fmu=ctrl_fmu,
+                     n_workers=a.workers, progress=not a.no_progress, out=a.out / "runs.csv",
+                     info=info)
     rows = df.drop(columns=[c for c in ("result",) if c in df.columns]).to_dict("records")
     for r in rows:
         r["error"] = r["error"] if isinstance(r["error"], str) else ""
@@ -393,6 +407,6 @@ def main(argv=None) -> int:
     return 0
 
 
-if __name__ == "__main__":
-    import gain_study as _gs  # the importable module (nothing of it runs on the workers)
-    sys.exit(_gs.main())
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    return gain_study(add_arguments(ap).parse_args(argv))

@@ -1,11 +1,11 @@
 """Co-simulation master for the ODIN AUV plant and the region-tracking controller.
 
 Couples `dist/OdinAuv.fmu` and `dist/RegionTrackingController.fmu` (FMI 2.0 Co-Simulation)
-on `fmpy.fmi2.FMU2Slave` exactly as `/work/shared/design/interface.md` says, and records
-every output of both FMUs at every communication point.
+on `fmpy.fmi2.FMU2Slave` exactly as docs/interface.md (variables and wiring) says, and
+records every output of both FMUs at every communication point.
 
-    from odin_cosim import CoSim, run
-    res = run(case=2, method=1, seed=3)          # FMUs from dist/ by default
+    from odin_fmu import CoSim, run
+    res = run(case=2, method=1, seed=3)          # FMUs from dist/ by default (odin_fmu.paths)
     res.t                    # (N+1,)   t_k = k h, k = 0..N
     res.e, res.rho           # (N+1, 6), (N+1,)   controller outputs
     res.u_s, res.eta         # (N+1, 8), (N+1, 6) plant outputs
@@ -17,10 +17,10 @@ every output of both FMUs at every communication point.
 A run whose FMU returns fmi2Error raises `CoSimError`; `exc.result` holds the record up to the
 failure (`result.failed_at` its time) and `exc.result.log` the FMUs' messages.
 
-Command line: `python examples/odin_cosim.py --case 1 --method 1 --seed 1 --timing` runs one
-case and prints where the wall time goes.
+Command line: `odin-fmu simulate --case 1 --method 1 --seed 1 --timing` runs one case and
+prints where the wall time goes.
 
-Master algorithm (interface.md). For k = 0..N, t_k = start + k h (computed, never summed):
+Master algorithm (docs/interface.md). For k = 0..N, t_k = start + k h (computed, never summed):
 1. read the plant's `eta_meas`, `nu_meas`, set them on the controller;
 2. read every Real output of the controller (`u` first), set `u` on the plant, then read the
    plant's remaining outputs (`eta`, `nu`, `u_s`, ...) so that `u_s[k]` is the thrust applied
@@ -34,16 +34,16 @@ Initialisation (FMI 2.0 state machine, as fmpy's own `simulate_fmu` does it): in
 parameters), `enterInitializationMode`, set those only settable there, `exitInitializationMode`.
 
 Speed: each step makes 7-9 foreign calls through ctypes prototypes taking plain addresses
-(`fmu_slave.Slave` holds them, with each FMU's extraction, model description and life cycle);
-value-reference arrays are built once, and the FMUs write straight into the rows of the
-preallocated record arrays, so a step creates no Python objects beyond a few ints.
+(`odin_fmu.slave.Slave` holds them, with each FMU's extraction, model description and life
+cycle); value-reference arrays are built once, and the FMUs write straight into the rows of
+the preallocated record arrays, so a step creates no Python objects beyond a few ints. The
+loop is one function for timed and untimed runs: timing swaps the ctypes prototypes for
+wrappers that add their call time to a group, so the untimed loop is the plain one.
 """
 from __future__ import annotations
 
 import argparse
 import ctypes
-import os
-import subprocess
 import sys
 import time
 from dataclasses import dataclass, field
@@ -51,53 +51,21 @@ from pathlib import Path
 
 import numpy as np
 
-from fmu_slave import STATUS, CoSimError, Slave, OutputBlock, split_name
+from . import paths
+from .slave import STATUS, CoSimError, OutputBlock, Slave, split_name
 
-REPO = Path(__file__).resolve().parents[1]
-DIST = Path(os.environ.get("ODIN_DIST", REPO / "dist"))
-PLANT_FMU = DIST / "OdinAuv.fmu"
-CTRL_FMU = DIST / "RegionTrackingController.fmu"
+__all__ = ["CASES", "METHODS", "CoSim", "CoSimError", "Result", "run"]
 
 METHODS = {1: "proposed", 2: "R28", 3: "R31", 4: "unfiltered"}
-"""Controller `method` values (interface.md); 2 and 3 are reconstructions of refs. 28, 31."""
+"""Controller `method` values (docs/interface.md); 2 and 3 are reconstructions of the paper's
+refs. 28 and 31 (docs/controller.md)."""
 
 CASES = {
     1: {},  # Case 1 = the controller's defaults
     2: dict(rho_final=0.2, rho_init=1.2, theta_t=0.1, epsilon=0.4, k1=1.5, k2=5.0),
 }
-"""Controller parameters of the paper's two cases, as overrides of the FMU's start values."""
-
-# ---------------------------------------------------------------------------- FMU files
-def fmu_sources() -> list[Path]:
-    """The files the FMUs are built from (for the staleness check)."""
-    files = [REPO / n for n in ("Cargo.toml", "Cargo.lock", "build.rs")]
-    for d in ("src", "fmu-build", "modelDescription"):
-        files += [p for p in (REPO / d).rglob("*") if p.is_file() and "target" not in p.parts]
-    return [p for p in files if p.exists()]
-
-
-def fmus_stale(dist: Path = DIST) -> bool:
-    """True if either FMU is missing or older than a source file it is built from."""
-    fmus = [dist / "OdinAuv.fmu", dist / "RegionTrackingController.fmu"]
-    if not all(p.exists() for p in fmus):
-        return True
-    if dist != REPO / "dist":
-        return False  # someone else's FMUs (ODIN_DIST): never rebuild them
-    built = min(p.stat().st_mtime for p in fmus)
-    return any(p.stat().st_mtime > built for p in fmu_sources())
-
-
-def build_fmus(force: bool = False, quiet: bool = False) -> None:
-    """Run `cargo run -p fmu-build --release` in the repository if the FMUs are stale."""
-    if not force and not fmus_stale():
-        return
-    if DIST != REPO / "dist":
-        raise FileNotFoundError(f"ODIN_DIST={DIST} holds no FMUs and is not built here")
-    out = subprocess.DEVNULL if quiet else None
-    subprocess.run(["cargo", "run", "-p", "fmu-build", "--release"], cwd=REPO,
-                   check=True, stdout=out)
-    if not (PLANT_FMU.exists() and CTRL_FMU.exists()):
-        raise FileNotFoundError(f"fmu-build ran but {DIST} lacks the FMUs")
+"""Controller parameters of the paper's two cases (doi 10.3390/jmse11112119, Section 4.1), as
+overrides of the FMU's start values."""
 
 
 # ---------------------------------------------------------------------------- results
@@ -142,9 +110,14 @@ class CoSim:
     """The plant and controller instances, kept between runs (fmi2Reset), and the
     value-reference tables of the wiring."""
 
-    def __init__(self, plant_fmu=None, ctrl_fmu=None, logging_on: bool = False):
-        self.plant = Slave(plant_fmu or PLANT_FMU, "plant", logging_on)
-        self.ctrl = Slave(ctrl_fmu or CTRL_FMU, "controller", logging_on)
+    def __init__(self, plant_fmu=None, ctrl_fmu=None, logging_on: bool = False, dist=None):
+        """`plant_fmu`, `ctrl_fmu`: paths; either left out comes from `dist` (a directory,
+        default `odin_fmu.paths.dist_dir()`: ODIN_DIST or the checkout's dist/)."""
+        if plant_fmu is None or ctrl_fmu is None:
+            p_def, c_def = paths.require_fmus(dist)
+            plant_fmu, ctrl_fmu = plant_fmu or p_def, ctrl_fmu or c_def
+        self.plant = Slave(plant_fmu, "plant", logging_on)
+        self.ctrl = Slave(ctrl_fmu, "controller", logging_on)
         p, c = self.plant, self.ctrl
         meas = p.names("eta_meas") + p.names("nu_meas")
         if meas != c.names("eta_meas") + c.names("nu_meas") or len(meas) != 12:
@@ -217,8 +190,8 @@ class CoSim:
             step: float = 0.01, start: float = 0.0, plant_params: dict | None = None,
             ctrl_params: dict | None = None, progress: bool = False, timing: bool = False) -> Result:
         """Co-simulate one case from `start` to `stop` with communication step `step`.
-        `timing=True` runs an instrumented loop and fills `Result.timing` (seconds per call
-        group); it is a little slower than the plain loop."""
+        `timing=True` times the FMU calls and fills `Result.timing` (seconds per call group);
+        the timed loop is a little slower than the plain one (a wrapper per call)."""
         n = int(round((stop - start) / step))
         if n < 1 or abs(n * step - (stop - start)) > 1e-9 * max(1.0, abs(stop)):
             raise ValueError(f"(stop - start) / step = {(stop - start) / step} is not a whole number")
@@ -243,10 +216,7 @@ class CoSim:
         try:
             for k0 in range(0, n + 1, chunk):
                 k1 = min(n + 1, k0 + chunk)
-                if timing:
-                    self._advance_timed(recs, k0, k1, n, start, step, tm)
-                else:
-                    self._advance(recs, k0, k1, n, start, step)
+                self._advance(recs, k0, k1, n, start, step, tm)
                 if bar is not None:
                     bar.update(min(k1, n) - min(k0, n))
         except CoSimError as exc:
@@ -285,12 +255,18 @@ class CoSim:
         exc.rows, exc.t = rows, t
         raise exc
 
-    def _advance(self, recs, k0, k1, n, t0, h):
-        """Steps k0..k1-1 of the master algorithm; the hot loop (see the module doc)."""
+    def _advance(self, recs, k0, k1, n, t0, h, tm=None):
+        """Steps k0..k1-1 of the master algorithm; the hot loop (see the module doc). With
+        `tm` (a dict of seconds), each FMU call is timed into its group: fmi_get_set,
+        doStep_plant, doStep_ctrl."""
         p, c = self.plant, self.ctrl
         pc, cc = p.c, c.c
         p_get, p_set, p_step, p_getb = p.get_real, p.set_real, p.do_step, p.get_bool
         c_get, c_set, c_step, c_getb = c.get_real, c.set_real, c.do_step, c.get_bool
+        if tm is not None:
+            p_get, p_set, p_getb, c_get, c_set, c_getb = (
+                _timed(f, tm, "fmi_get_set") for f in (p_get, p_set, p_getb, c_get, c_set, c_getb))
+            p_step, c_step = _timed(p_step, tm, "doStep_plant"), _timed(c_step, tm, "doStep_ctrl")
         pm_vr, pm_n, pr_vr, pr_n = self.p_meas.addr, self.p_meas.n, self.p_rest.addr, self.p_rest.n
         cr_vr, cr_n = self.c_real.addr, self.c_real.n
         cin_vr, pu_vr = ctypes.addressof(self.c_meas_vr), ctypes.addressof(self.p_u_vr)
@@ -333,49 +309,24 @@ class CoSim:
                 s = c_step(cc, tk, h, 1)
                 if s > 1:
                     fail(c, "fmi2DoStep", s, k + 1, tk)
-            apm += spm; apr += spr; acr += scr; api += spi; aci += sci
+            apm += spm
+            apr += spr
+            acr += scr
+            api += spi
+            aci += sci
 
-    def _advance_timed(self, recs, k0, k1, n, t0, h, tm):
-        """`_advance` with perf_counter around the call groups (for `--timing`)."""
-        p, c = self.plant, self.ctrl
-        clock = time.perf_counter
-        rpm, rpr, rcr, rpi, rci = (recs[k] for k in ("pm", "pr", "cr", "pi", "ci"))
-        cin_vr, pu_vr = ctypes.addressof(self.c_meas_vr), ctypes.addressof(self.p_u_vr)
-        g = sp = sc = 0.0
-        for k in range(k0, k1):
-            apm, apr = rpm.ctypes.data + k * rpm.strides[0], rpr.ctypes.data + k * rpr.strides[0]
-            acr = rcr.ctypes.data + k * rcr.strides[0]
-            api, aci = rpi.ctypes.data + k * rpi.strides[0], rci.ctypes.data + k * rci.strides[0]
-            c0 = clock()
-            s = p.get_real(p.c, self.p_meas.addr, self.p_meas.n, apm)
-            s |= c.set_real(c.c, cin_vr, self.n_meas, apm)
-            s |= c.get_real(c.c, self.c_real.addr, self.c_real.n, acr)
-            s |= p.set_real(p.c, pu_vr, self.n_u, acr)
-            s |= p.get_real(p.c, self.p_rest.addr, self.p_rest.n, apr)
-            if self.c_bool.n:
-                s |= c.get_bool(c.c, self.c_bool.addr, self.c_bool.n, aci)
-            if self.p_bool.n:
-                s |= p.get_bool(p.c, self.p_bool.addr, self.p_bool.n, api)
-            c1 = clock()
-            g += c1 - c0
-            if s & 6:
-                self._fail(c, "fmi2Get/Set (plant or controller)", s, k, t0 + k * h)
-            if k < n:
-                tk = t0 + k * h
-                c0 = clock()
-                s1 = p.do_step(p.c, tk, h, 1)
-                c1 = clock()
-                s2 = c.do_step(c.c, tk, h, 1)
-                c2 = clock()
-                sp += c1 - c0
-                sc += c2 - c1
-                if s1 > 1:
-                    self._fail(p, "fmi2DoStep", s1, k + 1, tk)
-                if s2 > 1:
-                    self._fail(c, "fmi2DoStep", s2, k + 1, tk)
-        tm["fmi_get_set"] += g
-        tm["doStep_plant"] += sp
-        tm["doStep_ctrl"] += sc
+
+
+def _timed(f, tm: dict, key: str):
+    """`f` with its call time added to `tm[key]` (the timed loop's FMU calls)."""
+    clock = time.perf_counter
+
+    def timed(*args):
+        c0 = clock()
+        s = f(*args)
+        tm[key] += clock() - c0
+        return s
+    return timed
 
 
 def _bools(slave: Slave, d: dict) -> dict:
@@ -389,9 +340,10 @@ def _bools(slave: Slave, d: dict) -> dict:
 
 def run(plant_fmu=None, ctrl_fmu=None, case: int | None = 1, method: int = 1, seed: int = 1,
         stop: float = 100.0, step: float = 0.01, plant_params: dict | None = None,
-        ctrl_params: dict | None = None, progress: bool = False, timing: bool = False) -> Result:
+        ctrl_params: dict | None = None, progress: bool = False, timing: bool = False,
+        dist=None) -> Result:
     """One co-simulation with fresh instances (use `CoSim` for many runs)."""
-    with CoSim(plant_fmu, ctrl_fmu) as cs:
+    with CoSim(plant_fmu, ctrl_fmu, dist=dist) as cs:
         return cs.run(case=case, method=method, seed=seed, stop=stop, step=step,
                       plant_params=plant_params, ctrl_params=ctrl_params, progress=progress,
                       timing=timing)
@@ -407,8 +359,8 @@ def ffi_overhead(cs: CoSim, calls: int = 100_000) -> float:
     return (time.perf_counter() - t0) / calls
 
 
-def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description="Run one co-simulation and report timings.")
+def add_arguments(ap: argparse.ArgumentParser) -> argparse.ArgumentParser:
+    """The options of `odin-fmu simulate`."""
     ap.add_argument("--case", type=int, default=1, choices=sorted(CASES))
     ap.add_argument("--method", type=int, default=1)
     ap.add_argument("--seed", type=int, default=1)
@@ -416,9 +368,18 @@ def main(argv=None) -> int:
     ap.add_argument("--step", type=float, default=0.01)
     ap.add_argument("--repeat", type=int, default=3, help="timed runs after one warm-up")
     ap.add_argument("--timing", action="store_true", help="also run the instrumented loop")
-    a = ap.parse_args(argv)
-    build_fmus()
-    with CoSim() as cs:
+    ap.add_argument("--dist", type=Path, default=None,
+                    help="directory of the two FMUs (default: ODIN_DIST, else the checkout's dist/)")
+    ap.add_argument("--no-build", action="store_true", help="do not rebuild stale FMUs")
+    return ap
+
+
+def simulate(a: argparse.Namespace) -> int:
+    """`odin-fmu simulate`: one case, its wall time and metrics."""
+    from . import metrics
+    if not a.no_build:
+        paths.build_fmus(dist=a.dist)
+    with CoSim(dist=a.dist) as cs:
         print("methods:", cs.methods())
         cs.run(case=a.case, method=a.method, seed=a.seed, stop=a.stop, step=a.step)  # warm-up
         walls = []
@@ -435,11 +396,15 @@ def main(argv=None) -> int:
             ov = ffi_overhead(cs)
             print(f"one empty ctypes call: {ov * 1e6:.2f} us "
                   f"(x ~9 calls/step = {9 * ov * tm['steps']:.3f} s per run)")
-        import metrics
         m = metrics.summarize(r)
         print(f"SCIS total {m['scis_total']:.0f} N, SSCS {m['sscs']:.3f} 1e7 N^2, "
               f"funnel margin {m['funnel_margin']:.3f}")
     return 0
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description="Run one co-simulation and report timings.")
+    return simulate(add_arguments(ap).parse_args(argv))
 
 
 if __name__ == "__main__":

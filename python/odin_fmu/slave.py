@@ -1,7 +1,7 @@
 """One FMI 2.0 Co-Simulation FMU for a fast master: extracted once, instantiated once,
 reset between runs, with raw ctypes entry points for the stepping loop.
 
-    from fmu_slave import Slave
+    from odin_fmu.slave import Slave
     s = Slave("dist/OdinAuv.fmu", "plant")
     s.names("u")                       # ['u[1]', ..., 'u[8]'] (structured names, 1-based)
     s.initialize({"noise_seed": 3}, start=0.0, stop=100.0)
@@ -11,7 +11,7 @@ reset between runs, with raw ctypes entry points for the stepping loop.
 parameters, initialisation, reset, terminate, free) and collects the FMU's log messages in
 `Slave.log` instead of printing them. The raw prototypes `get_real`, `set_real`, `get_bool`,
 `do_step` skip fmpy's per-call argument conversion and status check (the caller checks the
-returned status); `odin_cosim.CoSim` uses them in its hot loop.
+returned status); `odin_fmu.master.CoSim` uses them in its hot loop.
 """
 from __future__ import annotations
 
@@ -25,8 +25,13 @@ from pathlib import Path
 import numpy as np
 from fmpy import calloc, extract, free, read_model_description
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, \
-    fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+)
 from fmpy.simulation import settable_in_initialization_mode, settable_in_instantiated
 
 STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]

@@ -1,9 +1,9 @@
 """Metrics of the paper's Tables 1 and 2 and of the funnel, on recorded co-simulations.
 
 All functions take plain arrays sampled at every communication step (N + 1 samples,
-t_k = k h from 0 to 100 s inclusive, as `odin_cosim.Result` holds them):
+t_k = k h from 0 to 100 s inclusive, as `odin_fmu.Result` holds them):
 
-    import metrics
+    from odin_fmu import metrics
     metrics.scis(res.u_s)            # (8,) SCIS_i = sum_k |u_s,i[k] - u_s,i[k-1]|, N
     metrics.sscs(res.u_s)            # SSCS = sum_k sum_i u_s,i[k]^2, in 1e7 N^2
     metrics.funnel_margin(res.t, res.e, res.rho)        # max_{i, t >= 1 s} |e_i| / rho
@@ -16,8 +16,9 @@ t_k = k h from 0 to 100 s inclusive, as `odin_cosim.Result` holds them):
 The funnel metrics use the controller's `e` (from the measured pose, what the funnel
 constrains); `summarize` adds `funnel_margin_true` on the true pose.
 
-SCIS and SSCS follow controller.md section 10 (the paper's "SCIS = sum Delta u_s",
-"SSCS = sum |u_s|^2") on the plant's `u_s`, the thrust after dead zone and saturation.
+SCIS and SSCS follow docs/controller.md (the paper's "SCIS = sum Delta u_s", "SSCS = sum
+|u_s|^2" of doi 10.3390/jmse11112119, Section 4.2) on the plant's `u_s`, the thrust after dead
+zone and saturation.
 
 The t quantile is computed here because scipy is not a dependency: the Student t CDF
 through the regularised incomplete beta function (continued fraction, Numerical Recipes

@@ -1,11 +1,11 @@
 """The paper's Tables 1 and 2 as data (per-thruster SCIS, total SCIS, SSCS).
 
-Source: Section 4.2 of the paper (`/work/shared/paper/command-filter-region-tracking-jmse-2023.md`),
+Source: the paper, doi 10.3390/jmse11112119 (J. Mar. Sci. Eng. 2023, 11, 2119), Section 4.2,
 Table 1 (Case 1) and Table 2 (Case 2). Rows "This paper", "[28]", "[31]" map to the
 controller's `method` 1 (proposed), 2 (R28) and 3 (R31); the unfiltered ablation (method 4)
 has no paper values.
 
-    import paper
+    from odin_fmu import paper
     paper.row(2, 3).scis          # (15216, 4871, 14742, 4877, 3761, 3916, 3848, 3794)
     paper.row(2, 3).scis_total    # 55025
     paper.row(1, 1).sscs          # 6.41 (1e7 N^2)

@@ -1,0 +1,50 @@
+"""The `odin-fmu` command: one sub-command per task, each with the options of its module.
+
+    odin-fmu reproduce [--quick | --seeds N] ...   # Tables 1, 2 and Figs. 3-8 (odin_fmu.reproduce)
+    odin-fmu sweep --seeds 100 ...                 # Dask sweep to Parquet/CSV (odin_fmu.sweep)
+    odin-fmu gain-study ...                        # r5 x r6 of the second filter (odin_fmu.gain_study)
+    odin-fmu ssp {build,validate,run,fmpy} ...     # the SSP 1.0 package (odin_fmu.ssp)
+    odin-fmu simulate --case 1 --timing            # one run and its timing (odin_fmu.master)
+
+`odin-fmu SUBCOMMAND --help` lists a sub-command's options.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+
+from . import __version__, gain_study, master, reproduce, sweep
+from .ssp import cli as ssp_cli
+
+COMMANDS = {
+    "reproduce": (reproduce, reproduce.reproduce,
+                  "reproduce the paper's Tables 1, 2 and Figs. 3-8 into results/"),
+    "sweep": (sweep, sweep.run_sweep, "Monte Carlo sweep of seeds x methods x cases x grids on Dask"),
+    "gain-study": (gain_study, gain_study.gain_study,
+                   "the second command filter's gains r5, r6 over a grid"),
+    "ssp": (ssp_cli, ssp_cli.ssp_command, "build, validate and run the SSP 1.0 package"),
+    "simulate": (master, master.simulate, "run one co-simulation and report its timing"),
+}
+
+
+def parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(prog="odin-fmu", description=__doc__.split("\n\n")[0])
+    ap.add_argument("--version", action="version", version=f"odin-fmu {__version__}")
+    sub = ap.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    for name, (module, func, hlp) in COMMANDS.items():
+        doc = (module.__doc__ or hlp).split("\n\n")[0]
+        p = sub.add_parser(name, help=hlp, description=doc)
+        module.add_arguments(p)
+        p.set_defaults(_run=func)
+    return ap
+
+
+def main(argv=None) -> int:
+    a = parser().parse_args(sys.argv[1:] if argv is None else argv)
+    run = a._run
+    del a._run, a.command  # the sub-command sees exactly its own options
+    return run(a)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

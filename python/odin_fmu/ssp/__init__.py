@@ -1,0 +1,77 @@
+"""The closed loop as an SSP 1.0 package (Modelica Association, System Structure and
+Parameterization): `dist/OdinClosedLoop.ssp`.
+
+    odin-fmu ssp build                      # dist/OdinClosedLoop.ssp from dist/*.fmu
+    odin-fmu ssp validate                   # against fmpy's SSP 1.0 XSD schemas
+    odin-fmu ssp run dist/OdinClosedLoop.ssp --case 1 [--seed 1 --stop 10 --compare]
+    odin-fmu ssp fmpy dist/OdinClosedLoop.ssp --case 1 --stop 10   # fmpy.ssp, compared
+
+    from odin_fmu import ssp
+    ssp.build("dist/OdinClosedLoop.ssp")
+    res = ssp.run("dist/OdinClosedLoop.ssp", case=2, stop=10.0)   # an odin_fmu.Result
+
+Modules: `layout` (names, namespaces, entries of the archive), `build` (writing the package),
+`read` (parsing an .ssd and its bindings, schema validation), `run` (the package on
+odin_fmu's master, and fmpy's own SSP master for comparison), `cli` (`odin-fmu ssp`).
+
+Archive (entries in this order, all stored uncompressed, timestamps 1980-01-01 00:00, mode
+0644, so the file is a pure function of the two FMUs' bytes):
+
+    SystemStructure.ssd                  default variant: Case 1 (name "OdinClosedLoop")
+    Case2.ssd                            variant: Case 2 (name "OdinClosedLoop_Case2")
+    resources/Case1.ssv                  ssv:ParameterSet "Case1"
+    resources/Case2.ssv                  ssv:ParameterSet "Case2"
+    resources/OdinAuv.fmu                the plant, byte for byte the one in dist/
+    resources/RegionTrackingController.fmu
+
+Each .ssd holds one system `OdinClosedLoop` with two components of type
+application/x-fmu-sharedlibrary (implementation CoSimulation): `plant` (resources/OdinAuv.fmu)
+and `ctrl` (resources/RegionTrackingController.fmu). Their connectors are the public interface
+of docs/interface.md with the FMU's causality as `kind` and its type (ssc:Real with the FMU's unit,
+ssc:Integer, ...); the 20 connections are exactly docs/interface.md's wiring,
+plant.eta_meas[i] -> ctrl.eta_meas[i], plant.nu_meas[i] -> ctrl.nu_meas[i] (i = 1..6) and
+ctrl.u[j] -> plant.u[j] (j = 1..8). DefaultExperiment is 0..100 s; SSP 1.0 has no step size,
+so the master's (0.01 s) and its algorithm are an annotation of type `org.odin-fmu.master`.
+
+Parameters: one ParameterBinding on the system, `source="resources/CaseN.ssv"`, with
+hierarchical names (`plant.noise_seed`, `ctrl.k1`, ...; SSP 1.0, SSD, ParameterBindings).
+Each .ssv is a complete set: the controller's Case 1 values are the FMU's start values
+(docs/interface.md: defaults are Case 1), Case N applies `odin_fmu.CASES[N]`; `ctrl.method` = 1
+and `plant.noise_seed` = 1 (the master's defaults). Case 1 is the default because
+SystemStructure.ssd binds it; Case 2 is selected as the variant Case2.ssd (SSP 1.0,
+Packaging: further .ssd files at the root are variants of the default SystemStructure.ssd; a
+tool that knows no variants sees Case 1).
+
+`build` (CLI) first runs `odin_fmu.paths.build_fmus()` (cargo, if the FMUs are stale) unless
+`--no-build`; the package copies the FMUs, so build it again whenever they change.
+
+Running (`run`): the .ssd is parsed (components, connectors, connections, bindings, experiment),
+the FMUs are taken from the archive, the connections must be exactly the wiring that
+`odin_fmu.CoSim` implements (read off its value-reference tables), the bound values become
+CoSim.run's arguments (`plant.noise_seed` -> seed, `ctrl.method` -> method, the rest ->
+plant_params / ctrl_params; no case defaults on top), and `CoSim.run` is the master. With the
+same FMUs, seed and step the result is bitwise the one of `odin_fmu.run(case=N, seed=seed)`.
+"""
+from __future__ import annotations
+
+from .build import build, case_parameters, ssd_xml, ssv_xml, wiring_names
+from .layout import (
+                     CTRL,
+                     CTRL_CONNECTORS,
+                     CTRL_PARAMETERS,
+                     PLANT,
+                     PLANT_CONNECTORS,
+                     SYSTEM,
+                     default_ssp,
+                     fmu_entry,
+                     ssv_entry,
+                     variant,
+)
+from .read import SCHEMA_OF, Component, Connector, SystemSpec, read, schema_dir, validate
+from .run import SspSim, bitwise_equal, cosim_wiring, fmpy_compare, fmpy_run, run
+
+__all__ = ["CTRL", "CTRL_CONNECTORS", "CTRL_PARAMETERS", "PLANT", "PLANT_CONNECTORS", "SCHEMA_OF",
+           "SYSTEM", "Component", "Connector", "SspSim", "SystemSpec", "bitwise_equal", "build",
+           "case_parameters", "cosim_wiring", "default_ssp", "fmpy_compare", "fmpy_run",
+           "fmu_entry", "read", "schema_dir", "ssd_xml", "ssv_entry", "ssv_xml", "validate",
+           "variant", "run", "wiring_names"]

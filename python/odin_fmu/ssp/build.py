@@ -1,0 +1,235 @@
+"""Writing the SSP package from the two FMUs: the .ssd of each case, the .ssv parameter sets,
+the FMUs as resources, in a byte-reproducible zip (see `odin_fmu.ssp`).
+"""
+from __future__ import annotations
+
+import tempfile
+import xml.etree.ElementTree as ET
+import zipfile
+from pathlib import Path
+
+from fmpy import read_model_description
+
+from .. import paths
+from ..master import CASES
+from ..slave import split_name
+from .layout import (
+    CTRL,
+    CTRL_CONNECTORS,
+    CTRL_PARAMETERS,
+    FMU_MIME,
+    GENERATION_TOOL,
+    MASTER_ANNOTATION,
+    NS,
+    PLANT,
+    PLANT_CONNECTORS,
+    SSV_MIME,
+    START,
+    STEP,
+    STOP,
+    SYSTEM,
+    ZIP_DATE,
+    default_ssp,
+    fmu_entry,
+    ssv_entry,
+    variant,
+)
+
+
+# ============================================================================ building
+def _q(prefix: str, tag: str) -> str:
+    return f"{{{NS[prefix]}}}{tag}"
+
+
+def _sub(parent, prefix: str, tag: str, **attrib) -> ET.Element:
+    return ET.SubElement(parent, _q(prefix, tag), {k: str(v) for k, v in attrib.items()})
+
+
+def _xml(root: ET.Element) -> bytes:
+    ET.indent(root, space="  ")
+    return b'<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="utf-8",
+                                                                    xml_declaration=False) + b"\n"
+
+
+def _md_names(md, base: str) -> list:
+    """The model variables of a base name in index order (`u` -> u[1..8]; scalar -> [it])."""
+    vs = [v for v in md.modelVariables if v.name == base]
+    if vs:
+        return vs
+    vs = sorted((v for v in md.modelVariables if split_name(v.name)[0] == base and
+                 split_name(v.name)[1]), key=lambda v: split_name(v.name)[1])
+    if not vs:
+        raise KeyError(f"{md.modelName} has no variable {base!r}")
+    return vs
+
+
+def _fmt(v, x) -> tuple[str, str]:
+    """(ssv element, value attribute) of a parameter value of FMU variable v."""
+    if v.type == "Real":
+        return "Real", repr(float(x))  # shortest round-trip repr: the same double back
+    if v.type == "Integer":
+        return "Integer", str(int(x))
+    if v.type == "Boolean":
+        return "Boolean", "true" if x in (True, 1, "true", "1") else "false"
+    if v.type == "Enumeration":
+        items = {int(i.value): i.name for i in v.declaredType.items}
+        return "Enumeration", items[int(x)]
+    return "String", str(x)
+
+
+def _connector_type(parent, v, units: set, enums: dict) -> None:
+    if v.type == "Real":
+        unit = v.unit or (v.declaredType.unit if v.declaredType is not None else None)
+        if unit:
+            units.add(unit)
+            _sub(parent, "ssc", "Real", unit=unit)
+        else:
+            _sub(parent, "ssc", "Real")
+    elif v.type == "Enumeration":
+        enums[v.declaredType.name] = v.declaredType
+        _sub(parent, "ssc", "Enumeration", name=v.declaredType.name)
+    else:  # Integer, Boolean, String
+        _sub(parent, "ssc", v.type)
+
+
+def _component(parent, name: str, fmu: Path, md, connectors, units: set, enums: dict) -> None:
+    comp = _sub(parent, "ssd", "Component", name=name, type=FMU_MIME, source=fmu_entry(fmu),
+                implementation="CoSimulation")
+    cons = _sub(comp, "ssd", "Connectors")
+    for base, kind in connectors:
+        for v in _md_names(md, base):
+            if v.causality != kind:
+                raise ValueError(f"{md.modelName}.{v.name}: causality {v.causality}, "
+                                 f"docs/interface.md says {kind}")
+            c = _sub(cons, "ssd", "Connector", name=v.name, kind=kind)
+            _connector_type(c, v, units, enums)
+
+
+def wiring_names(plant_md, ctrl_md) -> list[tuple[str, str, str, str]]:
+    """docs/interface.md's 20 connections (startElement, startConnector, endElement, endConnector)."""
+    out = []
+    for base in ("eta_meas", "nu_meas"):
+        for v in _md_names(plant_md, base):
+            out.append((PLANT, v.name, CTRL, v.name))
+    for v in _md_names(ctrl_md, "u"):
+        out.append((CTRL, v.name, PLANT, v.name))
+    return out
+
+
+def _units(parent, mds, used: set) -> None:
+    defs = {}
+    for md in mds:
+        for u in md.unitDefinitions:
+            b = u.baseUnit
+            attrs = {} if b is None else {k: getattr(b, k) for k in
+                                          ("kg", "m", "s", "A", "K", "mol", "cd", "rad", "factor",
+                                           "offset")}
+            if u.name in defs and defs[u.name] != attrs:
+                raise ValueError(f"unit {u.name!r} defined differently by the two FMUs")
+            defs[u.name] = attrs
+    if not used:
+        return
+    units = _sub(parent, "ssd", "Units")
+    for name in sorted(used):
+        if name not in defs:
+            raise ValueError(f"unit {name!r} used but defined by neither FMU")
+        u = _sub(units, "ssc", "Unit", name=name)
+        attrs = defs[name]
+        base = {k: (repr(float(x)) if k in ("factor", "offset") else str(int(x)))
+                for k, x in attrs.items()
+                if x != ({"factor": 1.0, "offset": 0.0}.get(k, 0))}
+        _sub(u, "ssc", "BaseUnit", **base)
+
+
+def ssd_xml(case: int, plant_fmu: Path, ctrl_fmu: Path, plant_md, ctrl_md) -> bytes:
+    """SystemStructure.ssd (case 1) or the variant of another case."""
+    root = ET.Element(_q("ssd", "SystemStructureDescription"), {
+        "version": "1.0", "name": SYSTEM if case == 1 else f"{SYSTEM}_Case{case}",
+        "description": f"ODIN AUV plant and region-tracking controller in closed loop, "
+                       f"Case {case} (docs/interface.md wiring)",
+        "generationTool": GENERATION_TOOL})
+    system = _sub(root, "ssd", "System", name=SYSTEM,
+                  description="plant.eta_meas -> ctrl.eta_meas, plant.nu_meas -> ctrl.nu_meas, "
+                              "ctrl.u -> plant.u")
+    binds = _sub(system, "ssd", "ParameterBindings")
+    _sub(binds, "ssd", "ParameterBinding", type=SSV_MIME, source=ssv_entry(case))
+    elements = _sub(system, "ssd", "Elements")
+    units, enums = set(), {}
+    _component(elements, PLANT, plant_fmu, plant_md, PLANT_CONNECTORS, units, enums)
+    _component(elements, CTRL, ctrl_fmu, ctrl_md, CTRL_CONNECTORS, units, enums)
+    conns = _sub(system, "ssd", "Connections")
+    for se, sc, ee, ec in wiring_names(plant_md, ctrl_md):
+        _sub(conns, "ssd", "Connection", startElement=se, startConnector=sc, endElement=ee,
+             endConnector=ec)
+    if enums:
+        en = _sub(root, "ssd", "Enumerations")
+        for name in sorted(enums):
+            e = _sub(en, "ssc", "Enumeration", name=name)
+            for it in enums[name].items:
+                _sub(e, "ssc", "Item", name=it.name, value=int(it.value))
+    _units(root, (plant_md, ctrl_md), units)
+    exp = _sub(root, "ssd", "DefaultExperiment", startTime=repr(START), stopTime=repr(STOP))
+    ann = _sub(_sub(exp, "ssd", "Annotations"), "ssc", "Annotation", type=MASTER_ANNOTATION)
+    _sub(ann, "odin", "Master", stepSize=repr(STEP), algorithm=(
+        "docs/interface.md: for k = 0..N, t_k = start + k h (computed): plant eta_meas, nu_meas -> "
+        "ctrl; ctrl u -> plant; doStep(t_k, h) on plant, then on ctrl"))
+    return _xml(root)
+
+
+def case_parameters(case: int, plant_md, ctrl_md, seed: int = 1) -> list[tuple[str, object, str]]:
+    """(hierarchical name, value, FMU variable) of a case's parameter set, in file order."""
+    ctrl = {v.name: v for v in ctrl_md.modelVariables}
+    plant = {v.name: v for v in plant_md.modelVariables}
+    values = {p: CASES[case].get(p, ctrl[p].start) for p in CTRL_PARAMETERS}
+    values["method"] = CASES[case].get("method", 1)
+    unknown = set(CASES[case]) - set(CTRL_PARAMETERS)
+    if unknown:
+        raise ValueError(f"CASES[{case}] sets {sorted(unknown)}, not in CTRL_PARAMETERS")
+    out = [(f"{PLANT}.noise_seed", seed, plant["noise_seed"])]
+    out += [(f"{CTRL}.{p}", values[p], ctrl[p]) for p in CTRL_PARAMETERS]
+    return out
+
+
+def ssv_xml(case: int, plant_md, ctrl_md) -> bytes:
+    root = ET.Element(_q("ssv", "ParameterSet"), {
+        "version": "1.0", "name": f"Case{case}",
+        "description": ("paper Case 1 (the controller's defaults)" if case == 1 else
+                        f"paper Case {case}: Case 1 with " + ", ".join(
+                            f"{k} = {v:g}" for k, v in CASES[case].items())),
+        "generationTool": GENERATION_TOOL})
+    params = _sub(root, "ssv", "Parameters")
+    for name, value, v in case_parameters(case, plant_md, ctrl_md):
+        kind, text = _fmt(v, value)
+        p = _sub(params, "ssv", "Parameter", name=name)
+        _sub(p, "ssv", kind, value=text)
+    return _xml(root)
+
+
+def _zip_info(name: str) -> zipfile.ZipInfo:
+    zi = zipfile.ZipInfo(name, date_time=ZIP_DATE)
+    zi.compress_type = zipfile.ZIP_STORED
+    zi.create_system = 3  # Unix, so that external_attr means a mode
+    zi.external_attr = 0o100644 << 16
+    return zi
+
+
+def build(out=None, plant_fmu=None, ctrl_fmu=None) -> Path:
+    """Write the .ssp (default dist/OdinClosedLoop.ssp) from the two FMUs (default dist/)."""
+    out = Path(out or default_ssp())
+    plant_fmu, ctrl_fmu = Path(plant_fmu or paths.fmu_paths()[0]), Path(ctrl_fmu or paths.fmu_paths()[1])
+    pbytes, cbytes = plant_fmu.read_bytes(), ctrl_fmu.read_bytes()  # one read: a consistent copy
+    with tempfile.TemporaryDirectory() as d:
+        pf, cf = Path(d) / plant_fmu.name, Path(d) / ctrl_fmu.name
+        pf.write_bytes(pbytes)
+        cf.write_bytes(cbytes)
+        pmd, cmd = read_model_description(str(pf)), read_model_description(str(cf))
+    entries = [(variant(c), ssd_xml(c, plant_fmu, ctrl_fmu, pmd, cmd)) for c in sorted(CASES)]
+    entries += [(ssv_entry(c), ssv_xml(c, pmd, cmd)) for c in sorted(CASES)]
+    entries += [(fmu_entry(plant_fmu), pbytes), (fmu_entry(ctrl_fmu), cbytes)]
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_name(out.name + ".tmp")
+    with zipfile.ZipFile(tmp, "w") as zf:
+        for name, data in entries:
+            zf.writestr(_zip_info(name), data)
+    tmp.replace(out)  # atomic: a reader never sees a half-written package
+    return out

@@ -1,0 +1,107 @@
+"""`odin-fmu ssp`: build, validate and run the SSP package."""
+from __future__ import annotations
+
+import argparse
+import hashlib
+import posixpath
+import zipfile
+from pathlib import Path
+
+import numpy as np
+
+from .. import master, paths
+from ..master import CASES
+from .build import build
+from .layout import PLANT, STEP, STOP, default_ssp, variant
+from .read import SCHEMA_OF, read, schema_dir, validate
+from .run import SspSim, bitwise_equal, fmpy_compare, fmpy_run
+
+
+def add_arguments(ap: argparse.ArgumentParser) -> argparse.ArgumentParser:
+    """The sub-commands of `odin-fmu ssp`: build, validate, run, fmpy."""
+    sub = ap.add_subparsers(dest="ssp_cmd", required=True, metavar="{build,validate,run,fmpy}")
+    b = sub.add_parser("build", help="write the .ssp from the FMUs")
+    b.add_argument("--out", type=Path, default=default_ssp())
+    b.add_argument("--no-build", action="store_true", help="do not rebuild stale FMUs first")
+    v = sub.add_parser("validate", help="validate the .ssd/.ssv entries against the SSP XSDs")
+    v.add_argument("ssp", nargs="?", type=Path, default=default_ssp())
+    for name, hlp in (("run", "run a variant on odin_fmu's master"),
+                      ("fmpy", "run through fmpy.ssp.simulate_ssp and compare with the master")):
+        r = sub.add_parser(name, help=hlp)
+        r.add_argument("ssp", nargs="?", type=Path, default=default_ssp())
+        r.add_argument("--case", type=int, default=1, choices=sorted(CASES))
+        r.add_argument("--stop", type=float, default=None)
+        r.add_argument("--step", type=float, default=None)
+        if name == "run":
+            r.add_argument("--seed", type=int, default=None, help="instead of plant.noise_seed")
+            r.add_argument("--ssd", default=None, help="an .ssd entry instead of --case")
+            r.add_argument("--compare", action="store_true",
+                           help="also run odin_fmu.run(case, seed) and compare bitwise")
+    return ap
+
+
+def ssp_command(a: argparse.Namespace) -> int:
+    """`odin-fmu ssp ...` with parsed options."""
+
+    if a.ssp_cmd == "build":
+        if not a.no_build:
+            paths.build_fmus(quiet=True)
+        out = build(a.out)
+        print(f"{out}: {out.stat().st_size} bytes, sha256 "
+              f"{hashlib.sha256(out.read_bytes()).hexdigest()}")
+        with zipfile.ZipFile(out) as zf:
+            for zi in zf.infolist():
+                print(f"  {zi.file_size:>9}  {zi.filename}")
+        return 0
+    if a.ssp_cmd == "validate":
+        d = schema_dir()
+        if d is None:
+            print("no SSP schemas in this fmpy (fmpy/ssp/schema): not validated")
+            return 2
+        res = validate(a.ssp)
+        for name, errs in res.items():
+            xsd = d / SCHEMA_OF[posixpath.splitext(name)[1]]
+            print(f"{name}: {'valid' if not errs else 'INVALID'} ({xsd})")
+            for e in errs:
+                print(f"    {e}")
+        return 0 if not any(res.values()) else 1
+    if a.ssp_cmd == "run":
+        with SspSim(a.ssp, case=None if a.ssd else a.case, ssd=a.ssd or "SystemStructure.ssd") as s:
+            spec = s.spec
+            print(f"{a.ssp}:{spec.ssd} ({spec.name}): plant = {s.plant_name}, controller = "
+                  f"{s.ctrl_name}, {len(spec.connections)} connections = CoSim's wiring")
+            print(f"  arguments from the bindings: {s.arguments}")
+            if spec.ignored:
+                print(f"  ignored (no such element): {spec.ignored}")
+            res = s.run(seed=a.seed, stop=a.stop, step=a.step)
+        print(f"  {res}")
+        print(f"  eta(t_end) = {np.array2string(res.eta[-1], precision=4)}")
+        if a.compare:
+            stop, step = float(res.t[-1]), a.step or spec.step or STEP
+            ref = master.run(case=a.case, seed=res.seed, stop=stop, step=step)
+            bad = bitwise_equal(res, ref)
+            print(f"  master master.run(case={a.case}, seed={res.seed}, stop={stop:g}, "
+                  f"step={step:g}) on {paths.dist_dir()}: "
+                  + ("bitwise equal (t and every output of both FMUs)" if not bad
+                     else f"DIFFERENT: {bad}"))
+            return 0 if not bad else 1
+        return 0
+    if a.ssp_cmd == "fmpy":
+        stop, step = a.stop or STOP, a.step or STEP
+        try:
+            fm = fmpy_run(a.ssp, a.case, stop, step)
+        except Exception as exc:  # report fmpy's error verbatim
+            print(f"fmpy.ssp.simulate_ssp failed: {type(exc).__name__}: {exc}")
+            return 1
+        seed = int(read(a.ssp, variant(a.case)).parameters[PLANT]["noise_seed"][1])
+        ref = master.run(case=a.case, seed=seed, stop=stop, step=step)
+        print(f"fmpy.ssp.simulate_ssp: {len(fm)} rows, time {fm['time'][0]:g}..{fm['time'][-1]:.17g}")
+        for k, x in fmpy_compare(fm, ref).items():
+            print(f"  {k}: {x}")
+        return 0
+    return 2
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    return ssp_command(add_arguments(ap).parse_args(argv))
