@@ -12,6 +12,20 @@ parameters, initialisation, reset, terminate, free) and collects the FMU's log m
 `Slave.log` instead of printing them. The raw prototypes `get_real`, `set_real`, `get_bool`,
 `do_step` skip fmpy's per-call argument conversion and status check (the caller checks the
 returned status); `odin_fmu.master.CoSim` uses them in its hot loop.
+
+The logger. Each Slave passes the FMU its own `fmi2CallbackFunctions` whose `logger` is a
+ctypes callback bound to that Slave (kept alive as long as the Slave), so every message lands
+in the `log` of the instance that wrote it. fmpy's `addLoggerProxy` is deliberately not used:
+it keeps the Python logger in ONE static variable of fmpy's logging library, so each new
+proxy replaced the previous one process-wide; with two Slaves (plant, then controller) the
+plant's messages went to the controller's log, and the plant's errors read "(no log
+messages)"; a freed Slave's callback would even stay registered. fmi2CallbackLogger is
+C-variadic, and ctypes cannot read variadic arguments portably; our FMUs always call it with
+the format "%s" and one string (the logging of docs/fmi.md;
+src/fmi/types.rs), so the callback is declared with that string as
+a sixth fixed argument, which is how the x86-64 System V and AArch64 Linux ABIs pass it
+(the only platform the FMUs are built for is linux64). Another format string is recorded as
+it is, unformatted, and its arguments are not read.
 """
 from __future__ import annotations
 
@@ -35,6 +49,10 @@ from fmpy.fmi2 import (
 from fmpy.simulation import settable_in_initialization_mode, settable_in_instantiated
 
 STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
+
+_LOGGER = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p,
+                           ctypes.c_char_p, ctypes.c_char_p)
+"""fmi2CallbackLogger as our FMUs call it: (env, instance, status, category, "%s", message)."""
 
 
 class CoSimError(RuntimeError):
@@ -108,22 +126,21 @@ class Slave:
         self.instance_name, self.logging_on = instance_name, logging_on
         self.log: list[tuple[str, str, str]] = []  # (status, category, message)
         cb = fmi2CallbackFunctions()
-        cb.logger = fmi2CallbackLoggerTYPE(self._logger)
+        # fmi2CallbackFunctions.logger is typed as fmpy's 5-argument prototype; the field holds
+        # a plain function pointer, so ours (the "%s" argument as well) is cast into it.
+        self._log_cb = _LOGGER(self._logger)
+        cb.logger = ctypes.cast(self._log_cb, fmi2CallbackLoggerTYPE)
         cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        try:
-            from fmpy.logging import addLoggerProxy  # formats the variadic message in C
-            addLoggerProxy(ctypes.byref(cb))
-        except Exception:  # pragma: no cover - fmpy without its logging library
-            pass
-        self._callbacks = cb
+        self._callbacks = cb  # the FMU may keep the pointer until fmi2FreeInstance
         self.fmu = None
         self._instantiate()
 
-    def _logger(self, env, instance, status, category, message):
+    def _logger(self, env, instance, status, category, message, arg):
         s = STATUS[status] if 0 <= status < len(STATUS) else str(status)
+        text = arg if message == b"%s" else message
         self.log.append((s, (category or b"").decode(errors="replace"),
-                         (message or b"").decode(errors="replace")))
+                         (text or b"").decode(errors="replace")))
 
     def _instantiate(self):
         self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzipdir,
@@ -237,9 +254,11 @@ class Slave:
         self.fmu, self.state = None, "freed"
 
     def last_messages(self, n: int = 5, width: int = 300) -> str:
-        """The last n log messages, each cut to `width` characters (the full text is in `log`)."""
+        """The FMU's last n messages of status Warning or worse (all statuses if it logged none
+        of those), each cut to `width` characters; the full text is in `log`."""
         cut = lambda m: m if len(m) <= width else m[:width] + " ..."  # noqa: E731
-        return "; ".join(f"[{s}] {cut(m)}" for s, _, m in self.log[-n:]) or "(no log messages)"
+        bad = [e for e in self.log if e[0] not in ("OK", "Pending")] or self.log
+        return "; ".join(f"[{s}] {cut(m)}" for s, _, m in bad[-n:]) or "(no log messages)"
 
 
 def _typed(v, x):
