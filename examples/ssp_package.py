@@ -1,0 +1,36 @@
+"""Build the closed loop as an SSP 1.0 package, validate it, and run it.
+
+    python examples/ssp_package.py                         # dist/OdinClosedLoop.ssp, Case 2, 10 s
+    python examples/ssp_package.py --out /tmp/loop.ssp --case 1 --stop 100
+
+The package holds both FMUs, the wiring and the parameters of Cases 1 and 2; running it on
+odin_fmu's master gives bitwise the trajectory of `odin_fmu.run` with the same case and seed.
+"""
+import argparse
+
+from odin_fmu import run, ssp
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--out", default=None, help="the .ssp to write (default dist/OdinClosedLoop.ssp)")
+    ap.add_argument("--case", type=int, default=2, choices=[1, 2])
+    ap.add_argument("--stop", type=float, default=10.0)
+    a = ap.parse_args(argv)
+
+    package = ssp.build(a.out)  # from the FMUs in dist/ (or ODIN_DIST)
+    errors = {entry: errs for entry, errs in ssp.validate(package).items() if errs}
+    print(package, "valid" if not errors else f"INVALID: {errors}")
+
+    spec = ssp.read(package, ssp.variant(a.case))  # what the .ssd says
+    print(f"{spec.ssd}: {sorted(spec.components)}, {len(spec.connections)} connections")
+
+    res = ssp.run(package, case=a.case, stop=a.stop)  # the package on odin_fmu's master
+    ref = run(case=a.case, seed=res.seed, stop=a.stop)  # the same run without the package
+    diff = ssp.bitwise_equal(res, ref)
+    print(res, "| same as odin_fmu.run:", "bitwise" if not diff else diff)
+    return res, diff
+
+
+if __name__ == "__main__":
+    main()
