@@ -4,7 +4,7 @@
     odin-fmu gain-study --seeds 10 --scheduler tcp://10.0.0.5:8786
     odin-fmu gain-study --r5 1 58.09 --r6 10 1500 --ratios --seeds 1 --stop 10 --out /tmp/g
 
-Why: the paper (doi 10.3390/jmse11112119, Section 4.1) prints r5 = 1, r6 = 10 for the second
+Why: the paper (doi 10.3390/jmse11112119, Section 4) prints r5 = 1, r6 = 10 for the second
 command filter, with which the error leaves the funnel within 2 s; this repository's default
 r5 = 58.09 keeps it inside (docs/controller.md). The study shows where in the (r5, r6) plane
 the funnel holds, and what smoothness (SCIS) and energy (SSCS) each choice costs.

@@ -21,11 +21,10 @@ proxy replaced the previous one process-wide; with two Slaves (plant, then contr
 plant's messages went to the controller's log, and the plant's errors read "(no log
 messages)"; a freed Slave's callback would even stay registered. fmi2CallbackLogger is
 C-variadic, and ctypes cannot read variadic arguments portably; our FMUs always call it with
-the format "%s" and one string (the logging of docs/fmi.md;
-src/fmi/types.rs), so the callback is declared with that string as
-a sixth fixed argument, which is how the x86-64 System V and AArch64 Linux ABIs pass it
-(the only platform the FMUs are built for is linux64). Another format string is recorded as
-it is, unformatted, and its arguments are not read.
+the format "%s" and one string (docs/fmi.md, logging; src/fmi/types.rs), so the callback is
+declared with that string as a sixth fixed argument, which is how the x86-64 System V and
+AArch64 Linux ABIs pass it (the FMUs are built for linux64 only). Another format string is
+recorded as it is, unformatted, and its arguments are not read.
 """
 from __future__ import annotations
 

@@ -36,7 +36,7 @@ def host(dist, tmp_path_factory):
     )
     plant, pmd = unpack(dist, tmp, "OdinAuv")
     ctrl, cmd = unpack(dist, tmp, "RegionTrackingController")
-    # host.c hard-codes the value references of interface.md's variables; they must match.
+    # host.c hard-codes the value references of docs/interface.md's variables; they must match.
     assert [vr(pmd, f"u[{i}]") for i in (1, 8)] == [0, 7]
     assert [vr(pmd, n) for n in ("eta[1]", "eta_meas[1]", "nu_meas[6]")] == [8, 20, 31]
     assert [vr(cmd, n) for n in ("eta_meas[1]", "nu_meas[6]", "u[1]", "u[8]")] == [0, 11, 12, 19]

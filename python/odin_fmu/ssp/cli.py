@@ -80,7 +80,7 @@ def ssp_command(a: argparse.Namespace) -> int:
             stop, step = float(res.t[-1]), a.step or spec.step or STEP
             ref = master.run(case=a.case, seed=res.seed, stop=stop, step=step)
             bad = bitwise_equal(res, ref)
-            print(f"  master master.run(case={a.case}, seed={res.seed}, stop={stop:g}, "
+            print(f"  master odin_fmu.run(case={a.case}, seed={res.seed}, stop={stop:g}, "
                   f"step={step:g}) on {paths.dist_dir()}: "
                   + ("bitwise equal (t and every output of both FMUs)" if not bad
                      else f"DIFFERENT: {bad}"))
