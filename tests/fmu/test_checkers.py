@@ -33,16 +33,22 @@ LEVEL = re.compile(r"\[(trace|debug|info|warning|error|fatal)\]")
 
 
 def fmutool_check(fmu):
-    r = subprocess.run([str(FMUTOOL), "-input", str(fmu), "-check"], capture_output=True, text=True, timeout=120)
+    r = subprocess.run(
+        [str(FMUTOOL), "-input", str(fmu), "-check"], capture_output=True, text=True, timeout=120
+    )
     out = r.stdout + r.stderr
     findings = [line for line in out.splitlines() if re.search(r"\b(ERROR|WARNING)\b", line)]
     return r.returncode, findings, out
 
 
 def libcosim_load(*fmus):
-    r = subprocess.run([sys.executable, "-c", LOAD_IN_LIBCOSIM, *map(str, fmus)], capture_output=True, text=True, timeout=120)
+    r = subprocess.run(
+        [sys.executable, "-c", LOAD_IN_LIBCOSIM, *map(str, fmus)], capture_output=True, text=True, timeout=120
+    )
     lines = (r.stdout + r.stderr).splitlines()
-    findings = [line for line in lines if (m := LEVEL.search(line)) and m.group(1) in ("warning", "error", "fatal")]
+    findings = [
+        line for line in lines if (m := LEVEL.search(line)) and m.group(1) in ("warning", "error", "fatal")
+    ]
     return r.returncode, findings, lines
 
 
@@ -53,7 +59,10 @@ def with_exact_inputs(fmu, out):
             data = src.read(item.filename)
             if item.filename == "modelDescription.xml":
                 text = data.decode()
-                bad = text.replace('causality="input" variability="continuous"', 'causality="input" variability="continuous" initial="exact"')
+                bad = text.replace(
+                    'causality="input" variability="continuous"',
+                    'causality="input" variability="continuous" initial="exact"',
+                )
                 assert bad != text, "the FMU has no continuous input to spoil"
                 data = bad.encode()
             dst.writestr(item, data)

@@ -58,7 +58,12 @@ def test_exactly_the_34_fmi2_functions_are_exported(dist, model, tmp_path):
 def test_archive_layout(dist, model):
     with zipfile.ZipFile(dist / f"{model}.fmu") as z:
         names = z.namelist()
-        assert names == ["modelDescription.xml", f"binaries/linux64/{model}.so", f"binaries/win64/{model}.dll", "documentation/index.html"]
+        assert names == [
+            "modelDescription.xml",
+            f"binaries/linux64/{model}.so",
+            f"binaries/win64/{model}.dll",
+            "documentation/index.html",
+        ]
         doc = z.read("documentation/index.html").decode()
         assert "<h2>Equations</h2>" in doc and "<h2>Variables</h2>" in doc
 

@@ -94,14 +94,16 @@ def test_each_causality_the_fmus_use_is_walked(dist, model):
 def test_the_walk_catches_what_the_standard_forbids():
     """The checker itself: an input with initial="exact" (the defect fixed in the generator),
     an output with a start value, a parameter without one, and a continuous parameter."""
+    def sv(attributes, real):
+        return ET.fromstring(f'<ScalarVariable name="v" {attributes}><Real {real}/></ScalarVariable>')
+
     bad = [
-        '<ScalarVariable name="u" causality="input" variability="continuous" initial="exact"><Real start="0"/></ScalarVariable>',
-        '<ScalarVariable name="u2" causality="input" variability="continuous"><Real/></ScalarVariable>',
-        '<ScalarVariable name="y" causality="output" variability="continuous"><Real start="1"/></ScalarVariable>',
-        '<ScalarVariable name="p" causality="parameter" variability="fixed" initial="exact"><Real/></ScalarVariable>',
-        '<ScalarVariable name="q" causality="parameter" variability="continuous"><Real start="1"/></ScalarVariable>',
+        sv('causality="input" variability="continuous" initial="exact"', 'start="0"'),
+        sv('causality="input" variability="continuous"', ""),
+        sv('causality="output" variability="continuous"', 'start="1"'),
+        sv('causality="parameter" variability="fixed" initial="exact"', ""),
+        sv('causality="parameter" variability="continuous"', 'start="1"'),
     ]
-    for text in bad:
-        assert violations(ET.fromstring(text)), text
-    good = '<ScalarVariable name="u" causality="input" variability="continuous"><Real start="0"/></ScalarVariable>'
-    assert violations(ET.fromstring(good)) == []
+    for element in bad:
+        assert violations(element), ET.tostring(element)
+    assert violations(sv('causality="input" variability="continuous"', 'start="0"')) == []

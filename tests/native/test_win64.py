@@ -8,6 +8,7 @@ wine64 (scripts/setup installs all three). When any is missing these tests FAIL 
 missing: they never skip. Wine runs in a private prefix under pytest's temporary directory,
 created on its first start without the Mono and Gecko installers, with WINEDEBUG=-all: this
 module took 11 s here, prefix creation included."""
+
 import csv
 import os
 import shutil
@@ -25,28 +26,49 @@ MINGW_GCC = "x86_64-w64-mingw32-gcc"
 MINGW_OBJDUMP = "x86_64-w64-mingw32-objdump"
 # What a win64 DLL built by rustc's -gnu target may import: DLLs of every Windows 10 and 11
 # (no libgcc_s, no libwinpthread: both are linked statically).
-SYSTEM_DLLS = {"kernel32.dll", "ntdll.dll", "msvcrt.dll", "userenv.dll", "ws2_32.dll", "bcryptprimitives.dll", "api-ms-win-core-synch-l1-2-0.dll"}
+SYSTEM_DLLS = {
+    "kernel32.dll",
+    "ntdll.dll",
+    "msvcrt.dll",
+    "userenv.dll",
+    "ws2_32.dll",
+    "bcryptprimitives.dll",
+    "api-ms-win-core-synch-l1-2-0.dll",
+}
 # The two trajectories differ only by the platforms' libm (sin, cos, ... of glibc and msvcrt).
 TOLERANCE = 1e-12
 
 
 def why_no_win64_build():
     """The checks of fmu-build/src/win64.rs: why fmu-build packaged linux64 only, or None."""
-    sysroot = subprocess.run(["rustc", "--print", "sysroot"], capture_output=True, text=True, check=False).stdout.strip()
+    sysroot = subprocess.run(
+        ["rustc", "--print", "sysroot"], capture_output=True, text=True, check=False
+    ).stdout.strip()
     if not (Path(sysroot) / "lib" / "rustlib" / TARGET / "lib").is_dir():
-        return f"the Rust target {TARGET} is not installed (`rustup target add {TARGET}`, which scripts/setup runs)"
+        return (
+            f"the Rust target {TARGET} is not installed "
+            f"(`rustup target add {TARGET}`, which scripts/setup runs)"
+        )
     linker = os.environ.get("CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER", MINGW_GCC)
     if shutil.which(linker) is None:
-        return f"the mingw-w64 linker {linker} was not found (Debian package gcc-mingw-w64-x86-64, which scripts/setup installs)"
+        return (
+            f"the mingw-w64 linker {linker} was not found "
+            "(Debian package gcc-mingw-w64-x86-64, which scripts/setup installs)"
+        )
     return None
 
 
 def win64_dll(dist, model, tmp):
-    """The archive's win64 DLL written to tmp, and its model description; fails, saying why, if absent."""
+    """The archive's win64 DLL written to tmp, and its model description; fails, saying why,
+    if absent."""
     with zipfile.ZipFile(dist / f"{model}.fmu") as z:
         name = f"binaries/win64/{model}.dll"
         if name not in z.namelist():
-            why = why_no_win64_build() or "dist/ was built before fmu-build made win64 binaries (rebuild: cargo run -p fmu-build --release)"
+            why = (
+                why_no_win64_build()
+                or "dist/ was built before fmu-build made win64 binaries "
+                "(rebuild: cargo run -p fmu-build --release)"
+            )
             pytest.fail(f"{model}.fmu has no {name}: fmu-build builds linux64 only when {why}", pytrace=False)
         dll = tmp / f"{model}.dll"
         dll.write_bytes(z.read(name))
@@ -59,7 +81,9 @@ def win64_dll(dist, model, tmp):
 def need(program, package):
     path = shutil.which(program)
     if path is None:
-        pytest.fail(f"{program} not found: Debian package {package} (scripts/setup installs it)", pytrace=False)
+        pytest.fail(
+            f"{program} not found: Debian package {package} (scripts/setup installs it)", pytrace=False
+        )
     return path
 
 
@@ -73,7 +97,12 @@ def wine():
 
 
 def pe_dump(dll):
-    return subprocess.run([need(MINGW_OBJDUMP, "binutils-mingw-w64-x86-64"), "-p", str(dll)], capture_output=True, text=True, check=True).stdout
+    return subprocess.run(
+        [need(MINGW_OBJDUMP, "binutils-mingw-w64-x86-64"), "-p", str(dll)],
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout
 
 
 def pe_exports(dump):
@@ -90,12 +119,23 @@ def pe_exports(dump):
 def test_win64_dll_exports_exactly_the_34_fmi2_functions_and_imports_only_system_dlls(dist, model, tmp_path):
     dll, so, _ = win64_dll(dist, model, tmp_path)
     dump = pe_dump(dll)
-    assert "file format pei-x86-64" in subprocess.run([MINGW_OBJDUMP, "-f", str(dll)], capture_output=True, text=True, check=True).stdout
+    assert (
+        "file format pei-x86-64"
+        in subprocess.run([MINGW_OBJDUMP, "-f", str(dll)], capture_output=True, text=True, check=True).stdout
+    )
     exports = pe_exports(dump)
-    linux = sorted(line.split()[-1] for line in subprocess.run(["nm", "-D", "--defined-only", str(so)], capture_output=True, text=True, check=True).stdout.splitlines() if line.strip())
+    linux = sorted(
+        line.split()[-1]
+        for line in subprocess.run(
+            ["nm", "-D", "--defined-only", str(so)], capture_output=True, text=True, check=True
+        ).stdout.splitlines()
+        if line.strip()
+    )
     assert len(exports) == 34 and all(e.startswith("fmi2") for e in exports), exports[:40]
     assert exports == linux, "the same 34 functions as linux64"
-    imports = {line.split("DLL Name:")[1].strip().lower() for line in dump.splitlines() if "DLL Name:" in line}
+    imports = {
+        line.split("DLL Name:")[1].strip().lower() for line in dump.splitlines() if "DLL Name:" in line
+    }
     assert imports <= SYSTEM_DLLS, f"imports beyond Windows' own DLLs: {sorted(imports - SYSTEM_DLLS)}"
     # build.rs links with --no-insert-timestamp: a link time in the header would make every build differ.
     header_time = next(line for line in dump.splitlines() if line.startswith("Time/Date"))
@@ -125,21 +165,67 @@ def test_win64_closed_loop_under_wine_equals_linux64(dist, tmp_path):
     gcc = need(MINGW_GCC, "gcc-mingw-w64-x86-64")
     exe = tmp_path / "win" / "host.exe"
     # Mingw's own printf, not msvcrt's: %.17g then prints the shortest exact digits, as glibc does.
-    subprocess.run([gcc, "-O1", "-Wall", "-Werror", "-D__USE_MINGW_ANSI_STDIO=1", "-o", str(exe), str(HERE / "host.c")], check=True)
+    subprocess.run(
+        [gcc, "-O1", "-Wall", "-Werror", "-D__USE_MINGW_ANSI_STDIO=1", "-o", str(exe), str(HERE / "host.c")],
+        check=True,
+    )
     # The stand-in for bcryptprimitives.dll that wine 8.0 lacks (tests/native/wine/): for this
     # test host only, beside its .exe, never in a .fmu.
-    subprocess.run([gcc, "-O2", "-Wall", "-Werror", "-shared", "-o", str(tmp_path / "win" / "bcryptprimitives.dll"), str(HERE / "wine" / "bcryptprimitives.c"), "-ladvapi32"], check=True)
+    subprocess.run(
+        [
+            gcc,
+            "-O2",
+            "-Wall",
+            "-Werror",
+            "-shared",
+            "-o",
+            str(tmp_path / "win" / "bcryptprimitives.dll"),
+            str(HERE / "wine" / "bcryptprimitives.c"),
+            "-ladvapi32",
+        ],
+        check=True,
+    )
     lin_exe = tmp_path / "lin" / "host"
-    subprocess.run(["gcc", "-O1", "-Wall", "-Werror", "-o", str(lin_exe), str(HERE / "host.c"), "-ldl"], check=True)
+    subprocess.run(
+        ["gcc", "-O1", "-Wall", "-Werror", "-o", str(lin_exe), str(HERE / "host.c"), "-ldl"], check=True
+    )
 
     def host_args(prefix, ext):
-        return [f"{prefix}{FMUS[0]}.{ext}", args[FMUS[0]], f"{prefix}{FMUS[1]}.{ext}", args[FMUS[1]], "100", "eta.csv"]
+        return [
+            f"{prefix}{FMUS[0]}.{ext}",
+            args[FMUS[0]],
+            f"{prefix}{FMUS[1]}.{ext}",
+            args[FMUS[1]],
+            "100",
+            "eta.csv",
+        ]
 
-    lin = subprocess.run([str(lin_exe)] + host_args("./", "so"), cwd=tmp_path / "lin", capture_output=True, text=True, timeout=120, check=False)
+    lin = subprocess.run(
+        [str(lin_exe)] + host_args("./", "so"),
+        cwd=tmp_path / "lin",
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+    )
     assert lin.returncode == 0, lin.stdout + lin.stderr
 
-    env = dict(os.environ, WINEPREFIX=str(tmp_path / "wineprefix"), WINEARCH="win64", WINEDEBUG="-all", WINEDLLOVERRIDES="mscoree,mshtml=")
-    win = subprocess.run([wine(), "host.exe"] + host_args(".\\", "dll"), cwd=tmp_path / "win", env=env, capture_output=True, text=True, timeout=300, check=False)
+    env = dict(
+        os.environ,
+        WINEPREFIX=str(tmp_path / "wineprefix"),
+        WINEARCH="win64",
+        WINEDEBUG="-all",
+        WINEDLLOVERRIDES="mscoree,mshtml=",
+    )
+    win = subprocess.run(
+        [wine(), "host.exe"] + host_args(".\\", "dll"),
+        cwd=tmp_path / "win",
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=300,
+        check=False,
+    )
     assert win.returncode == 0, win.stdout + win.stderr[-4000:]
     assert "errors logged: 0" in win.stdout and "errors logged: 0" in lin.stdout
 

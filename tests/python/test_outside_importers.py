@@ -14,7 +14,8 @@ import sys
 
 import numpy as np
 import pytest
-from odin_cosim import CoSim
+
+from odin_fmu.master import CoSim
 
 STOP, H = 100.0, 0.01
 N = round(STOP / H)
@@ -25,7 +26,9 @@ MEAS = [f"{s}[{i}]" for s in ("eta_meas", "nu_meas") for i in range(1, 7)]
 
 @pytest.fixture(scope="module")
 def reference(dist):
-    r = CoSim(dist / "OdinAuv.fmu", dist / "RegionTrackingController.fmu").run(case=1, method=1, seed=1, stop=STOP)
+    r = CoSim(dist / "OdinAuv.fmu", dist / "RegionTrackingController.fmu").run(
+        case=1, method=1, seed=1, stop=STOP
+    )
     return r.plant["eta"], r.ctrl["u"]
 
 
@@ -63,7 +66,9 @@ def run_libcosim(dist):
     log_output_level(CosimLogLevel.WARNING)
     ex = CosimExecution.from_step_size(round(H * 1e9))  # nanoseconds
     p = ex.add_local_slave(CosimLocalSlave(fmu_path=str(dist / "OdinAuv.fmu"), instance_name="plant"))
-    c = ex.add_local_slave(CosimLocalSlave(fmu_path=str(dist / "RegionTrackingController.fmu"), instance_name="ctrl"))
+    c = ex.add_local_slave(
+        CosimLocalSlave(fmu_path=str(dist / "RegionTrackingController.fmu"), instance_name="ctrl")
+    )
     pv = {v.name.decode(): v.reference for v in ex.slave_variables(p)}
     cv = {v.name.decode(): v.reference for v in ex.slave_variables(c)}
     for name in MEAS:
@@ -85,7 +90,9 @@ def build_container(dist, out_dir):
 
     for m in ("OdinAuv", "RegionTrackingController"):
         (out_dir / f"{m}.fmu").write_bytes((dist / f"{m}.fmu").read_bytes())
-    node = AssemblyNode("OdinClosedLoop.fmu", step_size=H, auto_link=False, auto_input=False, auto_output=False)
+    node = AssemblyNode(
+        "OdinClosedLoop.fmu", step_size=H, auto_link=False, auto_input=False, auto_output=False
+    )
     node.add_fmu("OdinAuv.fmu")
     node.add_fmu("RegionTrackingController.fmu")
     for name in MEAS:
@@ -126,8 +133,13 @@ np.save(sys.argv[4], np.column_stack([res[n] for n in sys.argv[5:]]))
 def test_a_container_fmu_of_both_agrees_bitwise_through_fmpy(dist, reference, tmp_path):
     container = build_container(dist, tmp_path)
     out = tmp_path / "container.npy"
-    r = subprocess.run([sys.executable, "-c", SIMULATE_CONTAINER, str(container), str(STOP), str(H), str(out), *ETA, *U],
-                       capture_output=True, text=True, timeout=300, check=False)
+    r = subprocess.run(
+        [sys.executable, "-c", SIMULATE_CONTAINER, str(container), str(STOP), str(H), str(out), *ETA, *U],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        check=False,
+    )
     assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
     values = np.load(out)
     np.testing.assert_array_equal(values[:, : len(ETA)], reference[0])

@@ -21,7 +21,16 @@ def test_check_lists_every_requirement_and_passes_here():
     r = subprocess.run(["bash", str(SETUP), "--check"], cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stdout + r.stderr
     status = {name: state for state, name in re.findall(r"^\s+(ok|missing)\s+(\S+)", r.stdout, re.M)}
-    for name in [*debian_packages(), "cargo", "rustc", "rustfmt", "clippy", ".venv", "requirements.txt", "Cargo.lock"]:
+    for name in [
+        *debian_packages(),
+        "cargo",
+        "rustc",
+        "rustfmt",
+        "clippy",
+        ".venv",
+        "requirements.txt",
+        "Cargo.lock",
+    ]:
         assert status.get(name) == "ok", f"{name} not reported ok:\n{r.stdout}"
     assert "libclang-dev" in debian_packages(), "bindgen (fmi-sys) needs libclang-dev"
 
@@ -38,8 +47,16 @@ def test_each_debian_package_is_asked_of_dpkg_not_guessed_from_a_file():
 def test_a_missing_or_wrong_pin_is_reported_with_its_name(tmp_path):
     req = tmp_path / "requirements.txt"
     req.write_text("# a comment\nnumpy==0.0.1\nno-such-package-odin==1.0\n")
-    r = subprocess.run([sys.executable, str(ROOT / "scripts" / "check_requirements.py"), str(req)], capture_output=True, text=True)
+    r = subprocess.run(
+        [sys.executable, str(ROOT / "scripts" / "check_requirements.py"), str(req)],
+        capture_output=True,
+        text=True,
+    )
     assert r.returncode == 1
     assert "numpy==0.0.1 (have " in r.stdout and "no-such-package-odin==1.0 (have none)" in r.stdout
-    r = subprocess.run([sys.executable, str(ROOT / "scripts" / "check_requirements.py"), str(ROOT / "requirements.txt")], capture_output=True, text=True)
+    r = subprocess.run(
+        [sys.executable, str(ROOT / "scripts" / "check_requirements.py"), str(ROOT / "requirements.txt")],
+        capture_output=True,
+        text=True,
+    )
     assert r.returncode == 0, r.stdout
