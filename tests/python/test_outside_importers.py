@@ -4,13 +4,15 @@ point, bitwise.
 
 - Ecos (ecospy) adds the step up (t = 100.00000000001425 after 10,000 steps of 0.01 s);
 - libcosim (libcosimpy, on FMI Library) keeps time in nanoseconds;
-- an fmu-manipulation-toolbox container FMU holding both FMUs, simulated by fmpy.
+- an fmu-manipulation-toolbox container FMU holding both FMUs, simulated by fmpy;
+- libcosim again, reading the project's SSP package (`odin_fmu.ssp`) for Case 1 and Case 2.
 
 The FMUs step from their own time (a clock of equal steps, see docs/fmi.md), so each master's
 way of forming times leaves the result bit for bit the same."""
 
 import subprocess
 import sys
+import zipfile
 
 import numpy as np
 import pytest
@@ -24,12 +26,16 @@ U = [f"u[{i}]" for i in range(1, 9)]
 MEAS = [f"{s}[{i}]" for s in ("eta_meas", "nu_meas") for i in range(1, 7)]
 
 
+def master_run(dist, case):
+    """eta and u of the project's master at every communication point."""
+    with CoSim(dist / "OdinAuv.fmu", dist / "RegionTrackingController.fmu") as cs:
+        r = cs.run(case=case, method=1, seed=1, stop=STOP)
+    return r.plant["eta"], r.ctrl["u"]
+
+
 @pytest.fixture(scope="module")
 def reference(dist):
-    r = CoSim(dist / "OdinAuv.fmu", dist / "RegionTrackingController.fmu").run(
-        case=1, method=1, seed=1, stop=STOP
-    )
-    return r.plant["eta"], r.ctrl["u"]
+    return master_run(dist, 1)
 
 
 def run_ecos(dist):
@@ -60,7 +66,6 @@ def run_ecos(dist):
 def run_libcosim(dist):
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-    from libcosimpy.CosimObserver import CosimObserver
     from libcosimpy.CosimSlave import CosimLocalSlave
 
     log_output_level(CosimLogLevel.WARNING)
@@ -75,10 +80,31 @@ def run_libcosim(dist):
         ex.connect_real_variables(p, pv[name], c, cv[name])
     for name in U:
         ex.connect_real_variables(c, cv[name], p, pv[name])
+    return record_libcosim(ex, p, c)
+
+
+def run_libcosim_ssp(directory):
+    """libcosim on an unpacked SSP package. The step size is passed: SSP 1.0 has none (ours is
+    in an annotation of our own), and libcosimpy 0.0.6 crashed (segfault) when given none."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+
+    log_output_level(CosimLogLevel.WARNING)
+    ex = CosimExecution.from_ssp_file(str(directory), step_size=round(H * 1e9))
+    index = {i.name.decode(): i.index for i in ex.slave_infos()}
+    return record_libcosim(ex, index["plant"], index["ctrl"])
+
+
+def record_libcosim(ex, p, c):
+    """eta and u after each of N steps (libcosim's first step initialises, then records t = h)."""
+    from libcosimpy.CosimObserver import CosimObserver
+
+    pv = {v.name.decode(): v.reference for v in ex.slave_variables(p)}
+    cv = {v.name.decode(): v.reference for v in ex.slave_variables(c)}
     obs = CosimObserver.create_last_value()
     ex.add_observer(obs)
     eta, u = [], []
-    for _ in range(N):  # libcosim's first step initialises, then records t = h
+    for _ in range(N):
         ex.step(1)
         eta.append(obs.last_real_values(p, [pv[x] for x in ETA]))
         u.append(obs.last_real_values(c, [cv[x] for x in U]))
@@ -144,3 +170,25 @@ def test_a_container_fmu_of_both_agrees_bitwise_through_fmpy(dist, reference, tm
     values = np.load(out)
     np.testing.assert_array_equal(values[:, : len(ETA)], reference[0])
     np.testing.assert_array_equal(values[:, len(ETA) :], reference[1])
+
+
+@pytest.mark.parametrize("case", [1, 2])
+def test_libcosim_runs_the_ssp_package_bitwise(dist, tmp_path, case):
+    from odin_fmu import ssp
+
+    package = ssp.build(
+        tmp_path / "OdinClosedLoop.ssp", dist / "OdinAuv.fmu", dist / "RegionTrackingController.fmu"
+    )
+    unpacked = tmp_path / "unpacked"
+    with zipfile.ZipFile(package) as zf:
+        zf.extractall(unpacked)
+    # libcosim reads a directory's SystemStructure.ssd: Case 2 is the package's variant
+    # Case2.ssd, put in that place in a copy.
+    if case != 1:
+        (unpacked / "SystemStructure.ssd").write_bytes((unpacked / ssp.variant(case)).read_bytes())
+    eta, u = run_libcosim_ssp(unpacked)
+    want_eta, want_u = master_run(dist, case)
+    np.testing.assert_array_equal(eta, want_eta[1:])
+    np.testing.assert_array_equal(u, want_u[1:])
+    if case != 1:
+        assert not np.array_equal(eta, master_run(dist, 1)[0][1:]), "the case's parameters were applied"

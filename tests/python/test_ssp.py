@@ -16,7 +16,8 @@ WIRING = ({("plant", f"eta_meas[{i}]", "ctrl", f"eta_meas[{i}]") for i in range(
           | {("plant", f"nu_meas[{i}]", "ctrl", f"nu_meas[{i}]") for i in range(1, 7)}
           | {("ctrl", f"u[{j}]", "plant", f"u[{j}]") for j in range(1, 9)})
 
-LAYOUT = ["SystemStructure.ssd", "Case2.ssd", "resources/Case1.ssv", "resources/Case2.ssv",
+LAYOUT = ["SystemStructure.ssd", "Case2.ssd", "resources/Case1_plant.ssv", "resources/Case1_ctrl.ssv",
+          "resources/Case2_plant.ssv", "resources/Case2_ctrl.ssv",
           "resources/OdinAuv.fmu", "resources/RegionTrackingController.fmu"]
 
 

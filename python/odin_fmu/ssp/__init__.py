@@ -19,8 +19,10 @@ Archive (entries in this order, all stored uncompressed, timestamps 1980-01-01 0
 
     SystemStructure.ssd                  default variant: Case 1 (name "OdinClosedLoop")
     Case2.ssd                            variant: Case 2 (name "OdinClosedLoop_Case2")
-    resources/Case1.ssv                  ssv:ParameterSet "Case1"
-    resources/Case2.ssv                  ssv:ParameterSet "Case2"
+    resources/Case1_plant.ssv            ssv:ParameterSet "Case1_plant"
+    resources/Case1_ctrl.ssv             ssv:ParameterSet "Case1_ctrl"
+    resources/Case2_plant.ssv            ssv:ParameterSet "Case2_plant"
+    resources/Case2_ctrl.ssv             ssv:ParameterSet "Case2_ctrl"
     resources/OdinAuv.fmu                the plant, byte for byte the one in dist/
     resources/RegionTrackingController.fmu
 
@@ -33,9 +35,10 @@ plant.eta_meas[i] -> ctrl.eta_meas[i], plant.nu_meas[i] -> ctrl.nu_meas[i] (i = 
 ctrl.u[j] -> plant.u[j] (j = 1..8). DefaultExperiment is 0..100 s; SSP 1.0 has no step size,
 so the master's (0.01 s) and its algorithm are an annotation of type `org.odin-fmu.master`.
 
-Parameters: one ParameterBinding on the system, `source="resources/CaseN.ssv"`, with
-hierarchical names (`plant.noise_seed`, `ctrl.k1`, ...; SSP 1.0, SSD, ParameterBindings).
-Each .ssv is a complete set: the controller's Case 1 values are the FMU's start values
+Parameters: one ParameterBinding on each component, `source="resources/CaseN_<component>.ssv"`,
+with the FMU's own variable names (`noise_seed`, `k1`, ...; SSP 1.0, SSD, ParameterBindings).
+Component bindings rather than one system binding with hierarchical names: libcosim applies
+only the former. The two files of a case are a complete set: the controller's Case 1 values are the FMU's start values
 (docs/interface.md: defaults are Case 1), Case N applies `odin_fmu.CASES[N]`; `ctrl.method` = 1
 and `plant.noise_seed` = 1 (the master's defaults). Case 1 is the default because
 SystemStructure.ssd binds it; Case 2 is selected as the variant Case2.ssd (SSP 1.0,

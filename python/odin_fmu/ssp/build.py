@@ -92,10 +92,14 @@ def _connector_type(parent, v, units: set, enums: dict) -> None:
         _sub(parent, "ssc", v.type)
 
 
-def _component(parent, name: str, fmu: Path, md, connectors, units: set, enums: dict) -> None:
+def _component(parent, case: int, name: str, fmu: Path, md, connectors, units: set, enums: dict) -> None:
     comp = _sub(parent, "ssd", "Component", name=name, type=FMU_MIME, source=fmu_entry(fmu),
                 implementation="CoSimulation")
     cons = _sub(comp, "ssd", "Connectors")
+    # The case's values are bound on each component (bare names), not on the system with
+    # hierarchical names: libcosim, for one, applies only component bindings.
+    binds = _sub(comp, "ssd", "ParameterBindings")
+    _sub(binds, "ssd", "ParameterBinding", type=SSV_MIME, source=ssv_entry(case, name))
     for base, kind in connectors:
         for v in _md_names(md, base):
             if v.causality != kind:
@@ -151,12 +155,10 @@ def ssd_xml(case: int, plant_fmu: Path, ctrl_fmu: Path, plant_md, ctrl_md) -> by
     system = _sub(root, "ssd", "System", name=SYSTEM,
                   description="plant.eta_meas -> ctrl.eta_meas, plant.nu_meas -> ctrl.nu_meas, "
                               "ctrl.u -> plant.u")
-    binds = _sub(system, "ssd", "ParameterBindings")
-    _sub(binds, "ssd", "ParameterBinding", type=SSV_MIME, source=ssv_entry(case))
     elements = _sub(system, "ssd", "Elements")
     units, enums = set(), {}
-    _component(elements, PLANT, plant_fmu, plant_md, PLANT_CONNECTORS, units, enums)
-    _component(elements, CTRL, ctrl_fmu, ctrl_md, CTRL_CONNECTORS, units, enums)
+    _component(elements, case, PLANT, plant_fmu, plant_md, PLANT_CONNECTORS, units, enums)
+    _component(elements, case, CTRL, ctrl_fmu, ctrl_md, CTRL_CONNECTORS, units, enums)
     conns = _sub(system, "ssd", "Connections")
     for se, sc, ee, ec in wiring_names(plant_md, ctrl_md):
         _sub(conns, "ssd", "Connection", startElement=se, startConnector=sc, endElement=ee,
@@ -190,17 +192,21 @@ def case_parameters(case: int, plant_md, ctrl_md, seed: int = 1) -> list[tuple[s
     return out
 
 
-def ssv_xml(case: int, plant_md, ctrl_md) -> bytes:
+def ssv_xml(case: int, component: str, plant_md, ctrl_md) -> bytes:
+    """One component's parameter set of a case, with the FMU's own variable names."""
     root = ET.Element(_q("ssv", "ParameterSet"), {
-        "version": "1.0", "name": f"Case{case}",
+        "version": "1.0", "name": f"Case{case}_{component}",
         "description": ("paper Case 1 (the controller's defaults)" if case == 1 else
                         f"paper Case {case}: Case 1 with " + ", ".join(
                             f"{k} = {v:g}" for k, v in CASES[case].items())),
         "generationTool": GENERATION_TOOL})
     params = _sub(root, "ssv", "Parameters")
     for name, value, v in case_parameters(case, plant_md, ctrl_md):
+        owner, _, bare = name.partition(".")
+        if owner != component:
+            continue
         kind, text = _fmt(v, value)
-        p = _sub(params, "ssv", "Parameter", name=name)
+        p = _sub(params, "ssv", "Parameter", name=bare)
         _sub(p, "ssv", kind, value=text)
     return _xml(root)
 
@@ -224,7 +230,7 @@ def build(out=None, plant_fmu=None, ctrl_fmu=None) -> Path:
         cf.write_bytes(cbytes)
         pmd, cmd = read_model_description(str(pf)), read_model_description(str(cf))
     entries = [(variant(c), ssd_xml(c, plant_fmu, ctrl_fmu, pmd, cmd)) for c in sorted(CASES)]
-    entries += [(ssv_entry(c), ssv_xml(c, pmd, cmd)) for c in sorted(CASES)]
+    entries += [(ssv_entry(c, comp), ssv_xml(c, comp, pmd, cmd)) for c in sorted(CASES) for comp in (PLANT, CTRL)]
     entries += [(fmu_entry(plant_fmu), pbytes), (fmu_entry(ctrl_fmu), cbytes)]
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_name(out.name + ".tmp")

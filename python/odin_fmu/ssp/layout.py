@@ -40,8 +40,9 @@ def variant(case: int) -> str:
     return "SystemStructure.ssd" if case == 1 else f"Case{case}.ssd"
 
 
-def ssv_entry(case: int) -> str:
-    return f"resources/Case{case}.ssv"
+def ssv_entry(case: int, component: str) -> str:
+    """The parameter set of one component in one case, bound on that component."""
+    return f"resources/Case{case}_{component}.ssv"
 
 
 def fmu_entry(fmu: Path) -> str:

@@ -183,13 +183,19 @@ def bitwise_equal(a: Result, b: Result) -> list[str]:
 # ============================================================================ fmpy.ssp
 def fmpy_run(ssp=None, case: int = 1, stop: float = 10.0, step: float = STEP):
     """fmpy's own SSP simulation (fmpy.ssp.simulation.simulate_ssp). It reads only
-    SystemStructure.ssd and ignores its ParameterBindings, so the case's .ssv is read with
-    fmpy's read_ssv and passed as `parameter_set` (hierarchical names `ctrl.k1` are what its
-    set_parameters expects). Returns fmpy's structured array (columns `plant.eta[1]`, ...)."""
+    SystemStructure.ssd and ignores its ParameterBindings, so the case's two .ssv files are read
+    with fmpy's read_ssv and passed as one `parameter_set` with hierarchical names (`ctrl.k1`
+    is what its set_parameters expects). Returns fmpy's structured array (columns
+    `plant.eta[1]`, ...)."""
     from fmpy.ssp.simulation import simulate_ssp
     from fmpy.ssp.ssd import read_ssv
     ssp = str(ssp or default_ssp())
-    ps = read_ssv(ssp, resource=ssv_entry(case))
+    sets = {comp: read_ssv(ssp, resource=ssv_entry(case, comp)) for comp in (PLANT, CTRL)}
+    for comp, s in sets.items():
+        for p in s.parameters:
+            p.name = f"{comp}.{p.name}"
+    ps = sets[CTRL]
+    ps.parameters = sets[PLANT].parameters + sets[CTRL].parameters
     return simulate_ssp(ssp, start_time=0.0, stop_time=stop, step_size=step, parameter_set=ps)
 
 
