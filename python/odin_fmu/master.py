@@ -371,7 +371,22 @@ def add_arguments(ap: argparse.ArgumentParser) -> argparse.ArgumentParser:
     ap.add_argument("--dist", type=Path, default=None,
                     help="directory of the two FMUs (default: ODIN_DIST, else the checkout's dist/)")
     ap.add_argument("--no-build", action="store_true", help="do not rebuild stale FMUs")
+    ap.add_argument("--plant", action="append", default=[], metavar="NAME=VALUE",
+                    help="a plant parameter, e.g. --plant noise_enabled=false (repeatable)")
+    ap.add_argument("--ctrl", action="append", default=[], metavar="NAME=VALUE",
+                    help="a controller parameter, e.g. --ctrl r5=1 (repeatable)")
     return ap
+
+
+def _assignments(items: list[str], option: str) -> dict[str, str]:
+    """`NAME=VALUE` strings as a dict; the FMU's variable type converts the value."""
+    out = {}
+    for item in items:
+        name, sep, value = item.partition("=")
+        if not sep or not name:
+            raise SystemExit(f"{option} {item!r}: expected NAME=VALUE")
+        out[name.strip()] = value.strip()
+    return out
 
 
 def simulate(a: argparse.Namespace) -> int:
@@ -379,12 +394,15 @@ def simulate(a: argparse.Namespace) -> int:
     from . import metrics
     if not a.no_build:
         paths.build_fmus(dist=a.dist)
+    overrides = dict(plant_params=_assignments(a.plant, "--plant"),
+                     ctrl_params=_assignments(a.ctrl, "--ctrl"))
     with CoSim(dist=a.dist) as cs:
         print("methods:", cs.methods())
-        cs.run(case=a.case, method=a.method, seed=a.seed, stop=a.stop, step=a.step)  # warm-up
+        # warm-up; a run the FMUs refuse (a bad parameter) ends here with their own message
+        r = cs.run(case=a.case, method=a.method, seed=a.seed, stop=a.stop, step=a.step, **overrides)
         walls = []
         for _ in range(a.repeat):
-            r = cs.run(case=a.case, method=a.method, seed=a.seed, stop=a.stop, step=a.step)
+            r = cs.run(case=a.case, method=a.method, seed=a.seed, stop=a.stop, step=a.step, **overrides)
             walls.append(r.wall_s)
         print(f"{len(r.t) - 1} steps: wall {min(walls):.3f} s best, {np.mean(walls):.3f} s mean "
               f"of {a.repeat}")
@@ -399,6 +417,13 @@ def simulate(a: argparse.Namespace) -> int:
         m = metrics.summarize(r)
         print(f"SCIS total {m['scis_total']:.0f} N, SSCS {m['sscs']:.3f} 1e7 N^2, "
               f"funnel margin {m['funnel_margin']:.3f}")
+        ratio = np.abs(r.e) / r.rho[:, None]
+        worst = ratio.max(axis=1)
+        left = np.flatnonzero(worst > 1.0)
+        print(f"max |e|/rho {worst.max():.4g} (at t = {r.t[int(worst.argmax())]:.2f} s), "
+              + (f"first out of the funnel at t = {r.t[left[0]]:.2f} s, " if left.size else
+                 "the funnel holds, ")
+              + f"max |tau_c| {np.abs(r.ctrl['tau_c']).max():.3g} N")
     return 0
 
 

@@ -35,12 +35,13 @@ plant.eta_meas[i] -> ctrl.eta_meas[i], plant.nu_meas[i] -> ctrl.nu_meas[i] (i = 
 ctrl.u[j] -> plant.u[j] (j = 1..8). DefaultExperiment is 0..100 s; SSP 1.0 has no step size,
 so the master's (0.01 s) and its algorithm are an annotation of type `org.odin-fmu.master`.
 
-Parameters: one ParameterBinding on each component, `source="resources/CaseN_<component>.ssv"`,
-with the FMU's own variable names (`noise_seed`, `k1`, ...; SSP 1.0, SSD, ParameterBindings).
-Component bindings rather than one system binding with hierarchical names: libcosim applies
-only the former. The two files of a case are a complete set: the controller's Case 1 values are the FMU's start values
-(docs/interface.md: defaults are Case 1), Case N applies `odin_fmu.CASES[N]`; `ctrl.method` = 1
-and `plant.noise_seed` = 1 (the master's defaults). Case 1 is the default because
+Parameters: one ParameterBinding on each component,
+`source="resources/CaseN_<component>.ssv"`, with the FMU's own variable names (`noise_seed`,
+`k1`, ...; SSP 1.0, SSD, ParameterBindings). Component bindings rather than one system binding
+with hierarchical names: libcosim applies only the former. The two files of a case are a
+complete set: the controller's Case 1 values are the FMU's start values (docs/interface.md:
+defaults are Case 1), Case N applies `odin_fmu.CASES[N]`; the controller's `method` = 1 and the
+plant's `noise_seed` = 1 (the master's defaults). Case 1 is the default because
 SystemStructure.ssd binds it; Case 2 is selected as the variant Case2.ssd (SSP 1.0,
 Packaging: further .ssd files at the root are variants of the default SystemStructure.ssd; a
 tool that knows no variants sees Case 1).

@@ -230,7 +230,8 @@ def build(out=None, plant_fmu=None, ctrl_fmu=None) -> Path:
         cf.write_bytes(cbytes)
         pmd, cmd = read_model_description(str(pf)), read_model_description(str(cf))
     entries = [(variant(c), ssd_xml(c, plant_fmu, ctrl_fmu, pmd, cmd)) for c in sorted(CASES)]
-    entries += [(ssv_entry(c, comp), ssv_xml(c, comp, pmd, cmd)) for c in sorted(CASES) for comp in (PLANT, CTRL)]
+    entries += [(ssv_entry(c, comp), ssv_xml(c, comp, pmd, cmd))
+                for c in sorted(CASES) for comp in (PLANT, CTRL)]
     entries += [(fmu_entry(plant_fmu), pbytes), (fmu_entry(ctrl_fmu), cbytes)]
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_name(out.name + ".tmp")
