@@ -106,8 +106,8 @@ def markdown(stats, ratios, methods, cases, n_seeds, stop, note=""):
          *([note, ""] if note else []),
          "Simulated values are mean ± half width of the 95 % confidence interval over seeds "
          "(Student t). R28 and R31 are reconstructions of the paper's refs. 28 and 31 "
-         "(controller.md s. 9): compare trends, not exact numbers. Paper values are from "
-         "Tables 1, 2; Table 2's T7 entry for [31] is printed 38,483, used as 3848 "
+         "(docs/controller.md, the comparison methods): compare trends, not exact numbers. "
+         "Paper values are from Tables 1, 2; Table 2's T7 entry for [31] is printed 38,483, used as 3848 "
          "(the row total 55,025 and the text's 27.39 % imply it).", ""]
     for case in cases:
         L += [f"## Case {case}", "", "### SCIS (N) per thruster, total; SSCS (10^7 N^2)", "",
