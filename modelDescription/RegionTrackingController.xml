@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RegionTrackingController" guid="{b79fa508-e0ab-c8a9-aa92-7e66f73f3602}" description="Command-filter-based region-tracking control for the ODIN AUV (J. Mar. Sci. Eng. 2023), with comparison methods" author="odin-fmu" version="0.1.0" generationTool="odin-fmu fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RegionTrackingController" guid="{88bc9853-a4ad-61ca-14c6-6ea698f91569}" description="Command-filter-based region-tracking control for the ODIN AUV (J. Mar. Sci. Eng. 2023), with comparison methods" author="odin-fmu" version="0.1.0" generationTool="odin-fmu fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RegionTrackingController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -20,8 +20,14 @@
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
     </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
@@ -406,6 +412,82 @@
     <!-- index 91 -->
     <ScalarVariable name="adapt_sigma" valueReference="90" description="R28 only: sigma-modification of the adaptive law (default 0.01)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="reference" valueReference="91" description="1 the paper's trajectory (Section 4.1 (6)); 2 the inputs eta_d_in, eta_d_dot_in, eta_d_ddot_in, held over the communication step by a first-order hold" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="eta_d_in[1]" valueReference="92" description="Reference pose from a guidance block, used with reference = 2 (m, rad)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="eta_d_in[2]" valueReference="93" description="Reference pose from a guidance block, used with reference = 2 (m, rad)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="eta_d_in[3]" valueReference="94" description="Reference pose from a guidance block, used with reference = 2 (m, rad)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="eta_d_in[4]" valueReference="95" description="Reference pose from a guidance block, used with reference = 2 (m, rad)" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="eta_d_in[5]" valueReference="96" description="Reference pose from a guidance block, used with reference = 2 (m, rad)" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="eta_d_in[6]" valueReference="97" description="Reference pose from a guidance block, used with reference = 2 (m, rad)" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="eta_d_dot_in[1]" valueReference="98" description="Its time derivative (m/s, rad/s), reference = 2" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="eta_d_dot_in[2]" valueReference="99" description="Its time derivative (m/s, rad/s), reference = 2" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="eta_d_dot_in[3]" valueReference="100" description="Its time derivative (m/s, rad/s), reference = 2" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="eta_d_dot_in[4]" valueReference="101" description="Its time derivative (m/s, rad/s), reference = 2" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="eta_d_dot_in[5]" valueReference="102" description="Its time derivative (m/s, rad/s), reference = 2" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="eta_d_dot_in[6]" valueReference="103" description="Its time derivative (m/s, rad/s), reference = 2" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="eta_d_ddot_in[1]" valueReference="104" description="Its second time derivative (m/s2, rad/s2), reference = 2" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="eta_d_ddot_in[2]" valueReference="105" description="Its second time derivative (m/s2, rad/s2), reference = 2" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="eta_d_ddot_in[3]" valueReference="106" description="Its second time derivative (m/s2, rad/s2), reference = 2" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="eta_d_ddot_in[4]" valueReference="107" description="Its second time derivative (m/s2, rad/s2), reference = 2" causality="input" variability="continuous">
+      <Real unit="rad/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="eta_d_ddot_in[5]" valueReference="108" description="Its second time derivative (m/s2, rad/s2), reference = 2" causality="input" variability="continuous">
+      <Real unit="rad/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="eta_d_ddot_in[6]" valueReference="109" description="Its second time derivative (m/s2, rad/s2), reference = 2" causality="input" variability="continuous">
+      <Real unit="rad/s2" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -186,3 +186,95 @@ fn outputs_depend_on_the_inputs_at_the_same_instant() {
     assert_ne!(a, b);
     assert_eq!(h.real("rho"), 1.5);
 }
+
+/// The Real outputs' value references.
+fn output_vrs(h: &Host) -> Vec<u32> {
+    h.info
+        .variables
+        .iter()
+        .filter(|v| v.causality == odin_fmu::fmi::variables::Causality::Output)
+        .filter(|v| v.start.type_name() == "Real")
+        .map(|v| v.vr)
+        .collect()
+}
+
+/// `reference = 2` fed the paper's trajectory through `eta_d_in`, `eta_d_dot_in`,
+/// `eta_d_ddot_in` gives `reference = 1`'s outputs bitwise when the communication step is
+/// the inner step (the internal reference is evaluated at each inner-step time, the inputs at
+/// the communication points); with `reference = 1` the reference inputs are ignored.
+#[test]
+fn reference_inputs_carry_the_paper_trajectory_bitwise() {
+    use odin_fmu::controller::reference::{eta_d, eta_d_ddot};
+    let internal = ready();
+    let external = Host::new("RegionTrackingController");
+    assert_eq!(
+        external.init(|h| assert_eq!(h.set_integer("reference", 2), OK)),
+        OK
+    );
+    let meas: Vec<u32> = internal
+        .vrs("eta_meas", 6)
+        .into_iter()
+        .chain(internal.vrs("nu_meas", 6))
+        .collect();
+    let reference: Vec<u32> = ["eta_d_in", "eta_d_dot_in", "eta_d_ddot_in"]
+        .iter()
+        .flat_map(|b| internal.vrs(b, 6))
+        .collect();
+    let outputs = output_vrs(&internal);
+    let h = 0.001;
+    for k in 0..2000 {
+        let t = k as f64 * h;
+        let mut m = [0.0; 12];
+        for i in 0..6 {
+            m[i] = ETA0[i] * (1.0 - 0.2 * t / (1.0 + t)) + 0.01 * (7.0 * t + i as f64).sin();
+            m[6 + i] = 0.02 * (3.0 * t + i as f64).cos();
+        }
+        let (pos, vel) = eta_d(t);
+        let r: Vec<f64> = pos
+            .iter()
+            .chain(&vel)
+            .chain(&eta_d_ddot(t))
+            .copied()
+            .collect();
+        // reference = 1 ignores whatever is on the reference inputs.
+        let junk: Vec<f64> = r.iter().map(|x| 3.0 * x + 1.0).collect();
+        assert_eq!(internal.set_real(&reference, &junk), OK);
+        assert_eq!(external.set_real(&reference, &r), OK);
+        for host in [&internal, &external] {
+            assert_eq!(host.set_real(&meas, &m), OK);
+        }
+        let (a, b) = (internal.get_real(&outputs), external.get_real(&outputs));
+        assert!(a.0 <= WARNING && b.0 <= WARNING);
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&a.1), bits(&b.1), "t = {t}");
+        for host in [&internal, &external] {
+            assert!(host.step(t, h) <= WARNING, "{}", host.last_message());
+        }
+    }
+    // With reference = 2 the eta_d output is the input.
+    assert_eq!(external.set("eta_d_in[1]", 0.25), OK);
+    assert_eq!(external.real("eta_d[1]"), 0.25);
+    // Non-finite reference inputs are refused like the measurements.
+    assert_eq!(external.set("eta_d_ddot_in[4]", f64::INFINITY), ERROR);
+    assert!(
+        external.last_message().contains("eta_d_ddot_in[4] = inf"),
+        "{}",
+        external.last_message()
+    );
+}
+
+#[test]
+fn reference_outside_its_range_fails_at_exit_initialization() {
+    for bad in [0, 3] {
+        let h = Host::new("RegionTrackingController");
+        assert_eq!(
+            h.init(|h| assert_eq!(h.set_integer("reference", bad), OK)),
+            ERROR
+        );
+        assert!(
+            h.logged(&format!("reference = {bad}")),
+            "{}",
+            h.last_message()
+        );
+    }
+}

@@ -22,6 +22,9 @@ pub struct Layout {
     pub d_hat: u32,
     pub constraint_violated: u32,
     pub params: u32,
+    pub eta_d_in: u32,
+    pub eta_d_dot_in: u32,
+    pub eta_d_ddot_in: u32,
 }
 
 /// Every gain and switch, with its source (defaults: Case 1 of paper Section 4.2).
@@ -60,6 +63,7 @@ pub const PARAMETERS: &[Param<ControllerParams>] = &[
     integer("method", "1 proposed; 2 R28, 3 R31 (comparison methods reconstructed from the paper's description: dead-band artanh error with adaptive backstepping, unfiltered; shrinking transformation with a barrier Lyapunov function, unfiltered); 4 proposed without command filters", |p| &mut p.method),
     real("adapt_omega", "1/s", "R28 only: natural frequency of the adaptation loop, adaptation gain gamma = adapt_omega^2 (default k2/2, critically damped: 1.5 in Case 1, 2.5 in Case 2)", |p| &mut p.adapt_omega),
     real("adapt_sigma", "s", "R28 only: sigma-modification of the adaptive law (default 0.01)", |p| &mut p.adapt_sigma),
+    integer("reference", "1 the paper's trajectory (Section 4.1 (6)); 2 the inputs eta_d_in, eta_d_dot_in, eta_d_ddot_in, held over the communication step by a first-order hold", |p| &mut p.reference),
 ];
 
 fn table() -> (Vec<Variable>, Layout) {
@@ -98,14 +102,36 @@ fn table() -> (Vec<Variable>, Layout) {
     );
     let params = params::declare(&mut t, PARAMETERS);
     t.range("method", 1.0, 4.0);
+    t.range("reference", 1.0, 2.0);
+    // Appended after the parameters: value references are positions.
+    let eta_d_in = t.inputs(
+        "eta_d_in",
+        6,
+        "m",
+        "Reference pose from a guidance block, used with reference = 2 (m, rad)",
+    );
+    let eta_d_dot_in = t.inputs(
+        "eta_d_dot_in",
+        6,
+        "m/s",
+        "Its time derivative (m/s, rad/s), reference = 2",
+    );
+    let eta_d_ddot_in = t.inputs(
+        "eta_d_ddot_in",
+        6,
+        "m/s2",
+        "Its second time derivative (m/s2, rad/s2), reference = 2",
+    );
     let mut vars = t.finish();
-    for base in [eta_meas, eta_d, e] {
+    for base in [eta_meas, eta_d, e, eta_d_in] {
         for i in 3..6 {
             vars[(base + i) as usize].unit = Some("rad");
         }
     }
     for i in 3..6 {
         vars[(nu_meas + i) as usize].unit = Some("rad/s");
+        vars[(eta_d_dot_in + i) as usize].unit = Some("rad/s");
+        vars[(eta_d_ddot_in + i) as usize].unit = Some("rad/s2");
     }
     for base in [tau_c, tau_ac, d_hat] {
         for i in 3..6 {
@@ -127,6 +153,9 @@ fn table() -> (Vec<Variable>, Layout) {
             d_hat,
             constraint_violated,
             params,
+            eta_d_in,
+            eta_d_dot_in,
+            eta_d_ddot_in,
         },
     )
 }
@@ -159,11 +188,14 @@ pub struct RegionTrackingController {
 }
 
 impl RegionTrackingController {
-    fn inputs(&self, v: &Store) -> (Vector6, Vector6) {
-        (
-            Vector6::from(v.reals::<6>(self.layout.eta_meas)),
-            Vector6::from(v.reals::<6>(self.layout.nu_meas)),
-        )
+    /// The measurements; the reference inputs go to the controller on the way (its own
+    /// parameter `reference` decides whether they are used).
+    fn inputs(&mut self, v: &Store) -> Result<(Vector6, Vector6), String> {
+        let l = self.layout;
+        let r = |vr| Vector6::from(v.reals::<6>(vr));
+        let (pos, vel, acc) = (r(l.eta_d_in), r(l.eta_d_dot_in), r(l.eta_d_ddot_in));
+        self.ctrl()?.set_reference(&pos, &vel, &acc);
+        Ok((r(l.eta_meas), r(l.nu_meas)))
     }
 
     fn ctrl(&mut self) -> Result<&mut Controller, String> {
@@ -183,7 +215,7 @@ impl Model for RegionTrackingController {
 
     fn calculate(&mut self, v: &mut Store, t: f64) -> HookResult {
         let l = self.layout;
-        let (eta, nu) = self.inputs(v);
+        let (eta, nu) = self.inputs(v)?;
         let o: Outputs = self.ctrl()?.outputs(t, &eta, &nu);
         let values = [
             o.u.as_slice(),
@@ -217,7 +249,7 @@ impl Model for RegionTrackingController {
     }
 
     fn do_step(&mut self, v: &mut Store, t: f64, h: f64) -> HookResult {
-        let (eta, nu) = self.inputs(v);
+        let (eta, nu) = self.inputs(v)?;
         let ctrl = self.ctrl()?;
         // The first measurement: the paper requires rho(0) > |e(0)| (Section 3.2.1).
         let start = if ctrl.state().seeded {

@@ -40,7 +40,7 @@ use super::ppf::PerformanceFunction;
 use super::proposed::Proposed;
 use super::r28::DeadBand;
 use super::r31::Shrink;
-use super::reference::{eta_d, tracking_error};
+use super::reference::{Reference, tracking_error};
 pub use super::state::{ControllerState, Outputs};
 use super::thrust::ThrusterModel;
 use super::transform::{Transformation, offset};
@@ -61,6 +61,8 @@ pub(super) struct Held {
     /// R31 only (else zero): `eta_dot = J nu` and `d/dt J^-1` along it.
     pub(super) eta_dot: Vector6,
     pub(super) j_inv_dot: Matrix6,
+    /// The reference over the step: the paper's, or the held inputs (`reference` 2).
+    pub(super) reference: Reference,
 }
 
 /// One evaluation of the law at one instant, with the states' rates over a step `h`.
@@ -110,6 +112,10 @@ pub struct Controller {
     pub(super) obs: ObserverGains,
     pub(super) thrusters: ThrusterModel,
     pub(super) state: ControllerState,
+    /// The reference inputs `[eta_d, eta_d_dot, eta_d_ddot]` last given by
+    /// [`Self::set_reference`] (used with `reference` 2). Inputs, not state: not in the
+    /// snapshot (the FMU sets them from its inputs before every call).
+    pub(super) external: [Vector6; 3],
 }
 
 /// The serialised form of a [`Controller`]: parameters and state; the rest is rebuilt.
@@ -170,6 +176,7 @@ impl Controller {
             shrink: Shrink::new(p.theta_t, p.k1),
             obs: ObserverGains::new(p.observer_l),
             state: ControllerState::initial(p),
+            external: [Vector6::zeros(); 3],
         })
     }
 
@@ -208,6 +215,13 @@ impl Controller {
         self.params.compensators_enabled && self.method.has_compensators()
     }
 
+    /// Sets the reference inputs held over the next [`Self::outputs`] / [`Self::do_step`] calls:
+    /// `eta_d`, `eta_d_dot`, `eta_d_ddot` at their `t`. Used with `reference` 2 only (with 1 the
+    /// paper's trajectory is evaluated inside). Checked for finiteness by [`Self::do_step`].
+    pub fn set_reference(&mut self, eta_d: &Vector6, eta_d_dot: &Vector6, eta_d_ddot: &Vector6) {
+        self.external = [*eta_d, *eta_d_dot, *eta_d_ddot];
+    }
+
     /// Back to the unseeded start (FMI reset).
     pub fn reset(&mut self) {
         self.state = ControllerState::initial(&self.params);
@@ -216,7 +230,7 @@ impl Controller {
     /// The outputs at `t` for the inputs at `t`. Before the first [`Self::do_step`] the states
     /// are (re)seeded from these inputs (`docs/controller.md`: start-up).
     pub fn outputs(&mut self, t: f64, eta_meas: &Vector6, nu_meas: &Vector6) -> Outputs {
-        let held = self.held(eta_meas, nu_meas);
+        let held = self.held(t, eta_meas, nu_meas);
         if !self.state.seeded {
             self.state = self.seed(t, &held);
         }
@@ -261,7 +275,13 @@ impl Controller {
                 "do_step at t = {t}: non-finite input eta = {eta_meas:?}, nu = {nu_meas:?}"
             ));
         }
-        let held = self.held(eta_meas, nu_meas);
+        if self.params.reference == 2 && !self.external.iter().all(|x| finite(x.as_slice())) {
+            return Err(format!(
+                "do_step at t = {t}: non-finite reference input {:?}",
+                self.external
+            ));
+        }
+        let held = self.held(t, eta_meas, nu_meas);
         let mut st = if self.state.seeded {
             self.state
         } else {
@@ -298,7 +318,22 @@ impl Controller {
         Ok(warning)
     }
 
-    fn held(&self, eta: &Vector6, nu: &Vector6) -> Held {
+    /// The reference over a step from `t`: `reference` 1 the paper's, 2 the held inputs.
+    fn reference(&self, t: f64) -> Reference {
+        if self.params.reference == 2 {
+            let [pos, vel, acc] = self.external;
+            Reference::Held {
+                t0: t,
+                pos,
+                vel,
+                acc,
+            }
+        } else {
+            Reference::Paper
+        }
+    }
+
+    fn held(&self, t: f64, eta: &Vector6, nu: &Vector6) -> Held {
         let f = self.model.forces(eta, nu, nu);
         let j = jacobian(eta);
         let (mut eta_dot, mut j_inv_dot) = (Vector6::zeros(), Matrix6::zeros());
@@ -319,6 +354,7 @@ impl Controller {
             m_inv_f: self.model.m_inv * f,
             eta_dot,
             j_inv_dot,
+            reference: self.reference(t),
         }
     }
 
@@ -326,7 +362,7 @@ impl Controller {
     /// `s0 = nu`, the rest zero, `c` from the sign of `e(t)`.
     fn seed(&self, t: f64, held: &Held) -> ControllerState {
         let mut st = ControllerState::initial(&self.params);
-        let e = tracking_error(&held.eta, &eta_d(t).0);
+        let e = tracking_error(&held.eta, &held.reference.at(t).0);
         st.c = e.map(|ei| offset(self.params.delta, ei)).into();
         st.observer = Observer::new(&held.nu);
         st.t_prev = t;
@@ -388,7 +424,7 @@ impl Controller {
         let (tau_ac, obs_rate) = self.unfiltered(&tau_c, held);
         let zero = Vector6::zeros();
         Eval {
-            eta_d: eta_d(t).0,
+            eta_d: held.reference.at(t).0,
             e,
             rho,
             sigma_r: transformed,
@@ -448,11 +484,11 @@ impl Controller {
     /// The parts of `tau_c` at `t` (diagnostics): `M(-J^T r2 z1)`, `-M k_tau zeta(z2)`,
     /// `-M k2 sigma2`, `M alpha_f_dot`, `F`, `-d_hat`.
     pub fn tau_terms(&self, t: f64, eta: &Vector6, nu: &Vector6) -> [Vector6; 6] {
-        let held = self.held(eta, nu);
+        let held = self.held(t, eta, nu);
         let st = &self.state;
         let p = &self.params;
         let ev = self.eval(st, t, &held, p.inner_step);
-        let (eta_d, _) = eta_d(t);
+        let (eta_d, _) = held.reference.at(t);
         let e = tracking_error(&held.eta, &eta_d);
         let (rho, rho_dot) = self.ppf.eval(t);
         let mut r2 = Vector6::zeros();

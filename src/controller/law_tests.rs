@@ -1,4 +1,5 @@
 //! Tests of [`super::Controller`]: seeding, consistency, the funnel flag, snapshots, switches.
+use super::super::reference::eta_d;
 use super::*;
 use approx::assert_relative_eq;
 
@@ -264,7 +265,7 @@ fn comparison_methods_states_and_snapshots() {
                 epsilon = 1e-9
             );
             // alpha_dot = (alpha(t) - alpha(t_prev)) / (t - t_prev) from the kept alpha.
-            let held = c.held(&eta, &nu);
+            let held = c.held(0.5, &eta, &nu);
             let ev = c.eval(&st, 0.5, &held, 0.001);
             let alpha_prev = Vector6::from(st.alpha_prev);
             assert_eq!(st.t_prev, 0.49);
@@ -315,13 +316,13 @@ fn r31_alpha_dot_is_the_derivative_of_alpha() {
     for &t in &[1.0, 7.3, 22.0, 38.0] {
         let alpha = |t: f64| {
             let (eta, nu) = path(t);
-            c.eval(&st, t, &c.held(&eta, &nu), 0.001).alpha
+            c.eval(&st, t, &c.held(t, &eta, &nu), 0.001).alpha
         };
         let h = 1e-5;
         let fd = (alpha(t + h) - alpha(t - h)) / (2.0 * h);
         // alpha_dot from tau_c: M^-1 (tau_c - F) = -J^T beta - k2 z2 + alpha_dot - d_hat(= 0 here).
         let (eta, nu) = path(t);
-        let held = c.held(&eta, &nu);
+        let held = c.held(t, &eta, &nu);
         let ev = c.eval(&st, t, &held, 0.001);
         let (rho, rho_dot) = c.ppf.eval(t);
         let beta = Vector6::from_fn(|i, _| {

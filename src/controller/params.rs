@@ -92,6 +92,11 @@ pub struct ControllerParams {
     /// R28 only: sigma-modification `sigma_a` of (R28.8), s (leakage rate `gamma sigma_a`,
     /// two orders below the loop's `omega_a`). Default 0.01.
     pub adapt_sigma: f64,
+    /// Where the reference comes from: 1 the paper's trajectory (Section 4.1 (6)), evaluated at
+    /// every inner step; 2 the inputs `eta_d_in`, `eta_d_dot_in`, `eta_d_ddot_in` given by
+    /// [`super::Controller::set_reference`], held over the communication step with a
+    /// first-order hold ([`super::reference::Reference::Held`]).
+    pub reference: i32,
 }
 
 impl Default for ControllerParams {
@@ -151,6 +156,7 @@ impl ControllerParams {
             method: 1,
             adapt_omega: 1.5,
             adapt_sigma: 0.01,
+            reference: 1,
         }
     }
 
@@ -237,7 +243,14 @@ impl ControllerParams {
         if self.delta > 1.0 {
             return Err(format!("delta = {} must lie in (0, 1]", self.delta));
         }
-        Method::try_from(self.method).map(|_| ())
+        Method::try_from(self.method)?;
+        if !(1..=2).contains(&self.reference) {
+            return Err(format!(
+                "reference = {} must be 1 (the paper's trajectory) or 2 (the inputs eta_d_in, eta_d_dot_in, eta_d_ddot_in)",
+                self.reference
+            ));
+        }
+        Ok(())
     }
 }
 
@@ -337,6 +350,8 @@ mod tests {
             ("adapt_sigma = -1", |p| p.adapt_sigma = -1.0),
             ("method = 0", |p| p.method = 0),
             ("method = 5", |p| p.method = 5),
+            ("reference = 0", |p| p.reference = 0),
+            ("reference = 3", |p| p.reference = 3),
         ];
         for (expect, edit) in cases {
             let mut p = ControllerParams::case1();

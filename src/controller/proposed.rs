@@ -7,7 +7,7 @@
 use super::command_filter::FilterRates;
 use super::compensators;
 use super::law::{Controller, Eval, Held, Law};
-use super::reference::{eta_d, tracking_error};
+use super::reference::tracking_error;
 use super::state::ControllerState;
 use super::transform::regularised_reciprocal;
 use crate::marine::Vector6;
@@ -19,7 +19,7 @@ pub struct Proposed;
 impl Law for Proposed {
     fn eval(&self, c: &Controller, st: &ControllerState, t: f64, held: &Held, h: f64) -> Eval {
         let p = &c.params;
-        let (eta_d, eta_d_dot) = eta_d(t);
+        let (eta_d, eta_d_dot) = held.reference.at(t);
         let e = tracking_error(&held.eta, &eta_d);
         let (rho, rho_dot) = c.ppf.eval(t);
         let comp = p.compensators_enabled;

@@ -28,7 +28,7 @@
 //! `k2/2`, the loop `z2_dot = -k2 z2 + theta_tilde`, `theta_tilde_dot = -gamma z2` critically
 //! damped) and `sigma_a = adapt_sigma` (default 0.01 s) are its only new gains.
 use super::law::{Controller, Eval, Held, Law};
-use super::reference::{eta_d, tracking_error};
+use super::reference::tracking_error;
 use super::state::ControllerState;
 use super::transform::THETA_MAX;
 use crate::marine::Vector6;
@@ -100,7 +100,7 @@ impl Law for DeadBand {
     /// adaptive backstepping, `alpha_dot` by the secant over the sample time, unfiltered.
     fn eval(&self, c: &Controller, st: &ControllerState, t: f64, held: &Held, _h: f64) -> Eval {
         let p = &c.params;
-        let (eta_d, eta_d_dot) = eta_d(t);
+        let (eta_d, eta_d_dot) = held.reference.at(t);
         let e = tracking_error(&held.eta, &eta_d);
         let (rho, rho_dot) = c.ppf.eval(t);
         let (mut s, mut gs, mut v) = (Vector6::zeros(), Vector6::zeros(), Vector6::zeros());

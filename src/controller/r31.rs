@@ -30,7 +30,7 @@
 //! `E+` are the proposed method's. `k1`, `k2` are the case's values.
 
 use super::law::{Controller, Eval, Held, Law};
-use super::reference::{eta_d, eta_d_ddot, tracking_error};
+use super::reference::tracking_error;
 use super::state::ControllerState;
 use crate::marine::Vector6;
 
@@ -127,7 +127,7 @@ impl Law for Shrink {
     /// the band, time-varying log barrier, backstepping with the analytic `alpha_dot`, observer.
     fn eval(&self, c: &Controller, st: &ControllerState, t: f64, held: &Held, _h: f64) -> Eval {
         let p = &c.params;
-        let (eta_d, eta_d_dot) = eta_d(t);
+        let (eta_d, eta_d_dot) = held.reference.at(t);
         let e = tracking_error(&held.eta, &eta_d);
         let (rho, rho_dot) = c.ppf.eval(t);
         let rho_ddot = c.ppf.second_derivative(t);
@@ -150,8 +150,8 @@ impl Law for Shrink {
         let v = eta_d_dot + w;
         let alpha = held.j_inv * v;
         let e_dot = held.eta_dot - eta_d_dot;
-        let alpha_dot =
-            held.j_inv * (eta_d_ddot(t) + w_e.component_mul(&e_dot) + w_t) + held.j_inv_dot * v;
+        let alpha_dot = held.j_inv * (held.reference.ddot_at(t) + w_e.component_mul(&e_dot) + w_t)
+            + held.j_inv_dot * v;
         let z2 = held.nu - alpha;
         // (R31.8).
         let mut inner = -(held.j.tr_mul(&beta)) - p.k2 * z2 + alpha_dot;

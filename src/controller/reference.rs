@@ -48,6 +48,49 @@ pub fn tracking_error(eta: &Vector6, eta_d: &Vector6) -> Vector6 {
     e
 }
 
+/// The reference the law tracks at the inner-step times of one communication step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Reference {
+    /// The paper's trajectory, [`eta_d`] and [`eta_d_ddot`] evaluated at each inner-step time
+    /// (`reference = 1`).
+    Paper,
+    /// The inputs `eta_d_in`, `eta_d_dot_in`, `eta_d_ddot_in` given at the communication point
+    /// `t0` (`reference = 2`), extended over the step by a first-order hold along their
+    /// derivatives: `eta_d(t) = eta_d + (t - t0) eta_d_dot`, `eta_d_dot(t) = eta_d_dot +
+    /// (t - t0) eta_d_ddot`, `eta_d_ddot` held (`docs/controller.md`: the reference).
+    Held {
+        /// The communication point the inputs belong to, s.
+        t0: f64,
+        /// `eta_d(t0)`.
+        pos: Vector6,
+        /// `eta_d_dot(t0)`.
+        vel: Vector6,
+        /// `eta_d_ddot(t0)`.
+        acc: Vector6,
+    },
+}
+
+impl Reference {
+    /// `(eta_d(t), eta_d_dot(t))`.
+    pub fn at(&self, t: f64) -> (Vector6, Vector6) {
+        match self {
+            Self::Paper => eta_d(t),
+            Self::Held { t0, pos, vel, acc } => {
+                let dt = t - t0;
+                (pos + dt * vel, vel + dt * acc)
+            }
+        }
+    }
+
+    /// `eta_d_ddot(t)`.
+    pub fn ddot_at(&self, t: f64) -> Vector6 {
+        match self {
+            Self::Paper => eta_d_ddot(t),
+            Self::Held { acc, .. } => *acc,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

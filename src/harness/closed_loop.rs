@@ -47,10 +47,33 @@ pub struct Metrics {
     pub sscs: f64,
 }
 
+/// A guidance block: `[eta_d, eta_d_dot, eta_d_ddot]` at `t_k`, fed to the controller's
+/// reference inputs (used with `reference = 2`).
+pub type Guidance<'a> = &'a dyn Fn(f64) -> [Vector6; 3];
+
+/// What the harness gives the controller besides its gains.
+#[derive(Clone, Copy, Default)]
+pub struct Setup<'a> {
+    /// Fed to the reference inputs at every `t_k`; `None`: they stay 0. The recorded true
+    /// error is taken against it (else against the paper's trajectory).
+    pub guidance: Option<Guidance<'a>>,
+}
+
 /// Runs plant and controller from 0 to `t_end` with communication step `h`.
 pub fn run(
     plant_params: &PlantParams,
     ctrl_params: &ControllerParams,
+    t_end: f64,
+    h: f64,
+) -> Result<Trajectory, String> {
+    run_with(plant_params, ctrl_params, Setup::default(), t_end, h)
+}
+
+/// [`run`] with a guidance block feeding the controller's reference inputs.
+pub fn run_with(
+    plant_params: &PlantParams,
+    ctrl_params: &ControllerParams,
+    setup: Setup,
     t_end: f64,
     h: f64,
 ) -> Result<Trajectory, String> {
@@ -73,9 +96,17 @@ pub fn run(
     for k in 0..=n {
         let t = k as f64 * h;
         let (eta_m, nu_m) = plant.measured();
+        let desired = match setup.guidance {
+            Some(g) => {
+                let [pos, vel, acc] = g(t);
+                ctrl.set_reference(&pos, &vel, &acc);
+                pos
+            }
+            None => eta_d(t).0,
+        };
         let o = ctrl.outputs(t, &eta_m, &nu_m);
         tr.t.push(t);
-        tr.e.push(tracking_error(&plant.eta(), &eta_d(t).0));
+        tr.e.push(tracking_error(&plant.eta(), &desired));
         tr.e_meas.push(o.e);
         tr.rho.push(o.rho);
         tr.u.push(o.u);
@@ -252,6 +283,139 @@ mod tests {
             assert!(m.first_exit.is_some_and(|t| t < 3.0), "{m:?}");
             assert!(m.first_violation_reported.is_some_and(|t| t < 3.0), "{m:?}");
             assert!(tr.u.iter().all(|u| u.iter().all(|x| x.is_finite())));
+        }
+    }
+
+    /// The paper's trajectory as a guidance block.
+    fn paper(t: f64) -> [Vector6; 3] {
+        let (pos, vel) = eta_d(t);
+        [pos, vel, crate::controller::reference::eta_d_ddot(t)]
+    }
+
+    /// Largest difference between two runs in `e`, the measured `e`, `u` and `rho`.
+    fn max_difference(a: &Trajectory, b: &Trajectory) -> f64 {
+        assert_eq!(a.t.len(), b.t.len());
+        let mut d = 0.0f64;
+        for k in 0..a.t.len() {
+            d = d
+                .max((a.e[k] - b.e[k]).amax())
+                .max((a.e_meas[k] - b.e_meas[k]).amax())
+                .max((a.u[k] - b.u[k]).amax())
+                .max((a.rho[k] - b.rho[k]).abs());
+        }
+        d
+    }
+
+    /// `reference = 2` fed the paper's trajectory against `reference = 1`, Case 1, 100 s,
+    /// noise, current and fault on. The internal reference is evaluated at every inner-step
+    /// time; the inputs are sampled at the communication points only, so the two are the same
+    /// function of time when the communication step is the inner step (1 ms): then the runs
+    /// agree bitwise (asserted to 1e-12). At the usual 10 ms the first-order hold leaves a
+    /// difference of `O(h^2)` in the reference.
+    fn external_matches_internal(method: i32) -> f64 {
+        let internal = ControllerParams {
+            method,
+            ..ControllerParams::case1()
+        };
+        let external = ControllerParams {
+            reference: 2,
+            ..internal.clone()
+        };
+        let h = internal.inner_step;
+        let plant = PlantParams::default();
+        let a = run(&plant, &internal, 100.0, h).unwrap();
+        let setup = Setup {
+            guidance: Some(&paper),
+        };
+        let b = run_with(&plant, &external, setup, 100.0, h).unwrap();
+        assert!(
+            a.stopped.is_none() && a.metrics.first_exit.is_none(),
+            "{:?}",
+            a.metrics
+        );
+        assert_eq!(a.t.len(), 100_001);
+        max_difference(&a, &b)
+    }
+
+    #[test]
+    fn external_paper_reference_gives_the_internal_closed_loop() {
+        let d = external_matches_internal(1);
+        assert!(d <= 1e-12, "method 1: {d:e}");
+    }
+
+    /// Methods 2, 3, 4 (`cargo test --release --lib external_paper_reference_all_methods --
+    /// --ignored`, about a minute).
+    #[test]
+    #[ignore]
+    fn external_paper_reference_all_methods() {
+        for method in 2..=4 {
+            let d = external_matches_internal(method);
+            assert!(d <= 1e-12, "method {method}: {d:e}");
+        }
+    }
+
+    /// At the usual 10 ms communication step the inputs' first-order hold follows the
+    /// internal reference to `O(h^2)` inside each step; the closed loops stay close (not
+    /// equal: the loop amplifies the difference).
+    #[test]
+    fn external_paper_reference_at_10_ms_is_close() {
+        let internal = ControllerParams::case1();
+        let external = ControllerParams {
+            reference: 2,
+            ..internal.clone()
+        };
+        let plant = PlantParams::default();
+        let a = run(&plant, &internal, 100.0, 0.01).unwrap();
+        let setup = Setup {
+            guidance: Some(&paper),
+        };
+        let b = run_with(&plant, &external, setup, 100.0, 0.01).unwrap();
+        let d: f64 = (0..a.t.len())
+            .map(|k| (a.e[k] - b.e[k]).amax())
+            .fold(0.0, f64::max);
+        let ratios = (a.metrics.max_ratio, b.metrics.max_ratio);
+        println!(
+            "10 ms, first-order hold: max |e_internal - e_external| = {d:e}, margins {ratios:?}"
+        );
+        assert!(
+            b.stopped.is_none() && b.metrics.first_exit.is_none(),
+            "{:?}",
+            b.metrics
+        );
+        // A reference difference of at most h^2/2 |eta_d_ddot| = 3.4e-6 m per step, grown by the
+        // noisy, sign-driven loop to about 1 cm (of rho_final = 0.5 m).
+        assert!(d < 0.02, "{d:e}");
+        assert!((ratios.0 - ratios.1).abs() < 0.05, "{ratios:?}");
+    }
+
+    /// `reference = 2` with a constant set-point (the start position, level, facing north):
+    /// station keeping under noise, current and the T2 fault, inside the funnel, converged.
+    #[test]
+    fn constant_set_point_holds_station() {
+        let target = Vector6::new(1.0, 1.0, -1.0, 0.0, 0.0, 0.0);
+        let hold = |_t: f64| [target, Vector6::zeros(), Vector6::zeros()];
+        for base in [ControllerParams::case1(), ControllerParams::case2()] {
+            let p = ControllerParams {
+                reference: 2,
+                ..base
+            };
+            let setup = Setup {
+                guidance: Some(&hold),
+            };
+            let tr = run_with(&PlantParams::default(), &p, setup, 100.0, 0.01).unwrap();
+            let m = &tr.metrics;
+            assert!(tr.stopped.is_none() && m.first_exit.is_none(), "{m:?}");
+            assert!(m.first_violation_reported.is_none(), "{m:?}");
+            assert!(m.max_ratio <= 0.9, "{m:?}");
+            let last = tr.t.len() - 1;
+            for k in last - 2000..=last {
+                assert!(
+                    tr.e[k].amax() < p.rho_final,
+                    "t = {}: e = {:?}",
+                    tr.t[k],
+                    tr.e[k]
+                );
+            }
         }
     }
 
