@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RegionTrackingController" guid="{88bc9853-a4ad-61ca-14c6-6ea698f91569}" description="Command-filter-based region-tracking control for the ODIN AUV (J. Mar. Sci. Eng. 2023), with comparison methods" author="odin-fmu" version="0.1.0" generationTool="odin-fmu fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RegionTrackingController" guid="{1d1cf684-e73f-a6e5-8c15-8668a845a41e}" description="Command-filter-based region-tracking control for the ODIN AUV (J. Mar. Sci. Eng. 2023), with comparison methods" author="odin-fmu" version="0.1.0" generationTool="odin-fmu fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RegionTrackingController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -29,14 +29,32 @@
     <Unit name="rad/s2">
       <BaseUnit s="-2" rad="1"/>
     </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
     </Unit>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
     <Unit name="N/s2">
       <BaseUnit kg="1" m="1" s="-4"/>
+    </Unit>
+    <Unit name="N.s2/m2">
+      <BaseUnit kg="1" m="-1"/>
+    </Unit>
+    <Unit name="N.m.s">
+      <BaseUnit kg="1" m="2" s="-1"/>
+    </Unit>
+    <Unit name="N.m.s2">
+      <BaseUnit kg="1" m="2"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -488,6 +506,134 @@
     <!-- index 110 -->
     <ScalarVariable name="eta_d_ddot_in[6]" valueReference="109" description="Its second time derivative (m/s2, rad/s2), reference = 2" causality="input" variability="continuous">
       <Real unit="rad/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="m" valueReference="110" description="Mass (S1 substitute: often quoted ODIN mass)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="125.0"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="g" valueReference="111" description="Gravity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="9.81"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="B" valueReference="112" description="Buoyancy (S1: neutral, = m g)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="1226.25"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="x_g" valueReference="113" description="Centre of gravity x in body frame (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="y_g" valueReference="114" description="Centre of gravity y (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="z_g" valueReference="115" description="Centre of gravity z (S1: bottom-heavy)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="x_b" valueReference="116" description="Centre of buoyancy x (S1: origin at CB)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="y_b" valueReference="117" description="Centre of buoyancy y (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="z_b" valueReference="118" description="Centre of buoyancy z (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="I_x" valueReference="119" description="Moment of inertia about CG (S1: between solid sphere and shell)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="5.0"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="I_y" valueReference="120" description="Moment of inertia about CG (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="5.0"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="I_z" valueReference="121" description="Moment of inertia about CG (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="5.0"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="X_udot" valueReference="122" description="Added mass (S1: sphere, half the displaced mass)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="-62.5"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="Y_vdot" valueReference="123" description="Added mass (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="-62.5"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="Z_wdot" valueReference="124" description="Added mass (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="-62.5"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="K_pdot" valueReference="125" description="Added inertia (S1: ideal sphere, 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable name="M_qdot" valueReference="126" description="Added inertia (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="N_rdot" valueReference="127" description="Added inertia (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="X_u" valueReference="128" description="Linear damping (S1: appendages, ducts)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="-20.0"/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="Y_v" valueReference="129" description="Linear damping (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="-20.0"/>
+    </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="Z_w" valueReference="130" description="Linear damping (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="-20.0"/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="K_p" valueReference="131" description="Linear damping (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s" start="-5.0"/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable name="M_q" valueReference="132" description="Linear damping (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s" start="-5.0"/>
+    </ScalarVariable>
+    <!-- index 134 -->
+    <ScalarVariable name="N_r" valueReference="133" description="Linear damping (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s" start="-5.0"/>
+    </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="X_uu" valueReference="134" description="Quadratic damping (S1: 0.5 rho C_D A, C_D = 1, r = 0.3076 m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s2/m2" start="-152.0"/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="Y_vv" valueReference="135" description="Quadratic damping (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s2/m2" start="-152.0"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="Z_ww" valueReference="136" description="Quadratic damping (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s2/m2" start="-152.0"/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="K_pp" valueReference="137" description="Quadratic damping (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s2" start="-20.0"/>
+    </ScalarVariable>
+    <!-- index 139 -->
+    <ScalarVariable name="M_qq" valueReference="138" description="Quadratic damping (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s2" start="-20.0"/>
+    </ScalarVariable>
+    <!-- index 140 -->
+    <ScalarVariable name="N_rr" valueReference="139" description="Quadratic damping (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s2" start="-20.0"/>
+    </ScalarVariable>
+    <!-- index 141 -->
+    <ScalarVariable name="R" valueReference="140" description="Horizontal thruster lever (paper Section 4.1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.381"/>
+    </ScalarVariable>
+    <!-- index 142 -->
+    <ScalarVariable name="R_z" valueReference="141" description="Yaw lever of the horizontal thrusters (paper Section 4.1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.508"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -278,3 +278,55 @@ fn reference_outside_its_range_fails_at_exit_initialization() {
         );
     }
 }
+
+/// The controller's nominal-model parameters are the plant's vehicle parameters: the same
+/// names, units, meanings, defaults (one list, `marine::odin::PARAMETERS`).
+#[test]
+fn nominal_model_parameters_are_the_plants_vehicle_parameters() {
+    use odin_fmu::fmi::variables::{Causality, find};
+    let plant = Host::new("OdinAuv");
+    let ctrl = Host::new("RegionTrackingController");
+    assert_eq!(odin_fmu::marine::odin::PARAMETERS.len(), 32);
+    for (name, ..) in odin_fmu::marine::odin::PARAMETERS {
+        let a = find(&plant.info.variables, name).unwrap();
+        let b = find(&ctrl.info.variables, name).unwrap();
+        assert_eq!(b.causality, Causality::Parameter);
+        assert_eq!(
+            (
+                &a.unit,
+                &a.start,
+                &a.description,
+                &a.causality,
+                &a.variability
+            ),
+            (
+                &b.unit,
+                &b.start,
+                &b.description,
+                &b.causality,
+                &b.variability
+            ),
+            "{name}"
+        );
+    }
+}
+
+#[test]
+fn invalid_nominal_model_fails_at_exit_initialization_naming_it() {
+    for (name, value, needle) in [
+        ("m", -1.0, "m = -1"),
+        ("I_y", 0.0, "I_y = 0"),
+        ("X_udot", 1.0, "X_udot = 1"),
+        ("N_rr", 2.0, "N_rr = 2"),
+        ("B", -5.0, "B = -5"),
+        ("R_z", 0.0, "R_z = 0"),
+    ] {
+        let h = Host::new("RegionTrackingController");
+        assert_eq!(
+            h.init(|h| assert_eq!(h.set(name, value), OK)),
+            ERROR,
+            "{name} = {value}"
+        );
+        assert!(h.logged(needle), "{name}: {}", h.last_message());
+    }
+}

@@ -6,6 +6,7 @@ use crate::fmi::params::{self, Param, boolean, integer, real};
 use crate::fmi::variables::{Store, VarTable, Variable};
 use crate::fmi::{HookResult, Model};
 use crate::marine::Vector6;
+use crate::marine::odin::{self, OdinParams};
 
 /// First value references of the blocks.
 #[derive(Clone, Copy, Debug)]
@@ -25,6 +26,8 @@ pub struct Layout {
     pub eta_d_in: u32,
     pub eta_d_dot_in: u32,
     pub eta_d_ddot_in: u32,
+    /// The nominal model's parameters ([`odin::PARAMETERS`], the plant's vehicle parameters).
+    pub nominal: u32,
 }
 
 /// Every gain and switch, with its source (defaults: Case 1 of paper Section 4.2).
@@ -122,6 +125,7 @@ fn table() -> (Vec<Variable>, Layout) {
         "m/s2",
         "Its second time derivative (m/s2, rad/s2), reference = 2",
     );
+    let nominal = params::declare(&mut t, &params::reals(odin::PARAMETERS));
     let mut vars = t.finish();
     for base in [eta_meas, eta_d, e, eta_d_in] {
         for i in 3..6 {
@@ -156,6 +160,7 @@ fn table() -> (Vec<Variable>, Layout) {
             eta_d_in,
             eta_d_dot_in,
             eta_d_ddot_in,
+            nominal,
         },
     )
 }
@@ -209,7 +214,10 @@ impl Model for RegionTrackingController {
     fn initialize(&mut self, v: &Store, _t0: f64) -> Result<(), String> {
         let p: ControllerParams = params::read(v, self.layout.params, PARAMETERS);
         p.validate()?;
-        self.ctrl = Some(Controller::new(&p)?);
+        let nominal: OdinParams =
+            params::read(v, self.layout.nominal, &params::reals(odin::PARAMETERS));
+        nominal.validate()?;
+        self.ctrl = Some(Controller::with_model(&p, &nominal)?);
         Ok(())
     }
 

@@ -161,6 +161,7 @@ impl Controller {
     /// A controller with the given nominal model.
     pub fn with_model(params: &ControllerParams, nominal: &OdinParams) -> Result<Self, String> {
         params.validate()?;
+        nominal.validate()?;
         let p = params;
         let model = OdinModel::new(nominal);
         Ok(Self {

@@ -64,6 +64,20 @@ pub const fn boolean<P>(
     }
 }
 
+/// One Real parameter as a plain row: name, unit, description, field (the form in which a pure
+/// module lists its parameters without FMI types).
+pub type Row<P> = (
+    &'static str,
+    &'static str,
+    &'static str,
+    fn(&mut P) -> &mut f64,
+);
+
+/// Real parameters from [`Row`]s.
+pub fn reals<P>(rows: &[Row<P>]) -> Vec<Param<P>> {
+    rows.iter().map(|&(n, u, d, f)| real(n, u, d, f)).collect()
+}
+
 /// Appends the parameters to `table` with `P::default()` as start; returns the first value reference.
 pub fn declare<P: Default>(table: &mut VarTable, params: &[Param<P>]) -> u32 {
     let mut defaults = P::default();

@@ -4,6 +4,7 @@
 use crate::controller::Controller;
 use crate::controller::ControllerParams;
 use crate::controller::reference::{eta_d, tracking_error};
+use crate::marine::odin::OdinParams;
 use crate::marine::{Vector6, Vector8};
 use crate::plant::{Plant, PlantParams};
 
@@ -57,6 +58,8 @@ pub struct Setup<'a> {
     /// Fed to the reference inputs at every `t_k`; `None`: they stay 0. The recorded true
     /// error is taken against it (else against the paper's trajectory).
     pub guidance: Option<Guidance<'a>>,
+    /// The controller's nominal model; `None`: the S1 set (the plant's default).
+    pub nominal: Option<&'a OdinParams>,
 }
 
 /// Runs plant and controller from 0 to `t_end` with communication step `h`.
@@ -69,7 +72,7 @@ pub fn run(
     run_with(plant_params, ctrl_params, Setup::default(), t_end, h)
 }
 
-/// [`run`] with a guidance block feeding the controller's reference inputs.
+/// [`run`] with a guidance block feeding the controller's reference inputs and a nominal model.
 pub fn run_with(
     plant_params: &PlantParams,
     ctrl_params: &ControllerParams,
@@ -82,7 +85,10 @@ pub fn run_with(
         return Err(format!("closed loop: t_end = {t_end}, h = {h}"));
     }
     let mut plant = Plant::new(plant_params);
-    let mut ctrl = Controller::new(ctrl_params)?;
+    let mut ctrl = match setup.nominal {
+        Some(n) => Controller::with_model(ctrl_params, n)?,
+        None => Controller::new(ctrl_params)?,
+    };
     let n = (t_end / h + 1e-9).floor() as usize;
     let mut tr = Trajectory {
         t: Vec::with_capacity(n + 1),
@@ -326,6 +332,7 @@ mod tests {
         let a = run(&plant, &internal, 100.0, h).unwrap();
         let setup = Setup {
             guidance: Some(&paper),
+            ..Setup::default()
         };
         let b = run_with(&plant, &external, setup, 100.0, h).unwrap();
         assert!(
@@ -368,6 +375,7 @@ mod tests {
         let a = run(&plant, &internal, 100.0, 0.01).unwrap();
         let setup = Setup {
             guidance: Some(&paper),
+            ..Setup::default()
         };
         let b = run_with(&plant, &external, setup, 100.0, 0.01).unwrap();
         let d: f64 = (0..a.t.len())
@@ -401,6 +409,7 @@ mod tests {
             };
             let setup = Setup {
                 guidance: Some(&hold),
+                ..Setup::default()
             };
             let tr = run_with(&PlantParams::default(), &p, setup, 100.0, 0.01).unwrap();
             let m = &tr.metrics;
@@ -417,6 +426,44 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// The controller's nominal model is its own: `m` +20 % in the controller only changes the
+    /// closed loop (model mismatch); `m` +20 % in both holds the funnel (Case 1, 100 s, noise,
+    /// current and fault on).
+    #[test]
+    fn nominal_model_is_a_parameter() {
+        let s1 = OdinParams::default();
+        let heavy = OdinParams {
+            m: 1.2 * s1.m,
+            ..s1.clone()
+        };
+        let p = ControllerParams::case1();
+        let plant = PlantParams::default();
+        let base = run(&plant, &p, 100.0, 0.01).unwrap();
+        let same = Setup {
+            nominal: Some(&s1),
+            ..Setup::default()
+        };
+        let explicit = run_with(&plant, &p, same, 100.0, 0.01).unwrap();
+        assert_eq!(max_difference(&base, &explicit), 0.0);
+        let setup = Setup {
+            nominal: Some(&heavy),
+            ..Setup::default()
+        };
+        let mismatch = run_with(&plant, &p, setup, 100.0, 0.01).unwrap();
+        let d = max_difference(&base, &mismatch);
+        assert!(d > 1e-3, "{d:e}");
+        let heavy_plant = PlantParams {
+            odin: heavy.clone(),
+            ..PlantParams::default()
+        };
+        let matched = run_with(&heavy_plant, &p, setup, 100.0, 0.01).unwrap();
+        let m = &matched.metrics;
+        println!("mismatch: {:?}\nmatched: {m:?}", mismatch.metrics);
+        assert!(matched.stopped.is_none() && m.first_exit.is_none(), "{m:?}");
+        assert!(m.first_violation_reported.is_none(), "{m:?}");
+        assert!(m.max_ratio <= 0.9, "{m:?}");
     }
 
     /// The numbers of the report: `cargo test --release --lib closed_loop::tests::report --

@@ -51,6 +51,81 @@ impl Default for OdinParams {
     }
 }
 
+/// One number of [`OdinParams`] as a named parameter: name, unit, meaning and source, field.
+pub type Named = (
+    &'static str,
+    &'static str,
+    &'static str,
+    fn(&mut OdinParams) -> &mut f64,
+);
+
+/// Every number of [`OdinParams`] under its parameter name (`docs/model.md`, `docs/interface.md`):
+/// the one list behind the plant's vehicle parameters and the controller's nominal model, so
+/// that the two FMUs publish the same names, units, meanings and defaults.
+#[rustfmt::skip]
+pub const PARAMETERS: &[Named] = &[
+    ("m", "kg", "Mass (S1 substitute: often quoted ODIN mass)", |p| &mut p.m),
+    ("g", "m/s2", "Gravity", |p| &mut p.g),
+    ("B", "N", "Buoyancy (S1: neutral, = m g)", |p| &mut p.buoyancy),
+    ("x_g", "m", "Centre of gravity x in body frame (S1)", |p| &mut p.r_g[0]),
+    ("y_g", "m", "Centre of gravity y (S1)", |p| &mut p.r_g[1]),
+    ("z_g", "m", "Centre of gravity z (S1: bottom-heavy)", |p| &mut p.r_g[2]),
+    ("x_b", "m", "Centre of buoyancy x (S1: origin at CB)", |p| &mut p.r_b[0]),
+    ("y_b", "m", "Centre of buoyancy y (S1)", |p| &mut p.r_b[1]),
+    ("z_b", "m", "Centre of buoyancy z (S1)", |p| &mut p.r_b[2]),
+    ("I_x", "kg.m2", "Moment of inertia about CG (S1: between solid sphere and shell)", |p| &mut p.inertia[0]),
+    ("I_y", "kg.m2", "Moment of inertia about CG (S1)", |p| &mut p.inertia[1]),
+    ("I_z", "kg.m2", "Moment of inertia about CG (S1)", |p| &mut p.inertia[2]),
+    ("X_udot", "kg", "Added mass (S1: sphere, half the displaced mass)", |p| &mut p.added_mass[0]),
+    ("Y_vdot", "kg", "Added mass (S1)", |p| &mut p.added_mass[1]),
+    ("Z_wdot", "kg", "Added mass (S1)", |p| &mut p.added_mass[2]),
+    ("K_pdot", "kg.m2", "Added inertia (S1: ideal sphere, 0)", |p| &mut p.added_mass[3]),
+    ("M_qdot", "kg.m2", "Added inertia (S1)", |p| &mut p.added_mass[4]),
+    ("N_rdot", "kg.m2", "Added inertia (S1)", |p| &mut p.added_mass[5]),
+    ("X_u", "N.s/m", "Linear damping (S1: appendages, ducts)", |p| &mut p.linear_damping[0]),
+    ("Y_v", "N.s/m", "Linear damping (S1)", |p| &mut p.linear_damping[1]),
+    ("Z_w", "N.s/m", "Linear damping (S1)", |p| &mut p.linear_damping[2]),
+    ("K_p", "N.m.s", "Linear damping (S1)", |p| &mut p.linear_damping[3]),
+    ("M_q", "N.m.s", "Linear damping (S1)", |p| &mut p.linear_damping[4]),
+    ("N_r", "N.m.s", "Linear damping (S1)", |p| &mut p.linear_damping[5]),
+    ("X_uu", "N.s2/m2", "Quadratic damping (S1: 0.5 rho C_D A, C_D = 1, r = 0.3076 m)", |p| &mut p.quadratic_damping[0]),
+    ("Y_vv", "N.s2/m2", "Quadratic damping (S1)", |p| &mut p.quadratic_damping[1]),
+    ("Z_ww", "N.s2/m2", "Quadratic damping (S1)", |p| &mut p.quadratic_damping[2]),
+    ("K_pp", "N.m.s2", "Quadratic damping (S1)", |p| &mut p.quadratic_damping[3]),
+    ("M_qq", "N.m.s2", "Quadratic damping (S1)", |p| &mut p.quadratic_damping[4]),
+    ("N_rr", "N.m.s2", "Quadratic damping (S1)", |p| &mut p.quadratic_damping[5]),
+    ("R", "m", "Horizontal thruster lever (paper Section 4.1)", |p| &mut p.r_thruster),
+    ("R_z", "m", "Yaw lever of the horizontal thrusters (paper Section 4.1)", |p| &mut p.rz_thruster),
+];
+
+impl OdinParams {
+    /// Rejects values outside the physical range, naming the parameter and its value: `m`, `g`,
+    /// the inertias and the levers finite and > 0, `B` >= 0, added mass and damping <= 0
+    /// (Fossen's sign), the centres finite.
+    pub fn validate(&self) -> Result<(), String> {
+        let mut p = self.clone();
+        for (name, _, _, field) in PARAMETERS {
+            let v = *field(&mut p);
+            let ok = match *name {
+                "m" | "g" | "I_x" | "I_y" | "I_z" | "R" | "R_z" => v.is_finite() && v > 0.0,
+                "B" => v.is_finite() && v >= 0.0,
+                _ if name.starts_with(['x', 'y', 'z']) => v.is_finite(),
+                _ => v.is_finite() && v <= 0.0,
+            };
+            if !ok {
+                let rule = match *name {
+                    "m" | "g" | "I_x" | "I_y" | "I_z" | "R" | "R_z" => "finite and > 0",
+                    "B" => "finite and >= 0",
+                    _ if name.starts_with(['x', 'y', 'z']) => "finite",
+                    _ => "finite and <= 0 (Fossen's sign)",
+                };
+                return Err(format!("parameter {name} = {v} must be {rule}"));
+            }
+        }
+        Ok(())
+    }
+}
+
 /// The model's matrices, precomputed from [`OdinParams`].
 #[derive(Clone, Debug)]
 pub struct OdinModel {

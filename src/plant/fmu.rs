@@ -4,7 +4,7 @@ use crate::fmi::encoding::{decode, encode};
 use crate::fmi::params::{self, Param, boolean, integer, real};
 use crate::fmi::variables::{Store, VarTable, Variable};
 use crate::fmi::{HookResult, Model};
-use crate::marine::Vector8;
+use crate::marine::{Vector8, odin};
 
 /// First value references of the blocks (the table below is their only source).
 #[derive(Clone, Copy, Debug)]
@@ -18,41 +18,10 @@ pub struct Layout {
     pub params: u32,
 }
 
-/// Every number of `docs/model.md`, with its source.
+/// Every number of `docs/model.md` but the vehicle's, with its source. The vehicle's
+/// ([`odin::PARAMETERS`], shared with the controller's nominal model) come first.
 #[rustfmt::skip]
 pub const PARAMETERS: &[Param<PlantParams>] = &[
-    real("m", "kg", "Mass (S1 substitute: often quoted ODIN mass)", |p| &mut p.odin.m),
-    real("g", "m/s2", "Gravity", |p| &mut p.odin.g),
-    real("B", "N", "Buoyancy (S1: neutral, = m g)", |p| &mut p.odin.buoyancy),
-    real("x_g", "m", "Centre of gravity x in body frame (S1)", |p| &mut p.odin.r_g[0]),
-    real("y_g", "m", "Centre of gravity y (S1)", |p| &mut p.odin.r_g[1]),
-    real("z_g", "m", "Centre of gravity z (S1: bottom-heavy)", |p| &mut p.odin.r_g[2]),
-    real("x_b", "m", "Centre of buoyancy x (S1: origin at CB)", |p| &mut p.odin.r_b[0]),
-    real("y_b", "m", "Centre of buoyancy y (S1)", |p| &mut p.odin.r_b[1]),
-    real("z_b", "m", "Centre of buoyancy z (S1)", |p| &mut p.odin.r_b[2]),
-    real("I_x", "kg.m2", "Moment of inertia about CG (S1: between solid sphere and shell)", |p| &mut p.odin.inertia[0]),
-    real("I_y", "kg.m2", "Moment of inertia about CG (S1)", |p| &mut p.odin.inertia[1]),
-    real("I_z", "kg.m2", "Moment of inertia about CG (S1)", |p| &mut p.odin.inertia[2]),
-    real("X_udot", "kg", "Added mass (S1: sphere, half the displaced mass)", |p| &mut p.odin.added_mass[0]),
-    real("Y_vdot", "kg", "Added mass (S1)", |p| &mut p.odin.added_mass[1]),
-    real("Z_wdot", "kg", "Added mass (S1)", |p| &mut p.odin.added_mass[2]),
-    real("K_pdot", "kg.m2", "Added inertia (S1: ideal sphere, 0)", |p| &mut p.odin.added_mass[3]),
-    real("M_qdot", "kg.m2", "Added inertia (S1)", |p| &mut p.odin.added_mass[4]),
-    real("N_rdot", "kg.m2", "Added inertia (S1)", |p| &mut p.odin.added_mass[5]),
-    real("X_u", "N.s/m", "Linear damping (S1: appendages, ducts)", |p| &mut p.odin.linear_damping[0]),
-    real("Y_v", "N.s/m", "Linear damping (S1)", |p| &mut p.odin.linear_damping[1]),
-    real("Z_w", "N.s/m", "Linear damping (S1)", |p| &mut p.odin.linear_damping[2]),
-    real("K_p", "N.m.s", "Linear damping (S1)", |p| &mut p.odin.linear_damping[3]),
-    real("M_q", "N.m.s", "Linear damping (S1)", |p| &mut p.odin.linear_damping[4]),
-    real("N_r", "N.m.s", "Linear damping (S1)", |p| &mut p.odin.linear_damping[5]),
-    real("X_uu", "N.s2/m2", "Quadratic damping (S1: 0.5 rho C_D A, C_D = 1, r = 0.3076 m)", |p| &mut p.odin.quadratic_damping[0]),
-    real("Y_vv", "N.s2/m2", "Quadratic damping (S1)", |p| &mut p.odin.quadratic_damping[1]),
-    real("Z_ww", "N.s2/m2", "Quadratic damping (S1)", |p| &mut p.odin.quadratic_damping[2]),
-    real("K_pp", "N.m.s2", "Quadratic damping (S1)", |p| &mut p.odin.quadratic_damping[3]),
-    real("M_qq", "N.m.s2", "Quadratic damping (S1)", |p| &mut p.odin.quadratic_damping[4]),
-    real("N_rr", "N.m.s2", "Quadratic damping (S1)", |p| &mut p.odin.quadratic_damping[5]),
-    real("R", "m", "Horizontal thruster lever (paper Section 4.1)", |p| &mut p.odin.r_thruster),
-    real("R_z", "m", "Yaw lever of the horizontal thrusters (paper Section 4.1)", |p| &mut p.odin.rz_thruster),
     real("deadzone_pos", "N", "Forward dead band (paper Section 4.1 (2))", |p| &mut p.limits.deadzone_pos),
     real("deadzone_neg", "N", "Reverse dead band magnitude (paper)", |p| &mut p.limits.deadzone_neg),
     real("saturation_pos", "N", "Largest forward thrust (paper)", |p| &mut p.limits.saturation_pos),
@@ -134,7 +103,8 @@ fn table() -> (Vec<Variable>, Layout) {
         "Thrust after dead zone and saturation, before the fault",
         |i| Some(vec![u + i as u32]),
     );
-    let params = params::declare(&mut t, PARAMETERS);
+    let params = params::declare(&mut t, &params::reals(odin::PARAMETERS));
+    params::declare(&mut t, PARAMETERS);
     t.range("fault_thruster", 1.0, 8.0);
     let mut vars = t.finish();
     // Angles and angular rates: the blocks above carry the unit of their first three entries.
@@ -188,7 +158,12 @@ impl OdinAuv {
 
 impl Model for OdinAuv {
     fn initialize(&mut self, v: &Store, t0: f64) -> Result<(), String> {
-        let p: PlantParams = params::read(v, self.layout.params, PARAMETERS);
+        let vehicle = params::reals(odin::PARAMETERS);
+        let rest = self.layout.params + vehicle.len() as u32;
+        let p = PlantParams {
+            odin: params::read(v, self.layout.params, &vehicle),
+            ..params::read(v, rest, PARAMETERS)
+        };
         p.validate()?;
         let mut sim = Plant::new(&p);
         sim.set_time(t0);

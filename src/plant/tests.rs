@@ -147,3 +147,30 @@ fn validate_names_the_parameter() {
     assert!(p.validate().unwrap_err().contains("noise_eta_cutoff"));
     assert!(PlantParams::default().validate().is_ok());
 }
+
+/// The vehicle checks of [`PlantParams::validate`] and [`OdinParams::validate`] (the
+/// controller's nominal model) accept and refuse the same values.
+#[test]
+fn vehicle_checks_agree_with_the_nominal_models() {
+    use crate::marine::odin::{OdinParams, PARAMETERS};
+    for (name, _, _, field) in PARAMETERS {
+        for v in [-1.0, 0.0, 1.0, f64::NAN] {
+            let mut odin = OdinParams::default();
+            *field(&mut odin) = v;
+            let plant = PlantParams {
+                odin: odin.clone(),
+                ..PlantParams::default()
+            };
+            assert_eq!(
+                plant.validate().is_ok(),
+                odin.validate().is_ok(),
+                "{name} = {v}: {:?} / {:?}",
+                plant.validate(),
+                odin.validate()
+            );
+            if let Err(msg) = odin.validate() {
+                assert!(msg.contains(&format!("{name} = {v}")), "{msg}");
+            }
+        }
+    }
+}
