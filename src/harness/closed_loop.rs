@@ -341,7 +341,9 @@ mod tests {
             a.metrics
         );
         assert_eq!(a.t.len(), 100_001);
-        max_difference(&a, &b)
+        let d = max_difference(&a, &b);
+        println!("method {method}: internal vs external reference at 1 ms: {d:e}");
+        d
     }
 
     #[test]
