@@ -44,6 +44,18 @@ fn run(h: &Host, k0: usize, steps: usize) -> Vec<Vec<f64>> {
         .collect()
 }
 
+/// Setting Real parameter `name` to `value` makes `fmi2ExitInitializationMode` fail with a
+/// message that contains `needle`.
+fn refused_at_exit_initialization(name: &str, value: f64, needle: &str) {
+    let h = Host::new("RegionTrackingController");
+    assert_eq!(
+        h.init(|h| assert_eq!(h.set(name, value), OK)),
+        ERROR,
+        "{name} = {value}"
+    );
+    assert!(h.logged(needle), "{name}: {}", h.last_message());
+}
+
 #[test]
 fn invalid_parameters_fail_at_exit_initialization_naming_them() {
     for (name, value, needle) in [
@@ -56,13 +68,7 @@ fn invalid_parameters_fail_at_exit_initialization_naming_them() {
         ("k1", -1.0, "k1 = -1"),
         ("inner_step", 0.0, "inner_step = 0"),
     ] {
-        let h = Host::new("RegionTrackingController");
-        assert_eq!(
-            h.init(|h| assert_eq!(h.set(name, value), OK)),
-            ERROR,
-            "{name} = {value}"
-        );
-        assert!(h.logged(needle), "{name}: {}", h.last_message());
+        refused_at_exit_initialization(name, value, needle);
     }
     let h = Host::new("RegionTrackingController");
     assert_eq!(
@@ -321,12 +327,6 @@ fn invalid_nominal_model_fails_at_exit_initialization_naming_it() {
         ("B", -5.0, "B = -5"),
         ("R_z", 0.0, "R_z = 0"),
     ] {
-        let h = Host::new("RegionTrackingController");
-        assert_eq!(
-            h.init(|h| assert_eq!(h.set(name, value), OK)),
-            ERROR,
-            "{name} = {value}"
-        );
-        assert!(h.logged(needle), "{name}: {}", h.last_message());
+        refused_at_exit_initialization(name, value, needle);
     }
 }

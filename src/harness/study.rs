@@ -6,13 +6,17 @@ use crate::controller::ControllerParams;
 use crate::controller::reference::{eta_d, tracking_error};
 use crate::plant::{Plant, PlantParams};
 
-fn trace(p: &ControllerParams, seed: i32, t_end: f64, every: usize) {
+/// The default plant with noise seed `seed`, and a controller with `p`.
+fn start(p: &ControllerParams, seed: i32) -> (Plant, Controller) {
     let pp = PlantParams {
         seed,
         ..PlantParams::default()
     };
-    let mut plant = Plant::new(&pp);
-    let mut c = Controller::new(p).unwrap();
+    (Plant::new(&pp), Controller::new(p).unwrap())
+}
+
+fn trace(p: &ControllerParams, seed: i32, t_end: f64, every: usize) {
+    let (mut plant, mut c) = start(p, seed);
     let h = 0.01;
     let n = (t_end / h) as usize;
     for k in 0..=n {
@@ -131,12 +135,7 @@ fn trace_printed() {
 
 /// Total variation (sum of |delta| every 10 ms) of each part of tau_c, summed over axes.
 fn noise_budget(p: &ControllerParams, seed: i32) {
-    let pp = PlantParams {
-        seed,
-        ..PlantParams::default()
-    };
-    let mut plant = Plant::new(&pp);
-    let mut c = Controller::new(p).unwrap();
+    let (mut plant, mut c) = start(p, seed);
     let h = 0.01;
     let mut prev: Option<[crate::marine::Vector6; 6]> = None;
     let mut tv = [[0.0f64; 6]; 6];
