@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OdinAuv" guid="{7b88d922-0688-046d-0fb6-62e0000835d8}" description="ODIN AUV, 6 DOF (Fossen), eight thrusters with dead zone, saturation and a T2 fault, ocean current and measurement noise" author="odin-fmu" version="0.1.0" generationTool="odin-fmu fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="OdinAuv" guid="{79d4760e-976c-37d8-fabb-fdd6d0f43c0b}" description="ODIN AUV, 6 DOF (Fossen), eight thrusters with dead zone, saturation and a T2 fault, ocean current and measurement noise" author="odin-fmu" version="0.1.0" generationTool="odin-fmu fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="OdinAuv" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -511,6 +511,18 @@
     <!-- index 112 -->
     <ScalarVariable name="fault_enabled" valueReference="111" description="T2 fault on" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="noise_reading" valueReference="112" description="What the noise variances mean: 1 variance of each white sample, 2 spectral density, 3 variance of the filtered noise (interpretation)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="3" start="1"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="noise_channels" valueReference="113" description="Signals that carry noise, bit i-1 for eta[i] (i &lt;= 6) and bit i+5 for nu[i] (4095: all)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="4095" start="4095"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="noise_filter" valueReference="114" description="Low-pass discretisation: 1 exact for a held input, 2 explicit Euler (interpretation)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -56,6 +56,108 @@ pub struct NoiseParams {
     pub nu_cutoff: f64,
     /// Sample time `h_n`, s (0.01).
     pub sample_time: f64,
+    /// What the stated variances mean ([`NoiseReading`]), FMI Integer 1..3 (1).
+    pub reading: i32,
+    /// Which of the 12 signals carry noise: bit `i` for `eta[i+1]` (i < 6) and `nu[i-5]`,
+    /// FMI Integer 0..4095 (4095: all).
+    pub channels: i32,
+    /// Discretisation of the low-pass filter ([`NoiseFilter`]), FMI Integer 1..2 (1).
+    pub filter: i32,
+}
+
+/// Readings of the paper's "Gaussian noise of variance s2 through a low-pass filter"
+/// (Section 4.1 (4)), as the variance of each white sample `w[k]` they imply.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum NoiseReading {
+    /// 1: `s2` is the variance of each white sample: `var(w) = s2`.
+    SampleVariance = 1,
+    /// 2: `s2` is the two-sided power spectral density of continuous white noise, held over
+    /// `h_n`: `var(w) = s2 / h_n`.
+    SpectralDensity = 2,
+    /// 3: `s2` is the stationary variance of the filtered noise:
+    /// `var(w) = s2 (1 + a) / (1 - a)` (the inverse of `var(n) = var(w) (1 - a)/(1 + a)`).
+    FilteredVariance = 3,
+}
+
+/// Discretisations of `w_c / (s + w_c)` on the grid `h_n`: `n[k+1] = a n[k] + (1 - a) w[k]`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum NoiseFilter {
+    /// 1: exact for a held input, `a = exp(-w_c h_n)`.
+    Exact = 1,
+    /// 2: explicit Euler, `a = 1 - w_c h_n` (needs `w_c h_n < 1`).
+    Euler = 2,
+}
+
+impl NoiseParams {
+    /// The reading, if `reading` names one.
+    pub fn reading(&self) -> Option<NoiseReading> {
+        match self.reading {
+            1 => Some(NoiseReading::SampleVariance),
+            2 => Some(NoiseReading::SpectralDensity),
+            3 => Some(NoiseReading::FilteredVariance),
+            _ => None,
+        }
+    }
+
+    /// The filter, if `filter` names one.
+    pub fn filter(&self) -> Option<NoiseFilter> {
+        match self.filter {
+            1 => Some(NoiseFilter::Exact),
+            2 => Some(NoiseFilter::Euler),
+            _ => None,
+        }
+    }
+
+    /// Rejects an unknown reading, filter or channel mask, and an Euler filter that would not
+    /// be stable (`w_c h_n >= 1`), naming the parameter and its value.
+    pub fn validate(&self) -> Result<(), String> {
+        if self.reading().is_none() {
+            return Err(format!(
+                "parameter noise_reading = {} must be 1, 2 or 3",
+                self.reading
+            ));
+        }
+        let Some(filter) = self.filter() else {
+            return Err(format!(
+                "parameter noise_filter = {} must be 1 or 2",
+                self.filter
+            ));
+        };
+        if !(0..=4095).contains(&self.channels) {
+            return Err(format!(
+                "parameter noise_channels = {} must be in 0..4095",
+                self.channels
+            ));
+        }
+        for (name, wc) in [
+            ("noise_eta_cutoff", self.eta_cutoff),
+            ("noise_nu_cutoff", self.nu_cutoff),
+        ] {
+            if filter == NoiseFilter::Euler && wc * self.sample_time >= 1.0 {
+                return Err(format!(
+                    "parameter {name} = {wc} times noise_sample_time = {} must be < 1 for noise_filter = 2",
+                    self.sample_time
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// The filter pole `a` and the white-sample variance `var(w)` for cut-off `w_c` and the
+    /// stated variance `s2` under this reading and filter.
+    fn coefficients(&self, w_c: f64, s2: f64) -> (f64, f64) {
+        let h = self.sample_time;
+        let a = match self.filter() {
+            Some(NoiseFilter::Euler) => 1.0 - w_c * h,
+            _ => libm::exp(-w_c * h),
+        };
+        let var = match self.reading() {
+            Some(NoiseReading::SpectralDensity) => s2 / h,
+            Some(NoiseReading::FilteredVariance) => s2 * (1.0 + a) / (1.0 - a),
+            _ => s2,
+        };
+        (a, var)
+    }
 }
 
 impl Default for NoiseParams {
@@ -66,6 +168,9 @@ impl Default for NoiseParams {
             nu_variance: 0.01,
             nu_cutoff: 1.0,
             sample_time: 0.01,
+            reading: 1,
+            channels: 4095,
+            filter: 1,
         }
     }
 }
@@ -131,24 +236,31 @@ impl Noise {
         }
     }
 
-    /// Advances to the sample that holds at `t` and returns `[n_eta; n_nu]`.
+    /// Advances to the sample that holds at `t` and returns `[n_eta; n_nu]`. Every channel
+    /// draws its sample whether it carries noise or not, so the mask changes no other draw.
     pub fn at(&mut self, p: &NoiseParams, t: f64) -> [f64; 12] {
         let target = sample_index(t, p.sample_time);
-        let a_eta = libm::exp(-p.eta_cutoff * p.sample_time);
-        let a_nu = libm::exp(-p.nu_cutoff * p.sample_time);
+        let (a_eta, var_eta) = p.coefficients(p.eta_cutoff, p.eta_variance);
+        let (a_nu, var_nu) = p.coefficients(p.nu_cutoff, p.nu_variance);
         while self.k < target {
             for i in 0..12 {
                 let (a, var) = if i < 6 {
-                    (a_eta, p.eta_variance)
+                    (a_eta, var_eta)
                 } else {
-                    (a_nu, p.nu_variance)
+                    (a_nu, var_nu)
                 };
                 let w = self.rng.gaussian(0.0, var);
                 self.n[i] = a * self.n[i] + (1.0 - a) * w;
             }
             self.k += 1;
         }
-        self.n
+        let mut out = self.n;
+        for (i, n) in out.iter_mut().enumerate() {
+            if p.channels & (1 << i) == 0 {
+                *n = 0.0;
+            }
+        }
+        out
     }
 }
 
@@ -186,6 +298,81 @@ mod tests {
         let (sd0, sd6) = ((s0 / n as f64).sqrt(), (s6 / n as f64).sqrt());
         assert!((sd0 - 0.0224).abs() < 0.002, "eta noise sd {sd0}");
         assert!((sd6 - 0.00707).abs() < 0.0007, "nu noise sd {sd6}");
+    }
+
+    fn stationary_sd(p: &NoiseParams, channel: usize) -> f64 {
+        let mut nz = Noise::new(9);
+        let (mut s, n) = (0.0, 200_000);
+        for k in 1..=n {
+            let v = nz.at(p, k as f64 * p.sample_time)[channel];
+            s += v * v;
+        }
+        (s / n as f64).sqrt()
+    }
+
+    #[test]
+    fn each_reading_gives_its_variance() {
+        let base = NoiseParams::default();
+        let a: f64 = libm::exp(-base.eta_cutoff * base.sample_time);
+        // reading 2: var(w) = s2 / h_n, so var(n) = s2 / h_n (1 - a)/(1 + a)
+        let psd = NoiseParams {
+            reading: 2,
+            ..base.clone()
+        };
+        let want = (0.05 / 0.01 * (1.0 - a) / (1.0 + a)).sqrt();
+        assert!(
+            (stationary_sd(&psd, 0) / want - 1.0).abs() < 0.05,
+            "psd reading"
+        );
+        // reading 3: the filtered noise itself has variance s2
+        let out = NoiseParams {
+            reading: 3,
+            ..base.clone()
+        };
+        assert!(
+            (stationary_sd(&out, 0) / 0.05f64.sqrt() - 1.0).abs() < 0.05,
+            "output reading"
+        );
+        let euler = NoiseParams {
+            reading: 3,
+            filter: 2,
+            ..base
+        };
+        assert!(
+            (stationary_sd(&euler, 6) / 0.01f64.sqrt() - 1.0).abs() < 0.05,
+            "euler filter"
+        );
+    }
+
+    #[test]
+    fn the_mask_silences_channels_and_leaves_the_others_bitwise() {
+        let all = NoiseParams::default();
+        let z_only = NoiseParams {
+            channels: 1 << 2,
+            ..all.clone()
+        };
+        let (mut a, mut b) = (Noise::new(4), Noise::new(4));
+        for k in 1..=300 {
+            let (va, vb) = (a.at(&all, k as f64 * 0.01), b.at(&z_only, k as f64 * 0.01));
+            for i in 0..12 {
+                let want = if i == 2 { va[i] } else { 0.0 };
+                assert_eq!(vb[i].to_bits(), want.to_bits(), "channel {i} at sample {k}");
+            }
+        }
+    }
+
+    #[test]
+    fn unknown_readings_are_refused_by_name() {
+        let bad = |f: fn(&mut NoiseParams)| {
+            let mut p = NoiseParams::default();
+            f(&mut p);
+            p.validate().unwrap_err()
+        };
+        assert!(bad(|p| p.reading = 4).contains("noise_reading = 4"));
+        assert!(bad(|p| p.filter = 0).contains("noise_filter = 0"));
+        assert!(bad(|p| p.channels = 4096).contains("noise_channels = 4096"));
+        assert!(bad(|p| (p.filter, p.sample_time) = (2, 1.0)).contains("noise_eta_cutoff"));
+        assert!(NoiseParams::default().validate().is_ok());
     }
 
     #[test]

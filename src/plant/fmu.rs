@@ -62,6 +62,9 @@ pub const PARAMETERS: &[Param<PlantParams>] = &[
     boolean("noise_enabled", "Measurement noise on", |p| &mut p.noise_enabled),
     boolean("current_enabled", "Ocean current on", |p| &mut p.current_enabled),
     boolean("fault_enabled", "T2 fault on", |p| &mut p.fault_enabled),
+    integer("noise_reading", "What the noise variances mean: 1 variance of each white sample, 2 spectral density, 3 variance of the filtered noise (interpretation)", |p| &mut p.noise.reading),
+    integer("noise_channels", "Signals that carry noise, bit i-1 for eta[i] (i <= 6) and bit i+5 for nu[i] (4095: all)", |p| &mut p.noise.channels),
+    integer("noise_filter", "Low-pass discretisation: 1 exact for a held input, 2 explicit Euler (interpretation)", |p| &mut p.noise.filter),
 ];
 
 fn table() -> (Vec<Variable>, Layout) {
@@ -106,6 +109,9 @@ fn table() -> (Vec<Variable>, Layout) {
     let params = params::declare(&mut t, &params::reals(odin::PARAMETERS));
     params::declare(&mut t, PARAMETERS);
     t.range("fault_thruster", 1.0, 8.0);
+    t.range("noise_reading", 1.0, 3.0);
+    t.range("noise_channels", 0.0, 4095.0);
+    t.range("noise_filter", 1.0, 2.0);
     let mut vars = t.finish();
     // Angles and angular rates: the blocks above carry the unit of their first three entries.
     for base in [eta, eta_meas] {

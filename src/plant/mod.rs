@@ -142,6 +142,7 @@ impl PlantParams {
                 self.fault.t_full, self.fault.t_start
             ));
         }
+        self.noise.validate()?;
         if self.eta0[4].cos().abs() < 1e-6 {
             return Err(format!(
                 "parameter eta0[5] = {} is at the Euler singularity",
