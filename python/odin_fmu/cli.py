@@ -5,6 +5,7 @@
     odin-fmu gain-study ...                        # r5 x r6 of the second filter (odin_fmu.gain_study)
     odin-fmu ssp {build,validate,run,fmpy} ...     # the SSP 1.0 package (odin_fmu.ssp)
     odin-fmu simulate --case 1 --timing            # one run and its timing (odin_fmu.master)
+    odin-fmu identify ...                          # the paper's unstated settings (odin_fmu.identify)
 
 `odin-fmu SUBCOMMAND --help` lists a sub-command's options.
 """
@@ -14,6 +15,7 @@ import argparse
 import sys
 
 from . import __version__, gain_study, master, reproduce, sweep
+from .identify import cli as identify_cli
 from .ssp import cli as ssp_cli
 
 COMMANDS = {
@@ -24,6 +26,8 @@ COMMANDS = {
                    "the second command filter's gains r5, r6 over a grid"),
     "ssp": (ssp_cli, ssp_cli.ssp_command, "build, validate and run the SSP 1.0 package"),
     "simulate": (master, master.simulate, "run one co-simulation and report its timing"),
+    "identify": (identify_cli, identify_cli.identify,
+                 "identify the settings the paper leaves open from Table 1 (Case 1)"),
 }
 
 

@@ -1,0 +1,194 @@
+"""The settings the paper (doi 10.3390/jmse11112119) leaves open, as search factors with bounds.
+
+Each `Factor` names one unstated quantity, its range or its readings, the reason for the
+range, and how a value becomes FMU parameters (`to_params`). The S1 value (this repository's
+default reading) is always inside the range. Vehicle factors set the plant and the controller's
+nominal model alike (a matched model, as S1 is); the observer gain is the controller's alone.
+The controller's gains are never factors: they are the paper's.
+
+    from odin_fmu.identify import space
+    f = space.FACTORS["noise_sample_time"]
+    f.to_unit(0.01)                        # position in [0, 1] (log scale for "log" factors)
+    space.to_params({"damping_quadratic": 1.2, "observer_L": 3.0})
+    # -> {"plant": {"X_uu": -182.4, ...}, "ctrl": {"X_uu": -182.4, ..., "observer_L": 3.0}}
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+# S1, the defaults of both FMUs (docs/model.md)
+S1_LINEAR = {"X_u": -20.0, "Y_v": -20.0, "Z_w": -20.0, "K_p": -5.0, "M_q": -5.0, "N_r": -5.0}
+S1_QUADRATIC = {"X_uu": -152.0, "Y_vv": -152.0, "Z_ww": -152.0,
+                "K_pp": -20.0, "M_qq": -20.0, "N_rr": -20.0}
+S1_MASS, S1_G = 125.0, 9.81
+RAD2_TO_DEG2 = (180.0 / math.pi) ** 2
+
+# noise_channels masks: bit i-1 for eta[i], bit i+5 for nu[i] (docs/model.md)
+_X, _Y, _Z, _PHI, _THETA, _PSI = (1 << i for i in range(6))
+_U, _V, _W, _P, _Q, _R = (1 << (6 + i) for i in range(6))
+CHANNELS = {
+    "all": 4095,
+    "pose": 63,
+    "velocity": 4032,
+    "vertical": _Z | _PHI | _THETA | _W | _P | _Q,
+    "vertical_pose": _Z | _PHI | _THETA,
+    "horizontal": _X | _Y | _PSI | _U | _V | _R,
+}
+"""Named sets of noisy signals: all twelve (S1), the pose or the velocities only, the signals of
+the vertical plane (z, phi, theta and w, p, q: what the vertical thrusters T5..T8 act on), the
+same without the velocities, and the horizontal ones (x, y, psi and u, v, r: T1..T4)."""
+
+
+@dataclass(frozen=True)
+class Factor:
+    """One unstated quantity. kind: "float" (uniform on [low, high]), "log" (uniform in
+    log on [low, high]) or "choice" (one of `choices`)."""
+
+    name: str
+    group: str
+    kind: str
+    default: object
+    reason: str
+    low: float = 0.0
+    high: float = 1.0
+    choices: tuple = field(default=())
+
+    def from_unit(self, x: float):
+        """The value at position `x` in [0, 1] (a choice: the bin that holds x)."""
+        x = min(max(float(x), 0.0), 1.0)
+        if self.kind == "choice":
+            return self.choices[min(int(x * len(self.choices)), len(self.choices) - 1)]
+        if self.kind == "log":
+            v = math.exp(math.log(self.low) + x * (math.log(self.high) - math.log(self.low)))
+            return min(max(v, self.low), self.high)  # exp(log(high)) may round above high
+        return self.low + x * (self.high - self.low)
+
+    def to_unit(self, v) -> float:
+        """The position of value `v` in [0, 1] (a choice: its bin's centre)."""
+        if self.kind == "choice":
+            return (self.choices.index(v) + 0.5) / len(self.choices)
+        if self.kind == "log":
+            return (math.log(v) - math.log(self.low)) / (math.log(self.high) - math.log(self.low))
+        return (v - self.low) / (self.high - self.low)
+
+    def contains(self, v) -> bool:
+        if self.kind == "choice":
+            return v in self.choices
+        return self.low <= v <= self.high
+
+    def describe(self) -> str:
+        """The range as text: `[low, high]`, `[low, high] (log)` or `{a, b, c}`."""
+        if self.kind == "choice":
+            return "{" + ", ".join(str(c) for c in self.choices) + "}"
+        return f"[{self.low:g}, {self.high:g}]" + (" (log)" if self.kind == "log" else "")
+
+
+_F = Factor
+FACTOR_LIST = (
+    # -- measurement noise (paper Section 4.1 (4)); the stated variances 0.05 / 0.01 and
+    #    cut-offs 2 / 1 rad/s are kept, only their unstated readings vary
+    _F("noise_reading", "noise", "choice", 1,
+       "what 'variance 0.05' means: 1 each white sample's variance, 2 a spectral density, "
+       "3 the filtered noise's variance", choices=(1, 2, 3)),
+    _F("noise_sample_time", "noise", "log", 0.01,
+       "unstated; from the plant's 1 ms solver step to ten communication steps", 0.001, 0.1),
+    _F("noise_channels", "noise", "choice", "all",
+       "the paper adds noise to 'the measurement' without naming the signals",
+       choices=tuple(CHANNELS)),
+    _F("noise_filter", "noise", "choice", 1,
+       "the low-pass filter's discretisation: 1 exact for a held input, 2 explicit Euler",
+       choices=(1, 2)),
+    # -- ocean current (paper Section 4.1 (3))
+    _F("current_psi0", "current", "float", 0.0,
+       "the current's initial direction is not stated: any heading, rad", -math.pi, math.pi),
+    _F("current_mu", "current", "log", 2.0,
+       "the Gauss-Markov rate is not stated; 0.5 to 5 1/s keeps the unclamped mean speed "
+       "1/mu between 0.2 and 2 m/s", 0.5, 5.0),
+    _F("current_sample_time", "current", "log", 0.01,
+       "unstated; from the solver step to ten communication steps", 0.001, 0.1),
+    _F("current_phase_unit", "current", "choice", "deg",
+       "the direction noise's 'variance 50' read in deg^2/s^2 or rad^2/s^2", choices=("deg", "rad")),
+    _F("current_v_max", "current", "float", 1.0,
+       "the speed clamp is ours; 0.5 to 2 m/s spans the currents ODIN's tank and harbour "
+       "tests would meet", 0.5, 2.0),
+    # -- vehicle (S1 quantities a sphere does not pin down; docs/model.md)
+    _F("damping_linear", "vehicle", "log", 1.0,
+       "scale of all six linear damping terms; S1's are estimates, a factor 2 either way", 0.5, 2.0),
+    _F("damping_quadratic", "vehicle", "log", 1.0,
+       "scale of all six quadratic terms; C_D of a sphere with ducts and rings lies in 0.5..2",
+       0.5, 2.0),
+    _F("inertia", "vehicle", "float", 5.0,
+       "I_x = I_y = I_z, kg m^2: from below a solid sphere (4.7) to a thin shell (7.9) of "
+       "125 kg and 0.3076 m", 3.5, 8.0),
+    _F("added_inertia", "vehicle", "float", 0.0,
+       "-K_pdot = -M_qdot = -N_rdot, kg m^2: an ideal sphere has none, appendages up to 40 % "
+       "of I", 0.0, 2.0),
+    _F("z_g", "vehicle", "float", 0.05,
+       "metacentric height, m: ODIN is bottom-heavy; 1 to 10 cm", 0.01, 0.10),
+    _F("w_minus_b", "vehicle", "float", 0.0,
+       "W - B, N: neutral in S1; within 2 % of the weight (1226 N) either way", -25.0, 25.0),
+    # -- the disturbance observer (ours: the paper's ref. 48 was not found)
+    _F("observer_l", "observer", "log", 2.0,
+       "gain L of the substitute observer; 0.5 to 8 1/s around S1's 2", 0.5, 8.0),
+)
+FACTORS = {f.name: f for f in FACTOR_LIST}
+
+
+def s1() -> dict:
+    """Every factor at its S1 value."""
+    return {f.name: f.default for f in FACTOR_LIST}
+
+
+def check(point: dict) -> None:
+    """Raise ValueError for an unknown factor or a value outside its stated range."""
+    for k, v in point.items():
+        f = FACTORS.get(k)
+        if f is None:
+            raise ValueError(f"unknown factor {k!r}; factors: {', '.join(FACTORS)}")
+        if not f.contains(v):
+            raise ValueError(f"factor {k} = {v!r} lies outside its range {f.describe()}")
+
+
+def to_params(point: dict) -> dict:
+    """FMU parameter overrides `{"plant": {...}, "ctrl": {...}}` for the factors in `point`
+    (the others stay at the FMUs' defaults, i.e. S1)."""
+    check(point)
+    plant: dict = {}
+    vehicle: dict = {}
+    ctrl: dict = {}
+    for k, v in point.items():
+        if k in ("noise_reading", "noise_sample_time", "noise_filter", "current_psi0",
+                 "current_mu", "current_sample_time", "current_v_max"):
+            plant[k] = v
+        elif k == "noise_channels":
+            plant[k] = CHANNELS[v]
+        elif k == "current_phase_unit":
+            plant["current_phase_variance"] = 50.0 if v == "deg" else 50.0 * RAD2_TO_DEG2
+        elif k == "damping_linear":
+            vehicle.update({n: c * v for n, c in S1_LINEAR.items()})
+        elif k == "damping_quadratic":
+            vehicle.update({n: c * v for n, c in S1_QUADRATIC.items()})
+        elif k == "inertia":
+            vehicle.update({"I_x": v, "I_y": v, "I_z": v})
+        elif k == "added_inertia":
+            vehicle.update({"K_pdot": -v, "M_qdot": -v, "N_rdot": -v})
+        elif k == "z_g":
+            vehicle["z_g"] = v
+        elif k == "w_minus_b":
+            vehicle["B"] = S1_MASS * S1_G - v
+        elif k == "observer_l":
+            ctrl["observer_L"] = v
+    if "current_mu" in plant:  # V_c(0) = 1/mu, the unclamped mean (docs/model.md), in the clamp
+        plant["current_v0"] = min(1.0 / plant["current_mu"], plant.get("current_v_max", 1.0))
+    elif "current_v_max" in plant:
+        plant["current_v0"] = min(0.5, plant["current_v_max"])
+    return {"plant": {**plant, **vehicle}, "ctrl": {**vehicle, **ctrl}}
+
+
+def markdown_table(factors=FACTOR_LIST) -> str:
+    """The factors as a Markdown table: name, group, S1 value, range, reason."""
+    lines = ["| factor | group | S1 | range | why this range |", "|---|---|---|---|---|"]
+    for f in factors:
+        lines.append(f"| `{f.name}` | {f.group} | {f.default} | {f.describe()} | {f.reason} |")
+    return "\n".join(lines) + "\n"
