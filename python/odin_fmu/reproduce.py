@@ -54,9 +54,9 @@ from pathlib import Path
 
 import numpy as np
 
-from . import paths, sweep
+from . import paths, presets, sweep
 from .figures import fig_compare, fig_errors, fig_thrust
-from .master import METHODS, CoSim
+from .master import CASES, METHODS, CoSim
 from .tables import LABEL, aggregate, markdown, ratio_rows, summary_rows, write_csv
 
 __all__ = ["PRESETS", "add_arguments", "aggregate", "main", "make_runs", "markdown", "reproduce",
@@ -71,7 +71,24 @@ PRESETS = {
                          "r5 = 58.09, r6 = 10; README, \"The controller: "
                          "deviations from the printed paper\"); the other methods are unchanged."),
 }
-"""Named controller-parameter sets for some methods (`--preset NAME`), applied before `--set`."""
+"""Named controller-parameter sets for some methods (`--preset NAME`), applied before `--set`.
+Any other `--preset NAME` is a file preset (`odin_fmu.presets`, `presets/NAME.json`): its plant
+and controller values apply to every run (before `--plant-set` / `--set`), and the case's gains
+still apply on top (a file preset may not set them)."""
+
+
+def file_preset(name: str) -> tuple[dict, dict, dict]:
+    """(plant values, controller values, preset entry) of the file preset `name`."""
+    p = presets.load(name)
+    case_keys = {k for c in CASES.values() for k in c}
+    clash = sorted(set(p.ctrl) & case_keys)
+    if clash:
+        raise SystemExit(f"preset {name} sets {clash}, which the cases set; remove them from the preset")
+    listed = lambda d: ", ".join(f"{k} = {v:.6g}" if isinstance(v, float) else f"{k} = {v}"  # noqa: E731
+                                 for k, v in d.items()) or "none"
+    note = (f"Preset `{name}` (presets/{name}.json) in every run; plant: {listed(p.plant)}; "
+            f"controller: {listed(p.ctrl)}.")
+    return p.plant, p.ctrl, dict(methods=(), ctrl={}, out=name, note=note)
 
 ROW_KEYS = ("case", "method", "seed", "wall_s", "error")
 """The leading columns of a reproduce row (then every metric; `failed_at` for a failed run)."""
@@ -184,9 +201,9 @@ def add_arguments(ap: argparse.ArgumentParser) -> argparse.ArgumentParser:
                     help="LocalCluster worker processes (default: CPUs, at most 4)")
     ap.add_argument("--scheduler", default=None,
                     help="address of a running Dask scheduler, or 'inline' (default: LocalCluster)")
-    ap.add_argument("--preset", choices=sorted(PRESETS), default=None,
-                    help="printed: the paper's r5 = 1, r6 = 10 for the proposed method "
-                         "(default --out results/printed)")
+    ap.add_argument("--preset", choices=sorted({*PRESETS, *presets.names()}), default=None,
+                    help="printed: the paper's r5 = 1, r6 = 10 for the proposed method; s1, "
+                         "identified, ...: presets/NAME.json for both FMUs (default --out results/NAME)")
     ap.add_argument("--out", type=Path, default=None, help="output directory (default results/)")
     ap.add_argument("--dist", type=Path, default=None,
                     help="directory of the two FMUs (default: ODIN_DIST, else the checkout's dist/)")
@@ -200,8 +217,12 @@ def add_arguments(ap: argparse.ArgumentParser) -> argparse.ArgumentParser:
 
 def reproduce(a: argparse.Namespace) -> int:
     """`odin-fmu reproduce` with parsed options."""
-    ctrl_set, plant_set = _assignments(a.set), _assignments(a.plant_set)
-    preset = PRESETS[a.preset] if a.preset else None
+    user_ctrl, user_plant = _assignments(a.set), _assignments(a.plant_set)
+    ctrl_set, plant_set = dict(user_ctrl), dict(user_plant)
+    preset = PRESETS.get(a.preset) if a.preset else None
+    if a.preset and preset is None:
+        p_plant, p_ctrl, preset = file_preset(a.preset)
+        plant_set, ctrl_set = {**p_plant, **user_plant}, {**p_ctrl, **user_ctrl}
     if a.out is None:
         a.out = paths.results_dir() / (preset["out"] if preset else "")
     n_seeds = a.seeds or (3 if a.quick else 20)
@@ -220,7 +241,7 @@ def reproduce(a: argparse.Namespace) -> int:
         methods = [m for m in methods if m in available]
 
     method_params = {m: dict(preset["ctrl"]) for m in preset["methods"]} if preset else None
-    if preset and not set(preset["methods"]) & set(methods):
+    if preset and preset["methods"] and not set(preset["methods"]) & set(methods):
         print(f"--preset {a.preset} changes methods {list(preset['methods'])} only, "
               f"none of which runs", file=sys.stderr)
     sweep_info: dict = {}
@@ -241,7 +262,7 @@ def reproduce(a: argparse.Namespace) -> int:
     write_csv(a.out / "ratios.csv", ratio_rows(ratios),
               ("case", "ratio", "metric", "n", "mean", "ci95", "paper"))
     note = "; ".join(f"{what} overrides in every run: " + ", ".join(f"{k} = {v}" for k, v in d.items())
-                     for what, d in (("Controller", ctrl_set), ("Plant", plant_set)) if d)
+                     for what, d in (("Controller", user_ctrl), ("Plant", user_plant)) if d)
     if preset:
         note = " ".join(filter(None, [preset["note"], preset_exits(stats, preset, a.cases),
                                       note + "." if note else ""]))

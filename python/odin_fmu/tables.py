@@ -145,10 +145,12 @@ def markdown(stats, ratios, methods, cases, n_seeds, stop, note=""):
               "Funnel margin: max over axes and t >= 1 s of |e_i|/rho (< 1: inside), e the "
               "controller's error on the measured pose; margin (true e): the same on the true pose. In band: "
               "share of samples with |e_i| <= theta_t rho. Mean |e| over the last 40 s "
-              "(m for x, y, z; rad for phi, theta, psi).", "",
+              "(m for x, y, z; rad for phi, theta, psi); true: the same on the plant's true pose "
+              "against eta_d, which carries no measurement noise.", "",
               "| method | runs failed | funnel margin | worst seed | margin (true e) | seeds out | in band " +
-              " / ".join(metrics.AXES) + " | all axes | mean abs e " + " / ".join(metrics.AXES) + " |",
-              "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+              " / ".join(metrics.AXES) + " | all axes | all axes (true e) | mean abs e " +
+              " / ".join(metrics.AXES) + " | mean abs true e " + " / ".join(metrics.AXES) + " |",
+              "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
         for m in methods:
             st = stats.get((case, m))
             if st is None:
@@ -156,7 +158,7 @@ def markdown(stats, ratios, methods, cases, n_seeds, stop, note=""):
             nf, _, nr = st["runs_failed"]
             failed = f"{nf:.0f} of {nr}" + (f" (first at {st['failed_at'][0]:.2f} s)" if nf else "")
             if "funnel_margin" not in st:
-                L.append(f"| {LABEL.get(m, m)} | {failed} | " + " | ".join("–" for _ in range(7)) + " |")
+                L.append(f"| {LABEL.get(m, m)} | {failed} | " + " | ".join("–" for _ in range(9)) + " |")
                 continue
             fm = st["funnel_margin"]
             out = st["first_exit"]
@@ -165,9 +167,12 @@ def markdown(stats, ratios, methods, cases, n_seeds, stop, note=""):
             band = " / ".join(fmt(st[f"band_share_{a}"][0], 2) for a in metrics.AXES)
             mae = " / ".join(fmt(st[f"mean_abs_e_{a}"][0], 3, False) for a in metrics.AXES)
             true = st.get("funnel_margin_true", (np.nan, np.nan))
+            nan = (np.nan, np.nan)
+            mae_true = " / ".join(fmt(st.get(f"mean_abs_e_true_{a}", nan)[0], 3, False) for a in metrics.AXES)
             L.append(f"| {LABEL.get(m, m)} | {failed} | {fmt_ci(fm[0], fm[1], 3)} | {fmt(worst, 3)} | "
                      f"{fmt_ci(true[0], true[1], 3)} | "
-                     f"{n_out} | {band} | {fmt(st['band_share_all'][0], 2)} | {mae} |")
+                     f"{n_out} | {band} | {fmt(st['band_share_all'][0], 2)} | "
+                     f"{fmt(st.get('band_share_true_all', nan)[0], 2)} | {mae} | {mae_true} |")
         L.append("")
     return "\n".join(L)
 

@@ -54,7 +54,8 @@ def add_arguments(ap: argparse.ArgumentParser) -> argparse.ArgumentParser:
     ap.add_argument("--reconstruction-weight", type=float, default=0.0,
                     help="weight of R28's and R31's Table 1 errors (default 0: fit the proposed method only)")
     ap.add_argument("--stop", type=float, default=100.0)
-    ap.add_argument("--scheduler", default=None, help="Dask scheduler address or 'inline' (default LocalCluster)")
+    ap.add_argument("--scheduler", default=None,
+                    help="Dask scheduler address or 'inline' (default LocalCluster)")
     ap.add_argument("--workers", type=int, default=None)
     ap.add_argument("--dist", type=Path, default=None)
     ap.add_argument("--presets", type=Path, default=None, help="preset directory (default presets/)")
@@ -70,7 +71,8 @@ def fixed_factors(items: list[str]) -> dict:
         name, sep, text = item.partition("=")
         f = space.FACTORS.get(name)
         if not sep or f is None:
-            raise SystemExit(f"--fix {item!r}: expected FACTOR=VALUE with FACTOR one of {', '.join(space.FACTORS)}")
+            raise SystemExit(f"--fix {item!r}: expected FACTOR=VALUE, FACTOR one of "
+                             f"{', '.join(space.FACTORS)}")
         if f.kind == "choice":
             match = [c for c in f.choices if str(c) == text]
             if not match:
@@ -123,7 +125,8 @@ def identify(a: argparse.Namespace) -> int:
             "held the funnel, per reading:\n\n" + "\n".join(
                 f"- `{k}`: " + ", ".join(f"{c}: {v:.2f}" for c, v in d.items()) for k, d in feas.items())
             + "\n")
-        print(f"screen: {len(points)} points, {runs} runs in {wall:.0f} s ({runs / max(wall, 1e-9):.1f} runs/s)",
+        rate = runs / max(wall, 1e-9)
+        print(f"screen: {len(points)} points, {runs} runs in {wall:.0f} s ({rate:.1f} runs/s)",
               file=sys.stderr)
         log["screen"] = dict(points=len(points), runs=runs, wall_s=wall)
     if factors is None:

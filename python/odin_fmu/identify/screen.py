@@ -7,8 +7,9 @@ on a `levels`-level grid, and `SALib.analyze.morris` returns per factor and outp
 (mean |elementary effect|: the importance) and `sigma` (their spread: non-linearity or
 interaction). Outputs: the objective (`value`), and as log ratios to the paper's Table 1 row:
 SCIS total, SSCS, the horizontal thrusters' share of the SCIS (T1..T4 over all) and the
-horizontal pattern (T1 + T3)/(T2 + T4), each over the seeds' mean. `feasibility` gives, per reading of every choice
-factor, the share of the design's points that held the funnel on every seed.
+horizontal pattern (T1 + T3)/(T2 + T4), each over the seeds' mean. `feasibility` gives, per
+reading of every choice factor, the share of the design's points that held the funnel on every
+seed.
 """
 from __future__ import annotations
 
@@ -61,7 +62,8 @@ def design(trajectories: int = 10, levels: int = LEVELS, seed: int = 1, factors=
     return x, points
 
 
-def analyze(x: np.ndarray, results: list[dict], levels: int = LEVELS, factors=space.FACTOR_LIST) -> list[dict]:
+def analyze(x: np.ndarray, results: list[dict], levels: int = LEVELS,
+            factors=space.FACTOR_LIST) -> list[dict]:
     """One row per factor: `mu_star_<output>`, `sigma_<output>` for every screened output.
     A failed point's outputs are replaced by the worst finite value of that output (so a
     factor that makes runs fail shows as important, not as missing)."""
