@@ -1,14 +1,14 @@
 """The search: an Optuna study over the screened factors, kept in SQLite, evaluated in batches
 on the Dask sweep.
 
-Optuna's TPE sampler (multivariate, with the constant liar for batches) takes continuous and
-log factors as floats and readings as categorical choices; the funnel (`violation` <= 0 on every
+Optuna's TPE sampler (multivariate, with the constant liar for batches) takes continuous and log
+factors as floats and readings as categorical choices; the funnel (`violation` <= 0 on every
 seed) is its constraint (`Trial.set_constraint`). Each batch asks `batch` trials, runs all their
 seeds at once on the sweep, and tells each trial as soon as its batch is back; the storage
-commits every tell, so a killed study (even `kill -9`) keeps every finished trial. On start, `run` loads the study of the
-same name if the storage has one, marks trials left RUNNING by a killed process as FAIL,
-enqueues their parameters again (so none is lost), and runs until `n_trials` trials are
-COMPLETE. The sampler's seed makes a fresh study repeatable.
+commits every tell, so a killed study (even `kill -9`) keeps every finished trial. On start,
+`run` loads the study of the same name if the storage has one, marks trials left RUNNING by a
+killed process as FAIL, enqueues their parameters again (so none is lost), and runs until
+`n_trials` trials are COMPLETE. The sampler's seed makes a fresh study repeatable.
 """
 from __future__ import annotations
 
