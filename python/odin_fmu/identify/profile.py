@@ -38,6 +38,31 @@ def interval(rows: list[tuple], best_value: float, tolerance: float = 0.02) -> l
     return [v for v, fit, viol in rows if fit <= best_value + tolerance and viol <= 0]
 
 
+def ranking(prof: dict) -> list[dict]:
+    """Factors by their local effect: the spread (max - min) of the fit along each profile,
+    over the points that held the funnel, largest first (a factor with no such point first)."""
+    rows = []
+    for name, pts in prof.items():
+        fits = [fit for _, fit, viol in pts if viol <= 0 and math.isfinite(fit)]
+        feasible = len(fits) / len(pts) if pts else 0.0
+        spread = max(fits) - min(fits) if fits else math.inf
+        at = min((p for p in pts if p[2] <= 0), key=lambda p: p[1], default=(None,))[0]
+        rows.append(dict(factor=name, spread=spread, best_fit=min(fits) if fits else math.inf,
+                         best_at=at, feasible_share=feasible, range=space.FACTORS[name].describe()))
+    rows.sort(key=lambda r: -r["spread"])
+    return rows
+
+
+def ranking_markdown(rows: list[dict]) -> str:
+    lines = ["| factor | range | spread of the objective | best along the range (at) | "
+             "share holding the funnel |",
+             "|---|---|---:|---|---:|"]
+    for r in rows:
+        lines.append(f"| `{r['factor']}` | {r['range']} | {r['spread']:.3f} | {r['best_fit']:.3f} "
+                     f"({_fmt(r['best_at'])}) | {r['feasible_share']:.2f} |")
+    return "\n".join(lines) + "\n"
+
+
 def markdown(prof: dict, best: dict, best_value: float, tolerance: float = 0.02) -> str:
     lines = ["| factor | identified | range | fit along the range (value: objective) | within "
              f"+{tolerance} of the best |", "|---|---|---|---|---|"]
