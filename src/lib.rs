@@ -1,14 +1,15 @@
-//! odin-fmu: the ODIN AUV and its region-tracking controller (doi 10.3390/jmse11112119) as
-//! FMI 2.0 Co-Simulation FMUs. This file is the composition root: the one place that names the
-//! models and registers them with the FMI layer ([`export_models!`]).
+//! odin-fmu: the ODIN AUV, its region-tracking controller (doi 10.3390/jmse11112119) and a
+//! guidance block publishing the paper's reference trajectory, as FMI 2.0 Co-Simulation FMUs.
+//! This file is the composition root: the one place that names the models and registers them
+//! with the FMI layer ([`export_models!`]).
 //!
-//! **One cdylib serves both FMUs**: `fmi2Instantiate` picks the model by the GUID the host
+//! **One cdylib serves all three FMUs**: `fmi2Instantiate` picks the model by the GUID the host
 //! passes, and each `.fmu` carries the same library under its own `modelIdentifier`. The
 //! anchors choose otherwise: the Modelica Reference FMUs build one library per model from shared
 //! sources, and rust-fmi has one crate per model (`export_fmu!` once in each). Ours: one binary,
 //! one FMI layer compiled once, the physics ([`marine`]) shared by plant and controller, and one
 //! artefact to audit and test; the per-model split would buy only smaller files. The cost is a
-//! few hundred kilobytes of the other model's code in each `.fmu`.
+//! few hundred kilobytes of the other models' code in each `.fmu`.
 //!
 //! Layers and call chain (`docs/architecture.md`):
 //!
@@ -20,26 +21,32 @@
 //!        -> fmi::instance       Instance: calling sequence, argument checks, logging, the
 //!                               variable Store, FMU state snapshots and serialization, reset
 //!        -> dyn fmi::Model      the registered model with the host's GUID
-//!        -> plant::fmu::OdinAuv, controller::fmu::RegionTrackingController
+//!        -> plant::fmu::OdinAuv, controller::fmu::RegionTrackingController,
+//!           guidance::fmu::OdinGuidance
 //!                               variable tables and hooks, on fmi's model-facing API only
 //!                               (Model, ModelInfo, Store, Variable tables, params, encoding)
 //!        -> pure modules        plant::Plant (dynamics, environment, thrusters), controller
 //!                               (Controller: law engine, laws proposed/R28/R31, filters,
 //!                               observer, compensators), marine (Fossen's kinematics, ODIN's
-//!                               M, C, D, g, E, thruster limits), integrator (RK4), rng
+//!                               M, C, D, g, E, thruster limits), trajectory (the paper's
+//!                               reference, for the controller and the guidance), integrator
+//!                               (RK4), rng
 //! ```
 //!
 //! Dependencies point down only: `fmi` names no model, `controller` and `plant` share only
-//! `marine`, and [`harness`] (the in-process closed loop, feature `harness`, not in the shipped
-//! library) is the one module that uses both models.
+//! `marine`, `controller` and `guidance` share `trajectory` (one formula, not a copy), and
+//! [`harness`] (the in-process closed loop, feature `harness`, not in the shipped library) is
+//! the one module that uses plant and controller together.
 pub mod controller;
 pub mod fmi;
+pub mod guidance;
 #[cfg(any(test, feature = "harness"))]
 pub mod harness;
 pub mod integrator;
 pub mod marine;
 pub mod plant;
 pub mod rng;
+pub mod trajectory;
 
 /// Registers the models this library serves, in the spirit of rust-fmi's `export_fmu!`: each
 /// argument is a `fn() -> fmi::ModelInfo`. Defines, at the place of the call, `models()` (every
@@ -93,4 +100,4 @@ macro_rules! export_models {
     };
 }
 
-export_models!(plant::fmu::info, controller::fmu::info);
+export_models!(plant::fmu::info, controller::fmu::info, guidance::fmu::info);

@@ -1,6 +1,6 @@
 //! A hostile host: random call sequences with random arguments (NaN, infinities, 1e308,
 //! negative and zero steps, random value references, NULL pointers, garbage serialized
-//! states) against both FMUs through the C API. No call may crash, every status must be a
+//! states) against each FMU through the C API. No call may crash, every status must be a
 //! valid `fmi2Status`, and every call rejected with an error must say why in the log
 //! with a message. `HOSTILE_SEQUENCES` sets the count per FMU (default 10,000); CI also
 //! runs this binary under valgrind memcheck (tests/native/test_hostile_valgrind.py).
@@ -307,4 +307,9 @@ fn hostile_host_plant() {
 #[test]
 fn hostile_host_controller() {
     campaign("RegionTrackingController", 2);
+}
+
+#[test]
+fn hostile_host_guidance() {
+    campaign("OdinGuidance", 3);
 }

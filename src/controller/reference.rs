@@ -1,43 +1,9 @@
-//! The desired trajectory of paper Section 4.1 (6): `eta_d(t) = [3(1 - cos 0.15t), 3 sin 0.15t,
-//! -0.2t, 0, 0, 0]` and its derivative, and the tracking error `e = eta - eta_d` (angles as
-//! smallest signed differences).
+//! The reference the law tracks: the paper's trajectory of Section 4.1 (6) (`reference = 1`,
+//! evaluated from [`crate::trajectory`], the formula the guidance FMU publishes too) or the
+//! reference inputs under a first-order hold (`reference = 2`), and the tracking error
+//! `e = eta - eta_d` (angles as smallest signed differences).
 use crate::marine::{Vector6, ssa};
-
-/// Angular rate of the helix, rad/s.
-const OMEGA_D: f64 = 0.15;
-/// Radius, m.
-const RADIUS_D: f64 = 3.0;
-/// Heave rate of the reference, m/s (z points down: the reference rises).
-const HEAVE_D: f64 = -0.2;
-
-/// `(eta_d(t), eta_d_dot(t))`.
-pub fn eta_d(t: f64) -> (Vector6, Vector6) {
-    let (s, c) = (OMEGA_D * t).sin_cos();
-    let pos = Vector6::new(
-        RADIUS_D * (1.0 - c),
-        RADIUS_D * s,
-        HEAVE_D * t,
-        0.0,
-        0.0,
-        0.0,
-    );
-    let vel = Vector6::new(
-        RADIUS_D * OMEGA_D * s,
-        RADIUS_D * OMEGA_D * c,
-        HEAVE_D,
-        0.0,
-        0.0,
-        0.0,
-    );
-    (pos, vel)
-}
-
-/// `eta_d_ddot(t)`, the second derivative (for the analytic `alpha_dot` of R31).
-pub fn eta_d_ddot(t: f64) -> Vector6 {
-    let (s, c) = (OMEGA_D * t).sin_cos();
-    let w2 = RADIUS_D * OMEGA_D * OMEGA_D;
-    Vector6::new(w2 * c, -w2 * s, 0.0, 0.0, 0.0, 0.0)
-}
+pub use crate::trajectory::{eta_d, eta_d_ddot};
 
 /// `e = eta - eta_d` with `ssa` on the three angles.
 pub fn tracking_error(eta: &Vector6, eta_d: &Vector6) -> Vector6 {
@@ -97,14 +63,7 @@ mod tests {
     use approx::assert_relative_eq;
 
     #[test]
-    fn derivative_and_error() {
-        let h = 1e-6;
-        for &t in &[0.0, 3.0, 41.0] {
-            let fd = (eta_d(t + h).0 - eta_d(t - h).0) / (2.0 * h);
-            assert_relative_eq!(eta_d(t).1, fd, epsilon = 1e-8);
-            let fd2 = (eta_d(t + h).1 - eta_d(t - h).1) / (2.0 * h);
-            assert_relative_eq!(eta_d_ddot(t), fd2, epsilon = 1e-8);
-        }
+    fn error_wraps_the_angles() {
         let e = tracking_error(&Vector6::new(1.0, 1.0, -1.0, 0.1, 0.0, 6.2), &eta_d(0.0).0);
         assert_relative_eq!(
             e,

@@ -1,4 +1,4 @@
-"""Two outside conformance checkers on both packaged FMUs, each with zero findings:
+"""Two outside conformance checkers on the three packaged FMUs, each with zero findings:
 `fmutool -check` (fmu-manipulation-toolbox) and FMI Library's parser, through libcosim
 (libcosimpy), with its whole log captured. Each checker is also shown a copy of an FMU with a
 known defect (an input with initial="exact", which FMI 2.0 section 2.2.7 forbids), to prove
@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-FMUS = ["OdinAuv", "RegionTrackingController"]
+FMUS = ["OdinAuv", "RegionTrackingController", "OdinGuidance"]
 FMUTOOL = Path(sys.executable).with_name("fmutool")
 
 # Runs in a child process: libcosim writes its log (and FMI Library's) to the C stderr.

@@ -11,7 +11,7 @@ import pytest
 from fmpy.validation import validate_fmu
 
 ROOT = Path(__file__).resolve().parents[2]
-FMUS = ["OdinAuv", "RegionTrackingController"]
+FMUS = ["OdinAuv", "RegionTrackingController", "OdinGuidance"]
 
 XSD = Path(fmpy.__file__).parent / "schema" / "fmi2" / "fmi2ModelDescription.xsd"
 FMI2_FUNCTIONS = sorted(
@@ -75,6 +75,13 @@ def test_fmpy_simulate_runs_the_plant_for_100_s_with_its_defaults(dist):
         assert np.all(np.isfinite(res[name]))
     # Without thrust the current carries the neutrally buoyant vehicle away, at about its mean speed.
     assert 10.0 < abs(res["eta[1]"][-1] - 1.0) < 100.0
+
+
+def test_fmpy_simulate_runs_the_guidance_alone_to_the_paper_trajectory(dist):
+    res = fmpy.simulate_fmu(str(dist / "OdinGuidance.fmu"), output=["eta_d[1]", "eta_d[3]"])
+    assert res["time"][-1] == pytest.approx(100.0)
+    assert res["eta_d[1]"][-1] == pytest.approx(3.0 * (1.0 - np.cos(15.0)), abs=1e-14)
+    assert res["eta_d[3]"][-1] == pytest.approx(-20.0, abs=1e-12)
 
 
 def test_fmpy_simulate_runs_the_controller_alone_with_constant_inputs(dist):

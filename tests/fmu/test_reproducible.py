@@ -7,7 +7,7 @@ import subprocess
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
-FMUS = ["OdinAuv", "RegionTrackingController"]
+FMUS = ["OdinAuv", "RegionTrackingController", "OdinGuidance"]
 
 
 def test_a_second_build_in_another_directory_is_byte_identical(dist, tmp_path):

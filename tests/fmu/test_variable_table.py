@@ -1,4 +1,4 @@
-"""Every variable of both packaged FMUs against FMI 2.0 section 2.2.7: the allowed combinations
+"""Every variable of the three packaged FMUs against FMI 2.0 section 2.2.7: the allowed combinations
 of causality and variability, the `initial` each allows (and its default), and whether a start
 value is required, allowed or forbidden. fmpy's `validate` does not check all of this."""
 
@@ -7,7 +7,7 @@ import zipfile
 
 import pytest
 
-FMUS = ["OdinAuv", "RegionTrackingController"]
+FMUS = ["OdinAuv", "RegionTrackingController", "OdinGuidance"]
 
 # (variability, causality) -> (allowed values of `initial`, its default). None: no `initial`
 # attribute is allowed. Combinations not listed are forbidden. FMI 2.0.x, section 2.2.7,
@@ -84,11 +84,18 @@ def test_every_variable_is_a_legal_fmi2_combination(dist, model):
     assert problems == []
 
 
+# The guidance FMU has no inputs: its outputs are functions of time alone.
+CAUSALITIES = {"OdinAuv": {"parameter", "input", "output"},
+               "RegionTrackingController": {"parameter", "input", "output"},
+               "OdinGuidance": {"parameter", "output"}}
+
+
 @pytest.mark.parametrize("model", FMUS)
 def test_each_causality_the_fmus_use_is_walked(dist, model):
-    """The table above is exercised: both FMUs have parameters, inputs and outputs."""
+    """The table above is exercised: plant and controller have parameters, inputs and
+    outputs; the guidance parameters and outputs."""
     kinds = {(sv.get("variability"), sv.get("causality")) for sv in variables(dist, model)}
-    assert {c for _, c in kinds} >= {"parameter", "input", "output"}
+    assert {c for _, c in kinds} == CAUSALITIES[model]
 
 
 def test_the_walk_catches_what_the_standard_forbids():

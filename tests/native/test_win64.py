@@ -20,7 +20,8 @@ from pathlib import Path
 import pytest
 
 HERE = Path(__file__).parent
-FMUS = ["OdinAuv", "RegionTrackingController"]
+FMUS = ["OdinAuv", "RegionTrackingController", "OdinGuidance"]
+LOOP = FMUS[:2]  # host.c's closed loop: plant and controller
 TARGET = "x86_64-pc-windows-gnu"
 MINGW_GCC = "x86_64-w64-mingw32-gcc"
 MINGW_OBJDUMP = "x86_64-w64-mingw32-objdump"
@@ -142,10 +143,10 @@ def test_win64_dll_exports_exactly_the_34_fmi2_functions_and_imports_only_system
     assert "1970" in header_time, header_time
 
 
-def test_one_dll_serves_both_fmus(dist, tmp_path):
-    a, _, _ = win64_dll(dist, FMUS[0], tmp_path)
-    b, _, _ = win64_dll(dist, FMUS[1], tmp_path)
-    assert a.read_bytes() == b.read_bytes()
+def test_one_dll_serves_all_three_fmus(dist, tmp_path):
+    """The guidance FMU's DLL is the very DLL the wine closed loop below runs."""
+    dlls = [win64_dll(dist, m, tmp_path)[0].read_bytes() for m in FMUS]
+    assert dlls[0] == dlls[1] == dlls[2]
 
 
 def read_csv(path):
@@ -158,7 +159,7 @@ def test_win64_closed_loop_under_wine_equals_linux64(dist, tmp_path):
     (tmp_path / "win").mkdir()
     (tmp_path / "lin").mkdir()
     args = {}
-    for m in FMUS:
+    for m in LOOP:
         _, so, md = win64_dll(dist, m, tmp_path / "win")
         so.replace(tmp_path / "lin" / so.name)
         args[m] = md.get("guid")
@@ -192,10 +193,10 @@ def test_win64_closed_loop_under_wine_equals_linux64(dist, tmp_path):
 
     def host_args(prefix, ext):
         return [
-            f"{prefix}{FMUS[0]}.{ext}",
-            args[FMUS[0]],
-            f"{prefix}{FMUS[1]}.{ext}",
-            args[FMUS[1]],
+            f"{prefix}{LOOP[0]}.{ext}",
+            args[LOOP[0]],
+            f"{prefix}{LOOP[1]}.{ext}",
+            args[LOOP[1]],
             "100",
             "eta.csv",
         ]
