@@ -20,12 +20,17 @@ failure (`result.failed_at` its time) and `exc.result.log` the FMUs' messages.
 Command line: `odin-fmu simulate --case 1 --method 1 --seed 1 --timing` runs one case and
 prints where the wall time goes.
 
-Master algorithm (docs/interface.md). For k = 0..N, t_k = start + k h (computed, never summed):
+Master algorithm (docs/interface.md). For k = 0..N, t_k = start + k h (computed; with
+`times="summed"` the master adds h up instead, t_k = t_{k-1} + h, as Ecos and fmpy's
+simulate_ssp do: the FMUs step from their own clocks, so both give the same result bit for bit):
+0. with a guidance FMU (`CoSim(guidance_fmu=...)`): read its `eta_d`, `eta_d_dot`, `eta_d_ddot`
+   and set them on the controller's `eta_d_in`, `eta_d_dot_in`, `eta_d_ddot_in` (the
+   controller's `reference` is then 2 unless a run sets it);
 1. read the plant's `eta_meas`, `nu_meas`, set them on the controller;
 2. read every Real output of the controller (`u` first), set `u` on the plant, then read the
    plant's remaining outputs (`eta`, `nu`, `u_s`, ...) so that `u_s[k]` is the thrust applied
    over [t_k, t_k + h);
-3. if k < N: `doStep(t_k, h)` on the plant, then on the controller.
+3. if k < N: `doStep(t_k, h)` on the plant, then on the controller (then on the guidance).
 Sample k of the record is therefore the state of the coupled system at t_k, N + 1 samples
 from start to stop inclusive.
 
@@ -54,7 +59,7 @@ import numpy as np
 from . import paths
 from .slave import STATUS, CoSimError, OutputBlock, Slave, split_name
 
-__all__ = ["CASES", "METHODS", "CoSim", "CoSimError", "Result", "run"]
+__all__ = ["CASES", "METHODS", "TIMES", "CoSim", "CoSimError", "Result", "run"]
 
 METHODS = {1: "proposed", 2: "R28", 3: "R31", 4: "unfiltered"}
 """Controller `method` values (docs/interface.md); 2 and 3 are reconstructions of the paper's
@@ -66,6 +71,12 @@ CASES = {
 }
 """Controller parameters of the paper's two cases (doi 10.3390/jmse11112119, Section 4.1), as
 overrides of the FMU's start values."""
+
+TIMES = ("computed", "summed")
+"""How the master forms its communication points: `t_k = start + k h`, or `t_k = t_{k-1} + h`."""
+
+REFERENCE_WIRING = (("eta_d", "eta_d_in"), ("eta_d_dot", "eta_d_dot_in"), ("eta_d_ddot", "eta_d_ddot_in"))
+"""Guidance output -> controller input, 6 each (docs/interface.md)."""
 
 
 # ---------------------------------------------------------------------------- results
@@ -83,6 +94,8 @@ class Result:
     seed: int
     params: dict  # controller parameters in effect
     plant_params: dict  # plant parameters in effect
+    guidance: dict[str, np.ndarray] = field(default_factory=dict)  # outputs of a guidance FMU
+    guidance_params: dict = field(default_factory=dict)  # its parameters in effect
     wall_s: float = 0.0
     timing: dict | None = None
     log: list = field(default_factory=list)
@@ -91,7 +104,8 @@ class Result:
     def __getattr__(self, name):
         if name.startswith("_"):
             raise AttributeError(name)
-        for d in (self.__dict__.get("ctrl", {}), self.__dict__.get("plant", {})):
+        for d in (self.__dict__.get("ctrl", {}), self.__dict__.get("plant", {}),
+                  self.__dict__.get("guidance", {})):
             if name in d:
                 return d[name]
         raise AttributeError(name)
@@ -107,12 +121,15 @@ class Result:
 
 # ---------------------------------------------------------------------------- the master
 class CoSim:
-    """The plant and controller instances, kept between runs (fmi2Reset), and the
-    value-reference tables of the wiring."""
+    """The plant and controller instances (and a guidance FMU's, if given), kept between runs
+    (fmi2Reset), and the value-reference tables of the wiring."""
 
-    def __init__(self, plant_fmu=None, ctrl_fmu=None, logging_on: bool = False, dist=None):
+    def __init__(self, plant_fmu=None, ctrl_fmu=None, logging_on: bool = False, dist=None,
+                 guidance_fmu=None):
         """`plant_fmu`, `ctrl_fmu`: paths; either left out comes from `dist` (a directory,
-        default `odin_fmu.paths.dist_dir()`: ODIN_DIST or the checkout's dist/)."""
+        default `odin_fmu.paths.dist_dir()`: ODIN_DIST or the checkout's dist/).
+        `guidance_fmu`: a path (e.g. `paths.guidance_path()`) to feed the controller's
+        reference inputs from, or None (the controller's own reference)."""
         if plant_fmu is None or ctrl_fmu is None:
             p_def, c_def = paths.require_fmus(dist)
             plant_fmu, ctrl_fmu = plant_fmu or p_def, ctrl_fmu or c_def
@@ -134,6 +151,17 @@ class CoSim:
         self.c_real = OutputBlock(c.outputs(("Real",)), first=("u",))
         self.p_bool = OutputBlock(p.outputs(("Boolean",)))
         self.c_bool = OutputBlock(c.outputs(("Boolean",)))
+        self.guidance = None
+        if guidance_fmu is not None:
+            g = self.guidance = Slave(guidance_fmu, "guidance", logging_on)
+            outs = [n for o, _ in REFERENCE_WIRING for n in g.names(o)]
+            ins = [n for _, i in REFERENCE_WIRING for n in c.names(i)]
+            if len(outs) != 18 or len(ins) != 18:
+                g.free()
+                raise ValueError("the guidance's eta_d, eta_d_dot, eta_d_ddot [1..6] do not match "
+                                 "the controller's eta_d_in, eta_d_dot_in, eta_d_ddot_in [1..6]")
+            self.g_ref = OutputBlock([g.vars[n] for n in outs], first=[o for o, _ in REFERENCE_WIRING])
+            self.c_ref_vr = c.vr_array(ins)
         self._methods: dict[int, str] | None = None
 
     def __enter__(self):
@@ -145,6 +173,8 @@ class CoSim:
     def close(self) -> None:
         self.plant.free()
         self.ctrl.free()
+        if self.guidance is not None:
+            self.guidance.free()
 
     # -- parameters
     def ctrl_params(self, case: int | None = 1, method: int = 1, overrides: dict | None = None) -> dict:
@@ -152,6 +182,8 @@ class CoSim:
         out = dict(CASES[case]) if case is not None else {}
         if "method" in self.ctrl.vars or method != 1:
             out["method"] = method
+        if self.guidance is not None:
+            out["reference"] = 2  # the guidance's outputs are what the controller tracks
         out.update(overrides or {})
         return out
 
@@ -188,23 +220,41 @@ class CoSim:
     # -- running
     def run(self, case: int | None = 1, method: int = 1, seed: int = 1, stop: float = 100.0,
             step: float = 0.01, start: float = 0.0, plant_params: dict | None = None,
-            ctrl_params: dict | None = None, progress: bool = False, timing: bool = False) -> Result:
+            ctrl_params: dict | None = None, progress: bool = False, timing: bool = False,
+            times: str = "computed", guidance_params: dict | None = None) -> Result:
         """Co-simulate one case from `start` to `stop` with communication step `step`.
         `timing=True` times the FMU calls and fills `Result.timing` (seconds per call group);
-        the timed loop is a little slower than the plain one (a wrapper per call)."""
+        the timed loop is a little slower than the plain one (a wrapper per call).
+        `times`: "computed" (t_k = start + k h, docs/interface.md) or "summed" (t += h);
+        `Result.t` holds the times the master passed. `guidance_params`: parameters of the
+        guidance FMU (with one)."""
         n = int(round((stop - start) / step))
         if n < 1 or abs(n * step - (stop - start)) > 1e-9 * max(1.0, abs(stop)):
             raise ValueError(f"(stop - start) / step = {(stop - start) / step} is not a whole number")
+        if times not in TIMES:
+            raise ValueError(f"times = {times!r}: one of {TIMES}")
+        if guidance_params and self.guidance is None:
+            raise ValueError("guidance_params without a guidance FMU")
+        ts = [start + k * step for k in range(n + 1)]
+        if times == "summed":
+            t = start
+            for k in range(1, n + 1):
+                t += step
+                ts[k] = t
         pp, cp = self.plant_params(seed, plant_params), self.ctrl_params(case, method, ctrl_params)
+        gp = dict(guidance_params or {})
         wall0 = time.perf_counter()
         self.plant.initialize(pp, start, stop)
         self.ctrl.initialize(cp, start, stop)
+        if self.guidance is not None:
+            self.guidance.initialize(gp, start, stop)
         t_init = time.perf_counter() - wall0
 
         recs = dict(pm=np.empty((n + 1, self.p_meas.n)), pr=np.empty((n + 1, self.p_rest.n)),
                     cr=np.empty((n + 1, self.c_real.n)),
                     pi=np.zeros((n + 1, self.p_bool.n), np.int32),
-                    ci=np.zeros((n + 1, self.c_bool.n), np.int32))
+                    ci=np.zeros((n + 1, self.c_bool.n), np.int32),
+                    gr=np.empty((n + 1, self.g_ref.n if self.guidance is not None else 0)))
         chunk = max(1, (n + 1) // 100) if progress else n + 1
         bar = None
         if progress:
@@ -216,13 +266,13 @@ class CoSim:
         try:
             for k0 in range(0, n + 1, chunk):
                 k1 = min(n + 1, k0 + chunk)
-                self._advance(recs, k0, k1, n, start, step, tm)
+                self._advance(recs, k0, k1, n, ts, step, tm)
                 if bar is not None:
                     bar.update(min(k1, n) - min(k0, n))
         except CoSimError as exc:
             # the record up to the failure, for plots and diagnosis: exc.result
             recs = {k: v[:exc.rows] for k, v in recs.items()}
-            exc.result = self._result(recs, exc.rows, start, step, case, method, seed, cp, pp,
+            exc.result = self._result(recs, exc.rows, ts, case, method, seed, cp, pp, gp,
                                       time.perf_counter() - wall0, None)
             exc.result.failed_at = exc.t
             raise
@@ -231,21 +281,28 @@ class CoSim:
                 bar.close()
         t_loop = time.perf_counter() - loop0
         self.plant.state = self.ctrl.state = "initialized"
+        if self.guidance is not None:
+            self.guidance.state = "initialized"
         if timing:
             tm.update(init=t_init, loop=t_loop, steps=n, record_rows=n + 1)
             tm["python_overhead"] = t_loop - tm["fmi_get_set"] - tm["doStep_plant"] - tm["doStep_ctrl"]
-        return self._result(recs, n + 1, start, step, case, method, seed, cp, pp,
+        return self._result(recs, n + 1, ts, case, method, seed, cp, pp, gp,
                             time.perf_counter() - wall0, tm)
 
-    def _result(self, recs, rows, start, step, case, method, seed, cp, pp, wall, tm) -> Result:
-        t = start + np.arange(rows) * step
+    def _result(self, recs, rows, ts, case, method, seed, cp, pp, gp, wall, tm) -> Result:
+        t = np.array(ts[:rows])
         plant = {**self.p_meas.split(recs["pm"]), **self.p_rest.split(recs["pr"]),
                  **_bools(self.plant, self.p_bool.split(recs["pi"]))}
         ctrl = {**self.c_real.split(recs["cr"]), **_bools(self.ctrl, self.c_bool.split(recs["ci"]))}
-        return Result(t=t, plant=plant, ctrl=ctrl, case=case, method=method, seed=seed,
-                      params={**self.ctrl.start_values(), **cp},
-                      plant_params={**self.plant.start_values(), **pp}, wall_s=wall, timing=tm,
-                      log=list(self.plant.log) + list(self.ctrl.log))
+        g = self.guidance
+        guidance = {} if g is None else self.g_ref.split(recs["gr"])
+        log = list(self.plant.log) + list(self.ctrl.log) + (list(g.log) if g is not None else [])
+        res = Result(t=t, plant=plant, ctrl=ctrl, case=case, method=method, seed=seed,
+                     params={**self.ctrl.start_values(), **cp},
+                     plant_params={**self.plant.start_values(), **pp}, guidance=guidance,
+                     guidance_params={} if g is None else {**g.start_values(), **gp},
+                     wall_s=wall, timing=tm, log=log)
+        return res
 
     def _fail(self, slave: Slave, what: str, status: int, rows: int, t: float):
         """Raise CoSimError; `rows` = how many record rows are complete (for `exc.result`)."""
@@ -255,66 +312,83 @@ class CoSim:
         exc.rows, exc.t = rows, t
         raise exc
 
-    def _advance(self, recs, k0, k1, n, t0, h, tm=None):
-        """Steps k0..k1-1 of the master algorithm; the hot loop (see the module doc). With
-        `tm` (a dict of seconds), each FMU call is timed into its group: fmi_get_set,
-        doStep_plant, doStep_ctrl."""
-        p, c = self.plant, self.ctrl
+    def _advance(self, recs, k0, k1, n, ts, h, tm=None):
+        """Steps k0..k1-1 of the master algorithm at the communication points `ts`; the hot
+        loop (see the module doc). With `tm` (a dict of seconds), each FMU call is timed into
+        its group: fmi_get_set, doStep_plant, doStep_ctrl (the guidance's with the plant's)."""
+        p, c, g = self.plant, self.ctrl, self.guidance
         pc, cc = p.c, c.c
         p_get, p_set, p_step, p_getb = p.get_real, p.set_real, p.do_step, p.get_bool
         c_get, c_set, c_step, c_getb = c.get_real, c.set_real, c.do_step, c.get_bool
+        if g is not None:
+            gc, g_get, g_step = g.c, g.get_real, g.do_step
+            gr_vr, gr_n, cref_vr = self.g_ref.addr, self.g_ref.n, ctypes.addressof(self.c_ref_vr)
         if tm is not None:
             p_get, p_set, p_getb, c_get, c_set, c_getb = (
                 _timed(f, tm, "fmi_get_set") for f in (p_get, p_set, p_getb, c_get, c_set, c_getb))
             p_step, c_step = _timed(p_step, tm, "doStep_plant"), _timed(c_step, tm, "doStep_ctrl")
+            if g is not None:
+                g_get, g_step = _timed(g_get, tm, "fmi_get_set"), _timed(g_step, tm, "doStep_plant")
         pm_vr, pm_n, pr_vr, pr_n = self.p_meas.addr, self.p_meas.n, self.p_rest.addr, self.p_rest.n
         cr_vr, cr_n = self.c_real.addr, self.c_real.n
         cin_vr, pu_vr = ctypes.addressof(self.c_meas_vr), ctypes.addressof(self.p_u_vr)
         pi_vr, pi_n, ci_vr, ci_n = self.p_bool.addr, self.p_bool.n, self.c_bool.addr, self.c_bool.n
         n_meas, n_u = self.n_meas, self.n_u
-        rpm, rpr, rcr, rpi, rci = (recs[k] for k in ("pm", "pr", "cr", "pi", "ci"))
-        spm, spr, scr, spi, sci = (r.strides[0] for r in (rpm, rpr, rcr, rpi, rci))
-        apm, apr, acr, api, aci = (r.ctypes.data + k0 * s for r, s in
-                                   ((rpm, spm), (rpr, spr), (rcr, scr), (rpi, spi), (rci, sci)))
+        rpm, rpr, rcr, rpi, rci, rgr = (recs[k] for k in ("pm", "pr", "cr", "pi", "ci", "gr"))
+        spm, spr, scr, spi, sci, sgr = (r.strides[0] for r in (rpm, rpr, rcr, rpi, rci, rgr))
+        apm, apr, acr, api, aci, agr = (r.ctypes.data + k0 * s for r, s in
+                                        ((rpm, spm), (rpr, spr), (rcr, scr), (rpi, spi),
+                                         (rci, sci), (rgr, sgr)))
         fail = self._fail
         for k in range(k0, k1):
+            tk = ts[k]
+            if g is not None:
+                s = g_get(gc, gr_vr, gr_n, agr)
+                if s > 1:
+                    fail(g, "fmi2GetReal(eta_d, eta_d_dot, eta_d_ddot)", s, k, tk)
+                s = c_set(cc, cref_vr, gr_n, agr)
+                if s > 1:
+                    fail(c, "fmi2SetReal(eta_d_in, eta_d_dot_in, eta_d_ddot_in)", s, k, tk)
+                agr += sgr
             s = p_get(pc, pm_vr, pm_n, apm)
             if s > 1:
-                fail(p, "fmi2GetReal(eta_meas, nu_meas)", s, k, t0 + k * h)
+                fail(p, "fmi2GetReal(eta_meas, nu_meas)", s, k, tk)
             s = c_set(cc, cin_vr, n_meas, apm)
             if s > 1:
-                fail(c, "fmi2SetReal(eta_meas, nu_meas)", s, k, t0 + k * h)
+                fail(c, "fmi2SetReal(eta_meas, nu_meas)", s, k, tk)
             s = c_get(cc, cr_vr, cr_n, acr)
             if s > 1:
-                fail(c, "fmi2GetReal(outputs)", s, k, t0 + k * h)
+                fail(c, "fmi2GetReal(outputs)", s, k, tk)
             s = p_set(pc, pu_vr, n_u, acr)
             if s > 1:
-                fail(p, "fmi2SetReal(u)", s, k, t0 + k * h)
+                fail(p, "fmi2SetReal(u)", s, k, tk)
             s = p_get(pc, pr_vr, pr_n, apr)
             if s > 1:
-                fail(p, "fmi2GetReal(outputs)", s, k, t0 + k * h)
+                fail(p, "fmi2GetReal(outputs)", s, k, tk)
             if ci_n:
                 s = c_getb(cc, ci_vr, ci_n, aci)
                 if s > 1:
-                    fail(c, "fmi2GetBoolean(outputs)", s, k, t0 + k * h)
+                    fail(c, "fmi2GetBoolean(outputs)", s, k, tk)
             if pi_n:
                 s = p_getb(pc, pi_vr, pi_n, api)
                 if s > 1:
-                    fail(p, "fmi2GetBoolean(outputs)", s, k, t0 + k * h)
+                    fail(p, "fmi2GetBoolean(outputs)", s, k, tk)
             if k < n:
-                tk = t0 + k * h
                 s = p_step(pc, tk, h, 1)
                 if s > 1:
                     fail(p, "fmi2DoStep", s, k + 1, tk)
                 s = c_step(cc, tk, h, 1)
                 if s > 1:
                     fail(c, "fmi2DoStep", s, k + 1, tk)
+                if g is not None:
+                    s = g_step(gc, tk, h, 1)
+                    if s > 1:
+                        fail(g, "fmi2DoStep", s, k + 1, tk)
             apm += spm
             apr += spr
             acr += scr
             api += spi
             aci += sci
-
 
 
 def _timed(f, tm: dict, key: str):
@@ -341,12 +415,12 @@ def _bools(slave: Slave, d: dict) -> dict:
 def run(plant_fmu=None, ctrl_fmu=None, case: int | None = 1, method: int = 1, seed: int = 1,
         stop: float = 100.0, step: float = 0.01, plant_params: dict | None = None,
         ctrl_params: dict | None = None, progress: bool = False, timing: bool = False,
-        dist=None) -> Result:
+        dist=None, times: str = "computed", guidance_fmu=None) -> Result:
     """One co-simulation with fresh instances (use `CoSim` for many runs)."""
-    with CoSim(plant_fmu, ctrl_fmu, dist=dist) as cs:
+    with CoSim(plant_fmu, ctrl_fmu, dist=dist, guidance_fmu=guidance_fmu) as cs:
         return cs.run(case=case, method=method, seed=seed, stop=stop, step=step,
                       plant_params=plant_params, ctrl_params=ctrl_params, progress=progress,
-                      timing=timing)
+                      timing=timing, times=times)
 
 
 def ffi_overhead(cs: CoSim, calls: int = 100_000) -> float:
@@ -375,6 +449,10 @@ def add_arguments(ap: argparse.ArgumentParser) -> argparse.ArgumentParser:
                     help="a plant parameter, e.g. --plant noise_enabled=false (repeatable)")
     ap.add_argument("--ctrl", action="append", default=[], metavar="NAME=VALUE",
                     help="a controller parameter, e.g. --ctrl r5=1 (repeatable)")
+    ap.add_argument("--times", choices=TIMES, default="computed",
+                    help="communication points t_k = k h (default) or t += h")
+    ap.add_argument("--guidance", action="store_true",
+                    help="feed the controller's reference from OdinGuidance.fmu (reference = 2)")
     return ap
 
 
@@ -395,8 +473,9 @@ def simulate(a: argparse.Namespace) -> int:
     if not a.no_build:
         paths.build_fmus(dist=a.dist)
     overrides = dict(plant_params=_assignments(a.plant, "--plant"),
-                     ctrl_params=_assignments(a.ctrl, "--ctrl"))
-    with CoSim(dist=a.dist) as cs:
+                     ctrl_params=_assignments(a.ctrl, "--ctrl"), times=a.times)
+    guidance = paths.guidance_path(a.dist) if a.guidance else None
+    with CoSim(dist=a.dist, guidance_fmu=guidance) as cs:
         print("methods:", cs.methods())
         # warm-up; a run the FMUs refuse (a bad parameter) ends here with their own message
         r = cs.run(case=a.case, method=a.method, seed=a.seed, stop=a.stop, step=a.step, **overrides)
@@ -407,7 +486,8 @@ def simulate(a: argparse.Namespace) -> int:
         print(f"{len(r.t) - 1} steps: wall {min(walls):.3f} s best, {np.mean(walls):.3f} s mean "
               f"of {a.repeat}")
         if a.timing:
-            r = cs.run(case=a.case, method=a.method, seed=a.seed, stop=a.stop, step=a.step, timing=True)
+            r = cs.run(case=a.case, method=a.method, seed=a.seed, stop=a.stop, step=a.step,
+                       timing=True, **overrides)
             tm = r.timing
             print("instrumented run (s): " + ", ".join(
                 f"{k} {v:.4f}" for k, v in tm.items() if isinstance(v, float)))

@@ -1,4 +1,4 @@
-"""Where the package finds the two FMUs and, in a source checkout, how it builds them.
+"""Where the package finds the FMUs and, in a source checkout, how it builds them.
 
 The FMU directory is, first match wins:
 
@@ -11,6 +11,7 @@ The FMU directory is, first match wins:
     from odin_fmu import paths
     paths.dist_dir()                 # Path of the FMU directory (see above)
     paths.fmu_paths()                # (OdinAuv.fmu, RegionTrackingController.fmu) there
+    paths.guidance_path()            # OdinGuidance.fmu there (the third FMU: the reference)
     paths.build_fmus()               # cargo run -p fmu-build --release, if stale (checkout only)
 
 `build_fmus` only ever builds into the repository's own `dist/`; FMUs named by `ODIN_DIST` or an
@@ -25,6 +26,7 @@ from pathlib import Path
 
 PLANT_NAME = "OdinAuv.fmu"
 CTRL_NAME = "RegionTrackingController.fmu"
+GUIDANCE_NAME = "OdinGuidance.fmu"
 
 
 def repo_root() -> Path | None:
@@ -58,6 +60,16 @@ def fmu_paths(dist=None) -> tuple[Path, Path]:
     """(plant, controller) FMU paths in `dist_dir(dist)` (not checked)."""
     d = dist_dir(dist)
     return d / PLANT_NAME, d / CTRL_NAME
+
+
+def guidance_path(dist=None) -> Path:
+    """The guidance FMU in `dist_dir(dist)`, raising FileNotFoundError if it is not there."""
+    g = dist_dir(dist) / GUIDANCE_NAME
+    if not g.is_file():
+        how = ("build it with `cargo run -p fmu-build --release`" if _is_repo_dist(g.parent)
+               else "point ODIN_DIST or --dist at a directory holding it")
+        raise FileNotFoundError(f"no {GUIDANCE_NAME} in {g.parent} ({_source(dist)}); {how}")
+    return g
 
 
 def require_fmus(dist=None) -> tuple[Path, Path]:
@@ -97,8 +109,11 @@ def fmu_sources(root: Path | None = None) -> list[Path]:
 
 
 def fmus_stale(dist=None) -> bool:
-    """True if either FMU is missing or (in the checkout's own dist/) older than a source."""
+    """True if an FMU is missing or (in the checkout's own dist/) older than a source; the
+    guidance FMU counts in the checkout's dist/ only (fmu-build writes all three)."""
     fmus = fmu_paths(dist)
+    if _is_repo_dist(fmus[0].parent):
+        fmus = (*fmus, fmus[0].parent / GUIDANCE_NAME)
     if not all(p.exists() for p in fmus):
         return True
     if not _is_repo_dist(fmus[0].parent):

@@ -5,7 +5,9 @@ point, bitwise.
 - Ecos (ecospy) adds the step up (t = 100.00000000001425 after 10,000 steps of 0.01 s);
 - libcosim (libcosimpy, on FMI Library) keeps time in nanoseconds;
 - an fmu-manipulation-toolbox container FMU holding both FMUs, simulated by fmpy;
-- libcosim again, reading the project's SSP package (`odin_fmu.ssp`) for Case 1 and Case 2.
+- libcosim again, reading the project's SSP package (`odin_fmu.ssp`) for Case 1 and Case 2,
+  and its guided variant (`Guided.ssd`: a third FMU, OdinGuidance, supplies the controller's
+  reference, `reference = 2`), against the project's master with the same three FMUs.
 
 The FMUs step from their own time (a clock of equal steps, see docs/fmi.md), so each master's
 way of forming times leaves the result bit for bit the same."""
@@ -17,6 +19,7 @@ import zipfile
 import numpy as np
 import pytest
 
+from odin_fmu import paths
 from odin_fmu.master import CoSim
 
 STOP, H = 100.0, 0.01
@@ -26,9 +29,11 @@ U = [f"u[{i}]" for i in range(1, 9)]
 MEAS = [f"{s}[{i}]" for s in ("eta_meas", "nu_meas") for i in range(1, 7)]
 
 
-def master_run(dist, case):
-    """eta and u of the project's master at every communication point."""
-    with CoSim(dist / "OdinAuv.fmu", dist / "RegionTrackingController.fmu") as cs:
+def master_run(dist, case, guided=False):
+    """eta and u of the project's master at every communication point (`guided`: with the
+    guidance FMU on the controller's reference inputs)."""
+    guidance = paths.guidance_path(dist) if guided else None
+    with CoSim(dist / "OdinAuv.fmu", dist / "RegionTrackingController.fmu", guidance_fmu=guidance) as cs:
         r = cs.run(case=case, method=1, seed=1, stop=STOP)
     return r.plant["eta"], r.ctrl["u"]
 
@@ -172,23 +177,40 @@ def test_a_container_fmu_of_both_agrees_bitwise_through_fmpy(dist, reference, tm
     np.testing.assert_array_equal(values[:, len(ETA) :], reference[1])
 
 
-@pytest.mark.parametrize("case", [1, 2])
-def test_libcosim_runs_the_ssp_package_bitwise(dist, tmp_path, case):
+def unpacked_variant(dist, tmp_path, case):
+    """The project's SSP package unpacked, with the variant `case` as its SystemStructure.ssd:
+    libcosim reads a directory's SystemStructure.ssd, so another variant (Case2.ssd,
+    Guided.ssd) is put in that place in a copy."""
     from odin_fmu import ssp
 
-    package = ssp.build(
-        tmp_path / "OdinClosedLoop.ssp", dist / "OdinAuv.fmu", dist / "RegionTrackingController.fmu"
-    )
+    package = ssp.build(tmp_path / "OdinClosedLoop.ssp", dist / "OdinAuv.fmu",
+                        dist / "RegionTrackingController.fmu", paths.guidance_path(dist))
     unpacked = tmp_path / "unpacked"
     with zipfile.ZipFile(package) as zf:
         zf.extractall(unpacked)
-    # libcosim reads a directory's SystemStructure.ssd: Case 2 is the package's variant
-    # Case2.ssd, put in that place in a copy.
     if case != 1:
         (unpacked / "SystemStructure.ssd").write_bytes((unpacked / ssp.variant(case)).read_bytes())
-    eta, u = run_libcosim_ssp(unpacked)
+    return unpacked
+
+
+@pytest.mark.parametrize("case", [1, 2])
+def test_libcosim_runs_the_ssp_package_bitwise(dist, tmp_path, case):
+    eta, u = run_libcosim_ssp(unpacked_variant(dist, tmp_path, case))
     want_eta, want_u = master_run(dist, case)
     np.testing.assert_array_equal(eta, want_eta[1:])
     np.testing.assert_array_equal(u, want_u[1:])
     if case != 1:
         assert not np.array_equal(eta, master_run(dist, 1)[0][1:]), "the case's parameters were applied"
+
+
+def test_libcosim_runs_the_guided_ssp_bitwise(dist, tmp_path):
+    """Three FMUs: the guidance's outputs reach the controller, whose bound `reference = 2`
+    libcosim applies (without it the run would be the internal reference's, which differs at
+    10 ms: tests/python/test_guidance.py)."""
+    from odin_fmu import ssp
+
+    eta, u = run_libcosim_ssp(unpacked_variant(dist, tmp_path, ssp.GUIDED))
+    want_eta, want_u = master_run(dist, 1, guided=True)
+    np.testing.assert_array_equal(eta, want_eta[1:])
+    np.testing.assert_array_equal(u, want_u[1:])
+    assert not np.array_equal(eta, master_run(dist, 1)[0][1:]), "the guidance's reference was used"

@@ -30,6 +30,13 @@ def test_missing_fmus_say_where_they_were_looked_for(monkeypatch, tmp_path):
     assert paths.fmus_stale(tmp_path / "nowhere")  # missing counts as stale
     with pytest.raises(FileNotFoundError, match="--dist"):
         paths.build_fmus(dist=tmp_path)  # never built outside the checkout's dist/
+    with pytest.raises(FileNotFoundError, match="OdinGuidance.fmu"):
+        paths.guidance_path(tmp_path)
+
+
+def test_the_guidance_fmu_sits_beside_the_other_two(dist):
+    assert paths.guidance_path(dist) == dist / "OdinGuidance.fmu"
+    assert not paths.fmus_stale(dist), "fmu-build wrote all three"
 
 
 def test_cosim_takes_a_dist_directory(fmus):

@@ -19,18 +19,27 @@ from .layout import (
     CTRL_PARAMETERS,
     FMU_MIME,
     GENERATION_TOOL,
+    GUIDANCE,
+    GUIDANCE_CONNECTORS,
+    GUIDANCE_PARAMETERS,
+    GUIDED,
+    GUIDED_CTRL_CONNECTORS,
     MASTER_ANNOTATION,
     NS,
     PLANT,
     PLANT_CONNECTORS,
+    REFERENCE_WIRING,
     SSV_MIME,
     START,
     STEP,
     STOP,
     SYSTEM,
+    VARIANTS,
     ZIP_DATE,
+    components,
     default_ssp,
     fmu_entry,
+    label,
     ssv_entry,
     variant,
 )
@@ -92,7 +101,7 @@ def _connector_type(parent, v, units: set, enums: dict) -> None:
         _sub(parent, "ssc", v.type)
 
 
-def _component(parent, case: int, name: str, fmu: Path, md, connectors, units: set, enums: dict) -> None:
+def _component(parent, case, name: str, fmu: Path, md, connectors, units: set, enums: dict) -> None:
     comp = _sub(parent, "ssd", "Component", name=name, type=FMU_MIME, source=fmu_entry(fmu),
                 implementation="CoSimulation")
     cons = _sub(comp, "ssd", "Connectors")
@@ -109,14 +118,21 @@ def _component(parent, case: int, name: str, fmu: Path, md, connectors, units: s
             _connector_type(c, v, units, enums)
 
 
-def wiring_names(plant_md, ctrl_md) -> list[tuple[str, str, str, str]]:
-    """docs/interface.md's 20 connections (startElement, startConnector, endElement, endConnector)."""
+def wiring_names(plant_md, ctrl_md, guidance_md=None) -> list[tuple[str, str, str, str]]:
+    """docs/interface.md's 20 connections (startElement, startConnector, endElement,
+    endConnector); with a guidance, its 18 to the controller's reference inputs after them."""
     out = []
     for base in ("eta_meas", "nu_meas"):
         for v in _md_names(plant_md, base):
             out.append((PLANT, v.name, CTRL, v.name))
     for v in _md_names(ctrl_md, "u"):
         out.append((CTRL, v.name, PLANT, v.name))
+    if guidance_md is not None:
+        for o, i in REFERENCE_WIRING:
+            outs, ins = _md_names(guidance_md, o), _md_names(ctrl_md, i)
+            if len(outs) != len(ins):
+                raise ValueError(f"guidance {o}: {len(outs)} variables, controller {i}: {len(ins)}")
+            out += [(GUIDANCE, a.name, CTRL, b.name) for a, b in zip(outs, ins)]
     return out
 
 
@@ -145,22 +161,35 @@ def _units(parent, mds, used: set) -> None:
         _sub(u, "ssc", "BaseUnit", **base)
 
 
-def ssd_xml(case: int, plant_fmu: Path, ctrl_fmu: Path, plant_md, ctrl_md) -> bytes:
-    """SystemStructure.ssd (case 1) or the variant of another case."""
+def ssd_xml(case, plant_fmu: Path, ctrl_fmu: Path, plant_md, ctrl_md, guidance_fmu=None,
+            guidance_md=None) -> bytes:
+    """SystemStructure.ssd (case 1) or the variant of another case, or of GUIDED (which needs
+    the guidance FMU and its model description)."""
+    guided = case == GUIDED
+    if guided and guidance_md is None:
+        raise ValueError("the guided variant needs the guidance FMU")
+    name = SYSTEM if case == 1 else f"{SYSTEM}_{label(case)}"
     root = ET.Element(_q("ssd", "SystemStructureDescription"), {
-        "version": "1.0", "name": SYSTEM if case == 1 else f"{SYSTEM}_Case{case}",
-        "description": f"ODIN AUV plant and region-tracking controller in closed loop, "
-                       f"Case {case} (docs/interface.md wiring)",
+        "version": "1.0", "name": name,
+        "description": ("ODIN AUV plant, region-tracking controller and guidance in closed loop, Case 1 "
+                        "with the reference from the guidance component (reference = 2)" if guided
+                        else f"ODIN AUV plant and region-tracking controller in closed loop, "
+                             f"Case {case} (docs/interface.md wiring)"),
         "generationTool": GENERATION_TOOL})
-    system = _sub(root, "ssd", "System", name=SYSTEM,
-                  description="plant.eta_meas -> ctrl.eta_meas, plant.nu_meas -> ctrl.nu_meas, "
-                              "ctrl.u -> plant.u")
+    system = _sub(root, "ssd", "System", name=SYSTEM, description=(
+        "plant.eta_meas -> ctrl.eta_meas, plant.nu_meas -> ctrl.nu_meas, ctrl.u -> plant.u"
+        + ("; guidance.eta_d, eta_d_dot, eta_d_ddot -> ctrl.eta_d_in, eta_d_dot_in, eta_d_ddot_in"
+           if guided else "")))
     elements = _sub(system, "ssd", "Elements")
     units, enums = set(), {}
     _component(elements, case, PLANT, plant_fmu, plant_md, PLANT_CONNECTORS, units, enums)
-    _component(elements, case, CTRL, ctrl_fmu, ctrl_md, CTRL_CONNECTORS, units, enums)
+    _component(elements, case, CTRL, ctrl_fmu, ctrl_md,
+               GUIDED_CTRL_CONNECTORS if guided else CTRL_CONNECTORS, units, enums)
+    if guided:
+        _component(elements, case, GUIDANCE, guidance_fmu, guidance_md, GUIDANCE_CONNECTORS,
+                   units, enums)
     conns = _sub(system, "ssd", "Connections")
-    for se, sc, ee, ec in wiring_names(plant_md, ctrl_md):
+    for se, sc, ee, ec in wiring_names(plant_md, ctrl_md, guidance_md if guided else None):
         _sub(conns, "ssd", "Connection", startElement=se, startConnector=sc, endElement=ee,
              endConnector=ec)
     if enums:
@@ -169,39 +198,56 @@ def ssd_xml(case: int, plant_fmu: Path, ctrl_fmu: Path, plant_md, ctrl_md) -> by
             e = _sub(en, "ssc", "Enumeration", name=name)
             for it in enums[name].items:
                 _sub(e, "ssc", "Item", name=it.name, value=int(it.value))
-    _units(root, (plant_md, ctrl_md), units)
+    mds = (plant_md, ctrl_md) + ((guidance_md,) if guided else ())
+    _units(root, mds, units)
     exp = _sub(root, "ssd", "DefaultExperiment", startTime=repr(START), stopTime=repr(STOP))
     ann = _sub(_sub(exp, "ssd", "Annotations"), "ssc", "Annotation", type=MASTER_ANNOTATION)
     _sub(ann, "odin", "Master", stepSize=repr(STEP), algorithm=(
-        "docs/interface.md: for k = 0..N, t_k = start + k h (computed): plant eta_meas, nu_meas -> "
-        "ctrl; ctrl u -> plant; doStep(t_k, h) on plant, then on ctrl"))
+        "docs/interface.md: for k = 0..N, t_k = start + k h (computed): "
+        + ("guidance eta_d, eta_d_dot, eta_d_ddot -> ctrl; " if guided else "")
+        + "plant eta_meas, nu_meas -> ctrl; ctrl u -> plant; doStep(t_k, h) on plant, then on ctrl"
+        + (", then on guidance" if guided else "")))
     return _xml(root)
 
 
-def case_parameters(case: int, plant_md, ctrl_md, seed: int = 1) -> list[tuple[str, object, str]]:
-    """(hierarchical name, value, FMU variable) of a case's parameter set, in file order."""
+def case_parameters(case, plant_md, ctrl_md, seed: int = 1,
+                    guidance_md=None) -> list[tuple[str, object, str]]:
+    """(hierarchical name, value, FMU variable) of a variant's parameter set, in file order.
+    GUIDED: Case 1, `reference = 2`, and the guidance's start values (the paper's helix)."""
     ctrl = {v.name: v for v in ctrl_md.modelVariables}
     plant = {v.name: v for v in plant_md.modelVariables}
-    values = {p: CASES[case].get(p, ctrl[p].start) for p in CTRL_PARAMETERS}
-    values["method"] = CASES[case].get("method", 1)
-    unknown = set(CASES[case]) - set(CTRL_PARAMETERS)
+    cvalues = CASES[1 if case == GUIDED else case]
+    values = {p: cvalues.get(p, ctrl[p].start) for p in CTRL_PARAMETERS}
+    values["method"] = cvalues.get("method", 1)
+    unknown = set(cvalues) - set(CTRL_PARAMETERS)
     if unknown:
         raise ValueError(f"CASES[{case}] sets {sorted(unknown)}, not in CTRL_PARAMETERS")
     out = [(f"{PLANT}.noise_seed", seed, plant["noise_seed"])]
     out += [(f"{CTRL}.{p}", values[p], ctrl[p]) for p in CTRL_PARAMETERS]
+    if case == GUIDED:
+        if guidance_md is None:
+            raise ValueError("the guided variant needs the guidance FMU's model description")
+        guidance = {v.name: v for v in guidance_md.modelVariables}
+        out.append((f"{CTRL}.reference", 2, ctrl["reference"]))
+        out += [(f"{GUIDANCE}.{p}", guidance[p].start, guidance[p]) for p in GUIDANCE_PARAMETERS]
     return out
 
 
-def ssv_xml(case: int, component: str, plant_md, ctrl_md) -> bytes:
-    """One component's parameter set of a case, with the FMU's own variable names."""
+def ssv_xml(case, component: str, plant_md, ctrl_md, guidance_md=None) -> bytes:
+    """One component's parameter set of a variant, with the FMU's own variable names."""
+    if case == GUIDED:
+        description = ("Guided: paper Case 1 (the controller's defaults) with reference = 2, the "
+                       "reference from the guidance component (the paper's helix, its defaults)")
+    elif case == 1:
+        description = "paper Case 1 (the controller's defaults)"
+    else:
+        description = f"paper Case {case}: Case 1 with " + ", ".join(
+            f"{k} = {v:g}" for k, v in CASES[case].items())
     root = ET.Element(_q("ssv", "ParameterSet"), {
-        "version": "1.0", "name": f"Case{case}_{component}",
-        "description": ("paper Case 1 (the controller's defaults)" if case == 1 else
-                        f"paper Case {case}: Case 1 with " + ", ".join(
-                            f"{k} = {v:g}" for k, v in CASES[case].items())),
+        "version": "1.0", "name": f"{label(case)}_{component}", "description": description,
         "generationTool": GENERATION_TOOL})
     params = _sub(root, "ssv", "Parameters")
-    for name, value, v in case_parameters(case, plant_md, ctrl_md):
+    for name, value, v in case_parameters(case, plant_md, ctrl_md, guidance_md=guidance_md):
         owner, _, bare = name.partition(".")
         if owner != component:
             continue
@@ -219,20 +265,25 @@ def _zip_info(name: str) -> zipfile.ZipInfo:
     return zi
 
 
-def build(out=None, plant_fmu=None, ctrl_fmu=None) -> Path:
-    """Write the .ssp (default dist/OdinClosedLoop.ssp) from the two FMUs (default dist/)."""
+def build(out=None, plant_fmu=None, ctrl_fmu=None, guidance_fmu=None) -> Path:
+    """Write the .ssp (default dist/OdinClosedLoop.ssp) from the three FMUs (default dist/;
+    the guidance FMU by default beside the plant FMU)."""
     out = Path(out or default_ssp())
     plant_fmu, ctrl_fmu = Path(plant_fmu or paths.fmu_paths()[0]), Path(ctrl_fmu or paths.fmu_paths()[1])
-    pbytes, cbytes = plant_fmu.read_bytes(), ctrl_fmu.read_bytes()  # one read: a consistent copy
+    guidance_fmu = Path(guidance_fmu or paths.guidance_path(plant_fmu.parent))
+    fmus = (plant_fmu, ctrl_fmu, guidance_fmu)
+    data = [f.read_bytes() for f in fmus]  # one read: a consistent copy
     with tempfile.TemporaryDirectory() as d:
-        pf, cf = Path(d) / plant_fmu.name, Path(d) / ctrl_fmu.name
-        pf.write_bytes(pbytes)
-        cf.write_bytes(cbytes)
-        pmd, cmd = read_model_description(str(pf)), read_model_description(str(cf))
-    entries = [(variant(c), ssd_xml(c, plant_fmu, ctrl_fmu, pmd, cmd)) for c in sorted(CASES)]
-    entries += [(ssv_entry(c, comp), ssv_xml(c, comp, pmd, cmd))
-                for c in sorted(CASES) for comp in (PLANT, CTRL)]
-    entries += [(fmu_entry(plant_fmu), pbytes), (fmu_entry(ctrl_fmu), cbytes)]
+        mds = []
+        for f, b in zip(fmus, data):
+            (Path(d) / f.name).write_bytes(b)
+            mds.append(read_model_description(str(Path(d) / f.name)))
+    pmd, cmd, gmd = mds
+    entries = [(variant(c), ssd_xml(c, plant_fmu, ctrl_fmu, pmd, cmd, guidance_fmu, gmd))
+               for c in VARIANTS]
+    entries += [(ssv_entry(c, comp), ssv_xml(c, comp, pmd, cmd, gmd))
+                for c in VARIANTS for comp in components(c)]
+    entries += [(fmu_entry(f), b) for f, b in zip(fmus, data)]
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_name(out.name + ".tmp")
     with zipfile.ZipFile(tmp, "w") as zf:

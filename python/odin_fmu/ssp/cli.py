@@ -12,9 +12,9 @@ import numpy as np
 from .. import master, paths
 from ..master import CASES
 from .build import build
-from .layout import PLANT, STEP, STOP, default_ssp, variant
+from .layout import GUIDED, PLANT, STEP, STOP, default_ssp, variant
 from .read import SCHEMA_OF, read, schema_dir, validate
-from .run import SspSim, bitwise_equal, fmpy_compare, fmpy_run
+from .run import SspSim, bitwise_equal, fmpy_compare, fmpy_run, fmpy_scheme
 
 
 def add_arguments(ap: argparse.ArgumentParser) -> argparse.ArgumentParser:
@@ -35,6 +35,9 @@ def add_arguments(ap: argparse.ArgumentParser) -> argparse.ArgumentParser:
         if name == "run":
             r.add_argument("--seed", type=int, default=None, help="instead of plant.noise_seed")
             r.add_argument("--ssd", default=None, help="an .ssd entry instead of --case")
+            r.add_argument("--guided", action="store_true",
+                           help=f"the variant {variant(GUIDED)} (Case 1, the reference from the "
+                                "guidance FMU)")
             r.add_argument("--compare", action="store_true",
                            help="also run odin_fmu.run(case, seed) and compare bitwise")
     return ap
@@ -66,10 +69,12 @@ def ssp_command(a: argparse.Namespace) -> int:
                 print(f"    {e}")
         return 0 if not any(res.values()) else 1
     if a.ssp_cmd == "run":
-        with SspSim(a.ssp, case=None if a.ssd else a.case, ssd=a.ssd or "SystemStructure.ssd") as s:
+        case = GUIDED if a.guided else a.case
+        with SspSim(a.ssp, case=None if a.ssd else case, ssd=a.ssd or "SystemStructure.ssd") as s:
             spec = s.spec
+            guidance = f", guidance = {s.guidance_name}" if s.guidance_name else ""
             print(f"{a.ssp}:{spec.ssd} ({spec.name}): plant = {s.plant_name}, controller = "
-                  f"{s.ctrl_name}, {len(spec.connections)} connections = CoSim's wiring")
+                  f"{s.ctrl_name}{guidance}, {len(spec.connections)} connections = CoSim's wiring")
             print(f"  arguments from the bindings: {s.arguments}")
             if spec.ignored:
                 print(f"  ignored (no such element): {spec.ignored}")
@@ -78,11 +83,14 @@ def ssp_command(a: argparse.Namespace) -> int:
         print(f"  eta(t_end) = {np.array2string(res.eta[-1], precision=4)}")
         if a.compare:
             stop, step = float(res.t[-1]), a.step or spec.step or STEP
-            ref = master.run(case=a.case, seed=res.seed, stop=stop, step=step)
+            guidance = paths.guidance_path() if s.guidance_name else None
+            ref = master.run(case=1 if a.guided else a.case, seed=res.seed, stop=stop, step=step,
+                             guidance_fmu=guidance)
             bad = bitwise_equal(res, ref)
-            print(f"  master odin_fmu.run(case={a.case}, seed={res.seed}, stop={stop:g}, "
-                  f"step={step:g}) on {paths.dist_dir()}: "
-                  + ("bitwise equal (t and every output of both FMUs)" if not bad
+            print(f"  master odin_fmu.run(case={1 if a.guided else a.case}, seed={res.seed}, "
+                  f"stop={stop:g}, step={step:g}{', guidance_fmu' if guidance else ''}) on "
+                  f"{paths.dist_dir()}: "
+                  + ("bitwise equal (t and every output of every FMU)" if not bad
                      else f"DIFFERENT: {bad}"))
             return 0 if not bad else 1
         return 0
@@ -98,6 +106,18 @@ def ssp_command(a: argparse.Namespace) -> int:
         print(f"fmpy.ssp.simulate_ssp: {len(fm)} rows, time {fm['time'][0]:g}..{fm['time'][-1]:.17g}")
         for k, x in fmpy_compare(fm, ref).items():
             print(f"  {k}: {x}")
+        if a.case == 1:  # fmpy's own run is the package's Case 1 without bindings
+            same = lambda x: all(np.array_equal(x[n], fm[n]) for n in x.dtype.names if n != "time")  # noqa: E731
+            mine = fmpy_scheme(a.ssp, 1, stop, step, times="computed")
+            print("  fmpy's scheme on odin_fmu's Slaves at t_k = k h: "
+                  + ("bitwise fmpy" if same(mine) else "DIFFERENT from fmpy")
+                  + " (its summed times change nothing)")
+            started = fmpy_scheme(a.ssp, 1, stop, step, start="outputs")
+            eta = np.stack([started[f"{PLANT}.eta[{i}]"] for i in range(1, 7)], axis=1)
+            n = min(len(eta), len(ref.t) - 1)
+            print("  the same scheme started from the FMUs' outputs instead of zeros: "
+                  + ("bitwise the master" if np.array_equal(eta[:n], ref.eta[1:n + 1]) else "DIFFERENT")
+                  + " (the zero start is the whole difference)")
         return 0
     return 2
 

@@ -1,6 +1,10 @@
 """Names shared by building, reading and running the SSP package: XML namespaces, the
 archive's entries, the system and component names, the connectors of the public interface
 (docs/interface.md), the default experiment.
+
+A variant of the package is a case number (1, 2: the paper's cases, plant and controller) or
+`GUIDED` (Case 1 with a third component, the guidance FMU, supplying the controller's
+reference, `reference = 2`).
 """
 from __future__ import annotations
 
@@ -18,7 +22,9 @@ for _p, _u in NS.items():
     ET.register_namespace(_p, _u)
 
 SYSTEM = "OdinClosedLoop"
-PLANT, CTRL = "plant", "ctrl"
+PLANT, CTRL, GUIDANCE = "plant", "ctrl", "guidance"
+GUIDED = "Guided"
+"""The variant whose reference comes from the guidance component (`Guided.ssd`)."""
 FMU_MIME = "application/x-fmu-sharedlibrary"
 SSV_MIME = "application/x-ssp-parameter-set"
 MASTER_ANNOTATION = "org.odin-fmu.master"
@@ -33,16 +39,39 @@ CTRL_PARAMETERS = ["rho_init", "rho_final", "t_converge", "theta_t", "epsilon", 
                    "method"]
 CTRL_CONNECTORS = ([("eta_meas", "input"), ("nu_meas", "input"), ("u", "output")]
                    + [(p, "parameter") for p in CTRL_PARAMETERS])
+# Guided: the controller also takes the reference inputs and `reference`; the guidance
+# component publishes the reference (docs/interface.md, the guidance FMU).
+REFERENCE_WIRING = [("eta_d", "eta_d_in"), ("eta_d_dot", "eta_d_dot_in"), ("eta_d_ddot", "eta_d_ddot_in")]
+GUIDED_CTRL_CONNECTORS = (CTRL_CONNECTORS[:3] + [(i, "input") for _, i in REFERENCE_WIRING]
+                          + [(p, "parameter") for p in CTRL_PARAMETERS + ["reference"]])
+GUIDANCE_PARAMETERS = ["radius", "omega", "heave_rate"]
+GUIDANCE_CONNECTORS = ([(o, "output") for o, _ in REFERENCE_WIRING]
+                       + [(p, "parameter") for p in GUIDANCE_PARAMETERS])
+VARIANTS = (1, 2, GUIDED)
+"""Every variant the package holds, in archive order."""
 
 
-def variant(case: int) -> str:
-    """The .ssd entry of a case: Case 1 is the default SystemStructure.ssd."""
+def variant(case) -> str:
+    """The .ssd entry of a variant: Case 1 is the default SystemStructure.ssd, Case N is
+    CaseN.ssd, GUIDED is Guided.ssd."""
+    if case == GUIDED:
+        return f"{GUIDED}.ssd"
     return "SystemStructure.ssd" if case == 1 else f"Case{case}.ssd"
 
 
-def ssv_entry(case: int, component: str) -> str:
-    """The parameter set of one component in one case, bound on that component."""
-    return f"resources/Case{case}_{component}.ssv"
+def label(case) -> str:
+    """`Case1`, `Case2`, `Guided`: the prefix of a variant's parameter sets."""
+    return GUIDED if case == GUIDED else f"Case{case}"
+
+
+def components(case) -> tuple[str, ...]:
+    """The components of a variant."""
+    return (PLANT, CTRL, GUIDANCE) if case == GUIDED else (PLANT, CTRL)
+
+
+def ssv_entry(case, component: str) -> str:
+    """The parameter set of one component in one variant, bound on that component."""
+    return f"resources/{label(case)}_{component}.ssv"
 
 
 def fmu_entry(fmu: Path) -> str:

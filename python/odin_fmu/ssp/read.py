@@ -115,8 +115,8 @@ def _bindings(zf, ssd: str, element) -> list[tuple[str, str, str]]:
 
 
 def read(ssp=None, ssd: str = "SystemStructure.ssd") -> SystemSpec:
-    """Parse one .ssd of a package (only the flat two-FMU systems `build` writes: components
-    of FMUs in the archive, no sub-systems, no system connectors, no mappings)."""
+    """Parse one .ssd of a package (only the flat systems `build` writes: components of FMUs
+    in the archive, no sub-systems, no system connectors, no mappings)."""
     with zipfile.ZipFile(ssp or default_ssp()) as zf:
         root = ET.fromstring(zf.read(ssd))
         system = root.find("ssd:System", NS)

@@ -1,20 +1,29 @@
 """Running an SSP package on odin_fmu's master (`SspSim`, `run`), and on fmpy's own SSP
-master for comparison (`fmpy_run`, `fmpy_compare`).
+master for comparison (`fmpy_run`, `fmpy_scheme`, `fmpy_compare`).
 
 `fmpy.ssp.simulation.simulate_ssp` (fmpy 0.3.32) runs the package too (after validating
-SystemStructure.ssd and the .ssv against the same XSDs), but it is a different master and
-does not reproduce ours (see `fmpy_run`, `fmpy_compare` and `python examples/ssp.py fmpy`):
-it ignores the .ssd's ParameterBindings (values only through its `parameter_set` argument)
-and the variants; it starts every connector at 0.0 instead of reading the FMUs' outputs, so
-step 0 runs the plant with u = 0 and the controller with eta_meas = nu_meas = 0; it is a
-Jacobi scheme (per component: set its inputs from the last exchange, doStep, read its
-outputs; the connections are applied after both stepped), so the plant gets the u the
-controller computed in the previous step from eta_meas(t_{k-1}) instead of u(t_k) from
-eta_meas(t_k) (our controller has direct feedthrough); it sums its time
-(`time += step_size`, `while time < stop_time`) where ours computes t_k = k h, which for 10 s
-gives 1001 steps ending at 10.01 s (and 10000 for 100 s); it calls setupExperiment without a
-stop time; it labels the outputs read after doStep(t, h) with t. (Its set_value also turns
-every Boolean parameter into true, `value != 0.0` on the string; no .ssv here has one.)
+SystemStructure.ssd and the .ssv against the same XSDs), but with another coupling scheme than
+docs/interface.md's, so it cannot give our master's closed loop (tests/python/test_three_masters.py
+measures how far apart the two are). Read from fmpy/ssp/simulation.py:
+
+- every connector starts at 0.0 (`connector.value = 0.0`, then `set_value` on every input
+  before the first doStep): step 0 runs the plant with u = 0 and the controller with
+  eta_meas = nu_meas = 0; no start value of the SSD or the FMUs can change that;
+- it is a Jacobi scheme: per component, in element order, set its inputs from the last
+  exchange, doStep, read its outputs; the connections are applied after all stepped. So the
+  plant gets the u the controller computed before its previous step, from eta_meas(t_{k-1}),
+  instead of u(t_k) from eta_meas(t_k); our controller has direct feedthrough, as it must
+  (docs/interface.md), so this is a one-step delay in the loop, not a rounding;
+- it ignores the .ssd's ParameterBindings (values only through its `parameter_set` argument,
+  with hierarchical names) and reads only SystemStructure.ssd. Case 1 needs no bindings (its
+  values are every FMU's start values), so for Case 1 this costs nothing;
+- it sums its time (`time += step_size`, `while time < stop_time`): for 10 s that is 1001
+  steps ending at 10.01 s (and 10000 for 100 s). The FMUs step from their own clocks, so the
+  summed times change nothing: `fmpy_scheme`, the same scheme written out on odin_fmu's
+  Slaves with computed times t_k = k h, gives fmpy's result bit for bit;
+- it calls setupExperiment without a stop time, and labels the outputs read after
+  doStep(t, h) with t. (Its set_value also turns every Boolean parameter into true,
+  `value != 0.0` on the string; no .ssv here has one.)
 """
 from __future__ import annotations
 
@@ -28,14 +37,25 @@ import numpy as np
 
 from ..master import CoSim, Result
 from ..slave import split_name
-from .layout import CTRL, FMU_MIME, PLANT, STEP, default_ssp, ssv_entry, variant
+from .layout import (
+    CTRL,
+    FMU_MIME,
+    GUIDANCE,
+    PLANT,
+    REFERENCE_WIRING,
+    STEP,
+    default_ssp,
+    ssv_entry,
+    variant,
+)
 from .read import Component, SystemSpec, _value, read
 
 
 # ============================================================================ running
-def cosim_wiring(cs: CoSim, plant: str = PLANT, ctrl: str = CTRL) -> set:
+def cosim_wiring(cs: CoSim, plant: str = PLANT, ctrl: str = CTRL, guidance: str = GUIDANCE) -> set:
     """The connections CoSim's master makes, read off its value-reference tables: the first
-    n_meas plant outputs it reads go to `c_meas_vr`, the first n_u controller outputs to `p_u_vr`."""
+    n_meas plant outputs it reads go to `c_meas_vr`, the first n_u controller outputs to
+    `p_u_vr`, and a guidance's outputs to `c_ref_vr`."""
     p_name = {v.valueReference: v.name for v in cs.plant.md.modelVariables}
     c_name = {v.valueReference: v.name for v in cs.ctrl.md.modelVariables}
     out = set()
@@ -43,26 +63,38 @@ def cosim_wiring(cs: CoSim, plant: str = PLANT, ctrl: str = CTRL) -> set:
         out.add((plant, v.name, ctrl, c_name[vr]))
     for v, vr in zip(cs.c_real.vars[:cs.n_u], cs.p_u_vr):
         out.add((ctrl, v.name, plant, p_name[vr]))
+    if cs.guidance is not None:
+        for v, vr in zip(cs.g_ref.vars, cs.c_ref_vr):
+            out.add((guidance, v.name, ctrl, c_name[vr]))
     return out
 
 
-def _roles(spec: SystemSpec) -> tuple[str, str]:
-    """(plant, controller) component names: the plant is the element the commands `u[j]`
-    (docs/interface.md's names) flow into."""
-    if len(spec.components) != 2:
-        raise ValueError(f"{spec.ssd}: {len(spec.components)} components, the master couples 2")
-    ends = {ee for _, _, ee, ec in spec.connections if split_name(ec)[0] == "u"}
-    if len(ends) != 1:
-        raise ValueError(f"{spec.ssd}: cannot tell the plant (u[j] connections end at {ends})")
-    (plant,) = ends
-    (ctrl,) = set(spec.components) - {plant}
-    return plant, ctrl
+def _roles(spec: SystemSpec) -> tuple[str, str, str | None]:
+    """(plant, controller, guidance or None) component names: the plant is the element the
+    commands `u[j]` (docs/interface.md's names) flow into, the controller the one they come
+    from, a guidance the element whose outputs flow into the controller's reference inputs."""
+    if len(spec.components) not in (2, 3):
+        raise ValueError(f"{spec.ssd}: {len(spec.components)} components, the master couples 2 or 3")
+    u = {(se, ee) for se, _, ee, ec in spec.connections if split_name(ec)[0] == "u"}
+    if len(u) != 1:
+        raise ValueError(f"{spec.ssd}: cannot tell the plant (u[j] connections {sorted(u)})")
+    ((ctrl, plant),) = u
+    inputs = {i for _, i in REFERENCE_WIRING}
+    g = {se for se, _, ee, ec in spec.connections if ee == ctrl and split_name(ec)[0] in inputs}
+    if len(g) > 1 or (len(spec.components) == 3) != bool(g):
+        raise ValueError(f"{spec.ssd}: cannot tell the guidance (reference inputs fed by {sorted(g)})")
+    guidance = next(iter(g), None)
+    if set(spec.components) != {plant, ctrl} | ({guidance} if guidance else set()):
+        raise ValueError(f"{spec.ssd}: components {sorted(spec.components)} are not plant "
+                         f"{plant!r}, controller {ctrl!r} and guidance {guidance!r}")
+    return plant, ctrl, guidance
 
 
-def _check(spec: SystemSpec, cs: CoSim, plant: str, ctrl: str) -> None:
+def _check(spec: SystemSpec, cs: CoSim, plant: str, ctrl: str, guidance: str | None = None) -> None:
     """Components are co-simulation FMUs; connectors match the FMU variables (name, causality,
     type); the connections are exactly CoSim's wiring."""
-    for role, slave in ((plant, cs.plant), (ctrl, cs.ctrl)):
+    roles = [(plant, cs.plant), (ctrl, cs.ctrl)] + ([(guidance, cs.guidance)] if guidance else [])
+    for role, slave in roles:
         comp = spec.components[role]
         if comp.type != FMU_MIME or comp.implementation not in ("any", "CoSimulation"):
             raise ValueError(f"{role}: type {comp.type}, implementation {comp.implementation}")
@@ -79,19 +111,21 @@ def _check(spec: SystemSpec, cs: CoSim, plant: str, ctrl: str) -> None:
             c = spec.components.get(e, Component("", "", "", "", {})).connectors.get(n)
             if c is None or c.kind != kind:
                 raise ValueError(f"connection {se}.{sc} -> {ee}.{ec}: {e}.{n} is no {kind} connector")
-    want, have = cosim_wiring(cs, plant, ctrl), set(spec.connections)
+    want, have = cosim_wiring(cs, plant, ctrl, guidance or GUIDANCE), set(spec.connections)
     if len(spec.connections) != len(have) or want != have:
         raise ValueError(f"{spec.ssd}: the connections are not the master's wiring: "
                          f"missing {sorted(want - have)}, extra {sorted(have - want)}")
 
 
-def _arguments(spec: SystemSpec, cs: CoSim, plant: str, ctrl: str) -> dict:
+def _arguments(spec: SystemSpec, cs: CoSim, plant: str, ctrl: str, guidance: str | None = None) -> dict:
     """The bound parameter values as CoSim.run arguments."""
-    pp = {n: _value(cs.plant.vars[n], t, v) for n, (t, v) in spec.parameters[plant].items()
-          if _known(cs.plant, n, plant)}
-    cp = {n: _value(cs.ctrl.vars[n], t, v) for n, (t, v) in spec.parameters[ctrl].items()
-          if _known(cs.ctrl, n, ctrl)}
+    def bound(slave, role):
+        return {n: _value(slave.vars[n], t, v) for n, (t, v) in spec.parameters[role].items()
+                if _known(slave, n, role)}
+    pp, cp = bound(cs.plant, plant), bound(cs.ctrl, ctrl)
     out = dict(plant_params=pp, ctrl_params=cp)
+    if guidance is not None:
+        out["guidance_params"] = bound(cs.guidance, guidance)
     if "noise_seed" in pp:
         out["seed"] = pp.pop("noise_seed")
     if "method" in cp:
@@ -107,8 +141,8 @@ def _known(slave, name: str, role: str) -> bool:
 
 class SspSim:
     """One .ssd of a package on odin_fmu's master: the FMUs taken from the archive (one
-    CoSim, reused between runs), the wiring checked against CoSim's, parameters from the
-    bindings.
+    CoSim, reused between runs; with a guidance component, CoSim with that guidance FMU), the
+    wiring checked against CoSim's, parameters from the bindings.
 
         with SspSim("dist/OdinClosedLoop.ssp", ssd="Case2.ssd") as s:
             res = s.run(stop=10.0)
@@ -118,20 +152,23 @@ class SspSim:
         self.ssp = Path(ssp or default_ssp())
         self.spec = read(self.ssp, variant(case) if case is not None else ssd)
         self.case = case
-        self.plant_name, self.ctrl_name = _roles(self.spec)
-        pc, cc = self.spec.components[self.plant_name], self.spec.components[self.ctrl_name]
+        self.plant_name, self.ctrl_name, self.guidance_name = _roles(self.spec)
+        comps = [self.spec.components[n] for n in (self.plant_name, self.ctrl_name, self.guidance_name)
+                 if n is not None]
         with tempfile.TemporaryDirectory(prefix="odin_ssp_") as d, zipfile.ZipFile(self.ssp) as zf:
             files = []
-            for comp in (pc, cc):
+            for comp in comps:
                 f = Path(d) / f"{comp.name}_{posixpath.basename(comp.source)}"
                 f.write_bytes(zf.read(comp.source))
                 files.append(f)
             self.fmu_sha256 = {c.source: hashlib.sha256(f.read_bytes()).hexdigest()
-                               for c, f in zip((pc, cc), files)}
-            self.cosim = CoSim(*files)  # Slave extracts each FMU right away
+                               for c, f in zip(comps, files)}
+            # Slave extracts each FMU right away
+            self.cosim = CoSim(files[0], files[1], guidance_fmu=files[2] if len(files) > 2 else None)
         try:
-            _check(self.spec, self.cosim, self.plant_name, self.ctrl_name)
-            self.arguments = _arguments(self.spec, self.cosim, self.plant_name, self.ctrl_name)
+            names = (self.plant_name, self.ctrl_name, self.guidance_name)
+            _check(self.spec, self.cosim, *names)
+            self.arguments = _arguments(self.spec, self.cosim, *names)
         except Exception:
             self.cosim.close()
             raise
@@ -151,6 +188,8 @@ class SspSim:
         a = dict(self.arguments)
         a["plant_params"] = {**a["plant_params"], **kw.pop("plant_params", {})}
         a["ctrl_params"] = {**a["ctrl_params"], **kw.pop("ctrl_params", {})}
+        if "guidance_params" in a or "guidance_params" in kw:
+            a["guidance_params"] = {**a.get("guidance_params", {}), **kw.pop("guidance_params", {})}
         if seed is not None:
             a["seed"] = seed
         res = self.cosim.run(case=None, start=self.spec.start if start is None else start,
@@ -160,17 +199,17 @@ class SspSim:
         return res
 
 
-def run(ssp=None, case: int = 1, ssd: str | None = None, **kw) -> Result:
-    """One run of a package variant (`case` picks SystemStructure.ssd / CaseN.ssd, `ssd` names
-    one) on odin_fmu's master."""
+def run(ssp=None, case=1, ssd: str | None = None, **kw) -> Result:
+    """One run of a package variant (`case` picks SystemStructure.ssd / CaseN.ssd / Guided.ssd
+    with `case=GUIDED`, `ssd` names one) on odin_fmu's master."""
     with SspSim(ssp, case=None if ssd else case, ssd=ssd or "SystemStructure.ssd") as s:
         return s.run(**kw)
 
 
 def bitwise_equal(a: Result, b: Result) -> list[str]:
-    """Names of the arrays that differ (empty: every output of both FMUs and t are ==)."""
+    """Names of the arrays that differ (empty: every output of every FMU and t are ==)."""
     bad = [] if (a.t.shape == b.t.shape and np.array_equal(a.t, b.t)) else ["t"]
-    for side in ("plant", "ctrl"):
+    for side in ("plant", "ctrl", "guidance"):
         x, y = getattr(a, side), getattr(b, side)
         if set(x) != set(y):
             bad.append(f"{side} outputs {sorted(set(x) ^ set(y))}")
@@ -181,15 +220,19 @@ def bitwise_equal(a: Result, b: Result) -> list[str]:
 
 
 # ============================================================================ fmpy.ssp
-def fmpy_run(ssp=None, case: int = 1, stop: float = 10.0, step: float = STEP):
+def fmpy_run(ssp=None, case: int = 1, stop: float = 10.0, step: float = STEP,
+             bindings: bool = True):
     """fmpy's own SSP simulation (fmpy.ssp.simulation.simulate_ssp). It reads only
-    SystemStructure.ssd and ignores its ParameterBindings, so the case's two .ssv files are read
-    with fmpy's read_ssv and passed as one `parameter_set` with hierarchical names (`ctrl.k1`
-    is what its set_parameters expects). Returns fmpy's structured array (columns
+    SystemStructure.ssd and ignores its ParameterBindings, so with `bindings` the case's two
+    .ssv files are read with fmpy's read_ssv and passed as one `parameter_set` with
+    hierarchical names (`ctrl.k1` is what its set_parameters expects); without, fmpy runs the
+    FMUs' start values (which are Case 1). Returns fmpy's structured array (columns
     `plant.eta[1]`, ...)."""
     from fmpy.ssp.simulation import simulate_ssp
     from fmpy.ssp.ssd import read_ssv
     ssp = str(ssp or default_ssp())
+    if not bindings:
+        return simulate_ssp(ssp, start_time=0.0, stop_time=stop, step_size=step)
     sets = {comp: read_ssv(ssp, resource=ssv_entry(case, comp)) for comp in (PLANT, CTRL)}
     for comp, s in sets.items():
         for p in s.parameters:
@@ -197,6 +240,82 @@ def fmpy_run(ssp=None, case: int = 1, stop: float = 10.0, step: float = STEP):
     ps = sets[CTRL]
     ps.parameters = sets[PLANT].parameters + sets[CTRL].parameters
     return simulate_ssp(ssp, start_time=0.0, stop_time=stop, step_size=step, parameter_set=ps)
+
+
+def fmpy_steps(start: float, stop: float, step: float) -> list[float]:
+    """fmpy's communication points: `time = start; while time < stop: ...; time += step`."""
+    out, t = [], start
+    while t < stop:
+        out.append(t)
+        t += step
+    return out
+
+
+def fmpy_scheme(ssp=None, case=1, stop: float = 10.0, step: float = STEP, times: str = "computed",
+                start: str = "zero") -> np.ndarray:
+    """fmpy.ssp's coupling scheme (see the module doc) written out on odin_fmu's Slaves, for
+    one variant of a package, with no parameter bindings (as fmpy): as many steps as fmpy takes
+    (`fmpy_steps`), at fmpy's summed times (`times="summed"`) or at t_k = k h ("computed").
+    `start="zero"` starts every connector at 0.0 as fmpy does; "outputs" (not fmpy) first
+    exchanges the FMUs' outputs at the start time, in element order, twice (so the controller's
+    first u is computed from the plant's first measurement). Returns a structured array like
+    fmpy's: `time` and a column `<component>.<connector>` per Real input and output."""
+    if times not in ("computed", "summed") or start not in ("zero", "outputs"):
+        raise ValueError(f"times = {times!r}, start = {start!r}")
+    from ..slave import Slave
+    spec = read(ssp or default_ssp(), variant(case))
+    summed = fmpy_steps(spec.start, stop, step)
+    ts = summed if times == "summed" else [spec.start + k * step for k in range(len(summed))]
+    names = list(spec.components)
+    with tempfile.TemporaryDirectory(prefix="odin_fmpy_") as d, zipfile.ZipFile(ssp or default_ssp()) as zf:
+        slaves = {}
+        for n in names:
+            f = Path(d) / f"{n}_{posixpath.basename(spec.components[n].source)}"
+            f.write_bytes(zf.read(spec.components[n].source))
+            slaves[n] = Slave(f, n)
+    try:
+        ports = {n: {k: [c.name for c in spec.components[n].connectors.values()
+                         if c.kind == k and c.type == "Real"] for k in ("input", "output")}
+                 for n in names}
+        vrs = {n: {k: [slaves[n].vars[c].valueReference for c in ports[n][k]] for k in ports[n]}
+               for n in names}
+        value = {(n, c): 0.0 for n in names for k in ports[n] for c in ports[n][k]}
+        for n in names:
+            slaves[n].initialize({}, spec.start, None)  # setupExperiment without a stop time
+
+        def exchange():
+            for se, sc, ee, ec in spec.connections:
+                value[(ee, ec)] = value[(se, sc)]
+
+        def read_outputs(n):
+            for c, x in zip(ports[n]["output"], slaves[n].fmu.getReal(vrs[n]["output"])):
+                value[(n, c)] = x
+
+        def set_inputs(n):
+            if vrs[n]["input"]:
+                slaves[n].fmu.setReal(vrs[n]["input"], [value[(n, c)] for c in ports[n]["input"]])
+
+        if start == "outputs":
+            for _ in range(2):
+                for n in names:
+                    set_inputs(n)
+                    read_outputs(n)
+                exchange()
+        columns = [(n, c) for n in names for k in ("input", "output") for c in ports[n][k]]
+        rows = np.empty((len(ts), 1 + len(columns)))
+        for k, t in enumerate(ts):
+            for n in names:
+                set_inputs(n)
+                slaves[n].fmu.doStep(currentCommunicationPoint=t, communicationStepSize=step)
+                read_outputs(n)
+            exchange()
+            rows[k, 0] = t
+            rows[k, 1:] = [value[col] for col in columns]
+    finally:
+        for sl in slaves.values():
+            sl.free()
+    dtype = [("time", np.float64)] + [(f"{n}.{c}", np.float64) for n, c in columns]
+    return np.rec.fromarrays(rows.T, dtype=dtype).view(np.ndarray)
 
 
 def fmpy_compare(fm, ref: Result) -> dict:
