@@ -3,7 +3,8 @@
     python examples/ssp_package.py                         # dist/OdinClosedLoop.ssp, Case 2, 10 s
     python examples/ssp_package.py --out /tmp/loop.ssp --case 1 --stop 100
 
-The package holds both FMUs, the wiring and the parameters of Cases 1 and 2; running it on
+The package holds the three FMUs, the wiring and the parameters of Cases 1 and 2 (and a
+guided variant, Guided.ssd, whose reference comes from the guidance FMU); running it on
 odin_fmu's master gives bitwise the trajectory of `odin_fmu.run` with the same case and seed.
 """
 import argparse

@@ -393,7 +393,8 @@ mod tests {
             b.metrics
         );
         // A reference difference of at most h^2/2 |eta_d_ddot| = 3.4e-6 m per step, grown by the
-        // noisy, sign-driven loop to about 1 cm (of rho_final = 0.5 m).
+        // noisy, sign-driven loop to 9.7e-3 (in attitude, rad; 1.4e-3 m in position) of
+        // rho_final = 0.5.
         assert!(d < 0.02, "{d:e}");
         assert!((ratios.0 - ratios.1).abs() < 0.05, "{ratios:?}");
     }
