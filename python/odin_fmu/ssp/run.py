@@ -266,14 +266,13 @@ def fmpy_scheme(ssp=None, case=1, stop: float = 10.0, step: float = STEP, times:
     spec = read(ssp or default_ssp(), variant(case))
     summed = fmpy_steps(spec.start, stop, step)
     ts = summed if times == "summed" else [spec.start + k * step for k in range(len(summed))]
-    names = list(spec.components)
-    with tempfile.TemporaryDirectory(prefix="odin_fmpy_") as d, zipfile.ZipFile(ssp or default_ssp()) as zf:
-        slaves = {}
-        for n in names:
-            f = Path(d) / f"{n}_{posixpath.basename(spec.components[n].source)}"
-            f.write_bytes(zf.read(spec.components[n].source))
-            slaves[n] = Slave(f, n)
+    names, slaves, package = list(spec.components), {}, ssp or default_ssp()
     try:
+        with tempfile.TemporaryDirectory(prefix="odin_fmpy_") as d, zipfile.ZipFile(package) as zf:
+            for n in names:
+                f = Path(d) / f"{n}_{posixpath.basename(spec.components[n].source)}"
+                f.write_bytes(zf.read(spec.components[n].source))
+                slaves[n] = Slave(f, n)  # extracts the FMU right away
         ports = {n: {k: [c.name for c in spec.components[n].connectors.values()
                          if c.kind == k and c.type == "Real"] for k in ("input", "output")}
                  for n in names}
