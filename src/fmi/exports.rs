@@ -5,112 +5,32 @@
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
 use super::ModelInfo;
-use super::instance::{CallResult, Failure, INSTANCE_MAGIC, Instance, Snapshot};
-use super::states::Call;
+use super::ffi::{self, slice, slice_mut, text};
+use super::instance::{CallResult, Dialect, Failure, Instance, Logger, Snapshot};
+use super::states::{Call, State};
 use super::types::*;
 use super::variables::Value;
-use std::ffi::{CStr, c_char, c_int};
-use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::ffi::{c_char, c_int};
+use std::panic::catch_unwind;
 
-/// The one guard: a live instance, a legal state for `call`, no panic escaping.
+/// The magic of a live FMI 2.0 instance ("ODINFMU2").
+pub const INSTANCE_MAGIC: u64 = 0x4F44_494E_464D_5532;
+
+/// FMI 2.0's names for the instance: its state names and type names.
+static DIALECT: Dialect = Dialect {
+    magic: INSTANCE_MAGIC,
+    state_name: State::name,
+    type_name: Value::type_name,
+};
+
+/// The one guard of FMI 2.0: [`ffi::guarded`] with this layer's magic and state table.
 fn guarded(
     c: Fmi2Component,
     call: Call,
     function: &str,
     f: impl FnOnce(&mut Instance) -> CallResult,
 ) -> c_int {
-    if c.is_null() {
-        return Status::Error as c_int;
-    }
-    // SAFETY: the host passes a component from fmi2Instantiate; the magic rejects most misuse.
-    let inst = unsafe { &mut *(c as *mut Instance) };
-    if inst.magic != INSTANCE_MAGIC {
-        return Status::Error as c_int;
-    }
-    if !call.legal_in(inst.state()) {
-        let f = Failure::error(format!(
-            "illegal call sequence in state {}",
-            inst.state().name()
-        ));
-        inst.log_failure(function, &f);
-        inst.fail_to(Status::Error);
-        return Status::Error as c_int;
-    }
-    if inst.tracing() {
-        inst.log(Status::Ok, "logCalls", function);
-    }
-    let outcome = catch_unwind(AssertUnwindSafe(|| f(&mut *inst)));
-    match outcome {
-        Ok(Ok(status)) => status as c_int,
-        Ok(Err(failure)) => {
-            inst.log_failure(function, &failure);
-            inst.fail_to(failure.status);
-            failure.status as c_int
-        }
-        Err(panic) => {
-            let why = panic
-                .downcast_ref::<String>()
-                .map(String::as_str)
-                .or_else(|| panic.downcast_ref::<&str>().copied())
-                .unwrap_or("unknown panic");
-            let failure = Failure {
-                status: Status::Fatal,
-                message: format!("internal error: {why}"),
-            };
-            inst.log_failure(function, &failure);
-            inst.fail_to(Status::Fatal);
-            Status::Fatal as c_int
-        }
-    }
-}
-
-/// A C string argument, `None` if NULL or not UTF-8.
-unsafe fn text(s: Fmi2String) -> Option<String> {
-    if s.is_null() {
-        return None;
-    }
-    // SAFETY: a NUL-terminated string from the host.
-    unsafe { CStr::from_ptr(s) }
-        .to_str()
-        .ok()
-        .map(str::to_owned)
-}
-
-/// Checks a host array of `n` elements at `p`: NULL is an error unless `n` is 0, and so is an
-/// implausible length. `Ok(false)` for an empty array (whose pointer is never read).
-fn check_array<T>(p: *const T, n: usize, what: &str) -> Result<bool, Failure> {
-    if n == 0 {
-        return Ok(false);
-    }
-    if p.is_null() {
-        return Err(Failure::error(format!(
-            "{what} is NULL but its length is {n}"
-        )));
-    }
-    if n > (1 << 24) {
-        return Err(Failure::error(format!(
-            "{what} has an implausible length {n}"
-        )));
-    }
-    Ok(true)
-}
-
-/// The host's array as a slice ([`check_array`]'s rules).
-unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Failure> {
-    if !check_array(p, n, what)? {
-        return Ok(&[]);
-    }
-    // SAFETY: the host promises n valid elements.
-    Ok(unsafe { std::slice::from_raw_parts(p, n) })
-}
-
-/// The host's output array as a mutable slice ([`check_array`]'s rules).
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Failure> {
-    if !check_array(p, n, what)? {
-        return Ok(&mut []);
-    }
-    // SAFETY: the host promises n writable elements.
-    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+    ffi::guarded(c, INSTANCE_MAGIC, |s| call.legal_in(s), function, f)
 }
 
 #[unsafe(no_mangle)]
@@ -136,6 +56,25 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
         let names = names.ok_or_else(|| Failure::error("a category is NULL or not UTF-8"))?;
         inst.set_debug_logging(on != FMI2_FALSE, &names)
     })
+}
+
+/// The host's `fmi2CallbackLogger` as the instance's [`Logger`]: always format `"%s"`.
+fn logger(functions: CallbackFunctions) -> Option<Logger> {
+    let log = functions.logger?;
+    let env = functions.component_environment;
+    Some(Box::new(move |name, status, category, message| {
+        // SAFETY: the host gave this logger for this instance; "%s" with one C string argument.
+        unsafe {
+            log(
+                env,
+                name.as_ptr(),
+                status as c_int,
+                category.as_ptr(),
+                c"%s".as_ptr(),
+                message.as_ptr(),
+            )
+        }
+    }))
 }
 
 /// Logs through the host's logger before an instance exists.
@@ -209,7 +148,13 @@ pub unsafe fn instantiate(
             ));
         }
         // The models need no resources: `fmuResourceLocation` is not read.
-        let inst = Instance::new(info, &name, functions, logging_on != FMI2_FALSE);
+        let inst = Instance::new(
+            info,
+            &DIALECT,
+            &name,
+            logger(functions),
+            logging_on != FMI2_FALSE,
+        );
         Box::into_raw(Box::new(inst)) as Fmi2Component
     });
     made.unwrap_or(std::ptr::null_mut())
@@ -217,15 +162,8 @@ pub unsafe fn instantiate(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
-    let mut legal = false;
-    guarded(c, Call::FreeInstance, "fmi2FreeInstance", |_| {
-        legal = true;
-        Ok(Status::Ok)
-    });
-    if legal {
-        // SAFETY: made by Box::into_raw in fmi2Instantiate and checked by the guard.
-        let _ = catch_unwind(|| drop(unsafe { Box::from_raw(c as *mut Instance) }));
-    }
+    let legal = |s| Call::FreeInstance.legal_in(s);
+    unsafe { ffi::free_instance(c, INSTANCE_MAGIC, legal, "fmi2FreeInstance") }
 }
 
 #[unsafe(no_mangle)]
@@ -440,13 +378,8 @@ pub unsafe extern "C" fn fmi2SetString(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> c_int {
-    guarded(c, Call::FmuState, "fmi2GetFMUstate", |inst| {
-        if state.is_null() {
-            return Err(Failure::error("FMUstate is NULL"));
-        }
-        let ptr = inst.get_fmu_state(unsafe { *state } as *mut Snapshot)?;
-        unsafe { *state = ptr as Fmi2FmuState };
-        Ok(Status::Ok)
+    guarded(c, Call::FmuState, "fmi2GetFMUstate", |inst| unsafe {
+        ffi::get_fmu_state(inst, state)
     })
 }
 
@@ -459,13 +392,8 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) 
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> c_int {
-    guarded(c, Call::FmuState, "fmi2FreeFMUstate", |inst| {
-        if state.is_null() {
-            return Err(Failure::error("FMUstate is NULL"));
-        }
-        inst.free_fmu_state(unsafe { *state } as *mut Snapshot)?;
-        unsafe { *state = std::ptr::null_mut() };
-        Ok(Status::Ok)
+    guarded(c, Call::FmuState, "fmi2FreeFMUstate", |inst| unsafe {
+        ffi::free_fmu_state(inst, state)
     })
 }
 
@@ -475,14 +403,12 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     state: Fmi2FmuState,
     size: *mut usize,
 ) -> c_int {
-    guarded(c, Call::FmuState, "fmi2SerializedFMUstateSize", |inst| {
-        if size.is_null() {
-            return Err(Failure::error("size is NULL"));
-        }
-        let bytes = inst.serialize(state as *mut Snapshot)?;
-        unsafe { *size = bytes.len() };
-        Ok(Status::Ok)
-    })
+    guarded(
+        c,
+        Call::FmuState,
+        "fmi2SerializedFMUstateSize",
+        |inst| unsafe { ffi::serialized_size(inst, state, size) },
+    )
 }
 
 #[unsafe(no_mangle)]
@@ -492,17 +418,8 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     out: *mut Fmi2Byte,
     size: usize,
 ) -> c_int {
-    guarded(c, Call::FmuState, "fmi2SerializeFMUstate", |inst| {
-        let bytes = inst.serialize(state as *mut Snapshot)?;
-        if size < bytes.len() {
-            return Err(Failure::error(format!(
-                "buffer of {size} bytes is smaller than the state's {}",
-                bytes.len()
-            )));
-        }
-        let out = unsafe { slice_mut(out as *mut u8, bytes.len(), "serializedState") }?;
-        out.copy_from_slice(&bytes);
-        Ok(Status::Ok)
+    guarded(c, Call::FmuState, "fmi2SerializeFMUstate", |inst| unsafe {
+        ffi::serialize(inst, state, out as *mut u8, size)
     })
 }
 
@@ -513,15 +430,12 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: usize,
     state: *mut Fmi2FmuState,
 ) -> c_int {
-    guarded(c, Call::FmuState, "fmi2DeSerializeFMUstate", |inst| {
-        if state.is_null() {
-            return Err(Failure::error("FMUstate is NULL"));
-        }
-        let data = unsafe { slice(bytes as *const u8, size, "serializedState") }?;
-        let ptr = inst.deserialize(data, unsafe { *state } as *mut Snapshot)?;
-        unsafe { *state = ptr as Fmi2FmuState };
-        Ok(Status::Ok)
-    })
+    guarded(
+        c,
+        Call::FmuState,
+        "fmi2DeSerializeFMUstate",
+        |inst| unsafe { ffi::deserialize(inst, bytes as *const u8, size, state) },
+    )
 }
 
 #[unsafe(no_mangle)]

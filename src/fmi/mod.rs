@@ -9,6 +9,7 @@
 //! body is [`exports::instantiate`]). The rest ([`exports`], `instance`, [`states`], [`xml`]) is the layer's own.
 pub mod encoding;
 pub mod exports;
+pub mod ffi;
 pub(crate) mod instance;
 pub mod params;
 pub mod states;

@@ -1,12 +1,19 @@
-//! One FMU instance: the safe methods behind the C exports. Arguments are checked here, the
-//! calling sequence by the one guard in [`super::exports`]; statuses only worsen.
+//! One FMU instance: the safe methods behind the C exports of both standards. Arguments are
+//! checked here, the calling sequence by each layer's guard ([`super::ffi::guarded`] with the
+//! table of [`super::states`] or [`crate::fmi3::states`]); statuses only worsen.
+//!
+//! The instance is the same for FMI 2.0 and 3.0: what differs is a [`Dialect`] (the
+//! standard's names of states and types, and its instance magic) and the host's logger, which
+//! each layer wraps in a [`Logger`]. The phase of the calling sequence is kept as an FMI 2.0
+//! Co-Simulation [`State`], the finer of the two tables (FMI 3.0 Co-Simulation without Event
+//! Mode has a subset of it, which `fmi3::states` maps).
 use super::states::State;
-use super::types::{CallbackFunctions, Status};
+use super::types::Status;
 use super::variables::{Causality, Store, Value, Variability};
 use super::{LOG_CATEGORIES, Model, ModelInfo};
 use serde::{Deserialize, Serialize};
 use std::collections::HashSet;
-use std::ffi::CString;
+use std::ffi::{CStr, CString};
 
 /// Why a call failed: its status (`Discard`, `Error` or `Fatal`) and a message for the log.
 #[derive(Debug)]
@@ -28,8 +35,19 @@ impl Failure {
 /// A call's outcome: `Ok` or `Warning` (already logged), or a failure to log.
 pub type CallResult = Result<Status, Failure>;
 
-/// Identifies a live instance, so that a stale or foreign pointer is rejected, not used.
-pub const INSTANCE_MAGIC: u64 = 0x4F44_494E_464D_5532; // "ODINFMU2"
+/// What one FMI standard calls things: the layer-specific part of an [`Instance`].
+pub struct Dialect {
+    /// Identifies a live instance of this standard's layer, so that a stale or foreign
+    /// pointer (or an instance of the other standard) is rejected, not used.
+    pub magic: u64,
+    /// The standard's name of a calling-sequence state, for log messages.
+    pub state_name: fn(State) -> &'static str,
+    /// The standard's name of a value's type (`Real` / `Float64`, ...).
+    pub type_name: fn(&Value) -> &'static str,
+}
+
+/// The host's logger as the layer wraps it: (instance name, status, category, message).
+pub type Logger = Box<dyn Fn(&CStr, Status, &CStr, &CStr)>;
 
 mod clock;
 mod snapshot;
@@ -53,7 +71,8 @@ pub struct Instance {
     pub(crate) magic: u64,
     name: CString,
     info: &'static ModelInfo,
-    callbacks: CallbackFunctions,
+    dialect: &'static Dialect,
+    logger: Option<Logger>,
     logging_on: bool,
     categories: [bool; LOG_CATEGORIES.len()],
     core: Core,
@@ -69,15 +88,17 @@ impl Instance {
     /// A new instance in state `instantiated`.
     pub fn new(
         info: &'static ModelInfo,
+        dialect: &'static Dialect,
         name: &str,
-        callbacks: CallbackFunctions,
+        logger: Option<Logger>,
         logging_on: bool,
     ) -> Self {
         let mut inst = Self {
-            magic: INSTANCE_MAGIC,
+            magic: dialect.magic,
             name: CString::new(name.replace('\0', " ")).unwrap_or_default(),
             info,
-            callbacks,
+            dialect,
+            logger,
             logging_on,
             categories: [false; LOG_CATEGORIES.len()],
             core: Self::fresh_core(info),
@@ -112,6 +133,16 @@ impl Instance {
         self.core.state
     }
 
+    /// The model this instance runs.
+    pub fn info(&self) -> &'static ModelInfo {
+        self.info
+    }
+
+    /// The standard's name of the current state.
+    pub fn state_name(&self) -> &'static str {
+        (self.dialect.state_name)(self.core.state)
+    }
+
     /// Moves to a worse state after a failure (statuses only worsen).
     pub fn fail_to(&mut self, status: Status) {
         match status {
@@ -128,7 +159,7 @@ impl Instance {
 
     /// Sends a message to the host's logger if its category is on (errors always).
     pub fn log(&self, status: Status, category: &str, message: &str) {
-        let Some(logger) = self.callbacks.logger else {
+        let Some(logger) = &self.logger else {
             return;
         };
         let on = match status {
@@ -143,17 +174,7 @@ impl Instance {
         }
         let cat = CString::new(category).unwrap_or_default();
         let msg = CString::new(message.replace('\0', " ")).unwrap_or_default();
-        // SAFETY: the host gave this logger for this instance; "%s" with one C string argument.
-        unsafe {
-            logger(
-                self.callbacks.component_environment,
-                self.name.as_ptr(),
-                status as i32,
-                cat.as_ptr(),
-                c"%s".as_ptr(),
-                msg.as_ptr(),
-            );
-        }
+        logger(&self.name, status, &cat, &msg);
     }
 
     /// Logs a failure of `function` under its status category.
@@ -190,7 +211,7 @@ impl Instance {
         Ok(Status::Ok)
     }
 
-    /// `fmi2SetupExperiment`.
+    /// `fmi2SetupExperiment` (in FMI 3.0 part of `fmi3EnterInitializationMode`).
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> CallResult {
         if !start.is_finite() {
             return Err(Failure::error(format!("startTime = {start} is not finite")));
@@ -279,24 +300,28 @@ impl Instance {
         Ok(Status::Ok)
     }
 
-    /// Checks that `vr` is a variable of type `ty`.
-    fn variable(&self, vr: u32, ty: &str) -> Result<&'static super::variables::Variable, Failure> {
+    /// Checks that `vr` is a variable of type `ty` (the standard's name of it).
+    pub fn variable(
+        &self,
+        vr: u32,
+        ty: &str,
+    ) -> Result<&'static super::variables::Variable, Failure> {
         let v = self
             .info
             .variables
             .get(vr as usize)
             .ok_or_else(|| Failure::error(format!("unknown value reference {vr}")))?;
-        if v.start.type_name() != ty {
+        let is = (self.dialect.type_name)(&v.start);
+        if is != ty {
             return Err(Failure::error(format!(
-                "value reference {vr} ({}) is a {}, not a {ty}",
-                v.name,
-                v.start.type_name()
+                "value reference {vr} ({}) is a {is}, not a {ty}",
+                v.name
             )));
         }
         Ok(v)
     }
 
-    /// Reads values of type `ty` (`fmi2GetReal` and friends).
+    /// Reads values of type `ty` (`fmi2GetReal`, `fmi3GetFloat64` and friends).
     pub fn get(&mut self, vrs: &[u32], ty: &str) -> Result<(Status, Vec<Value>), Failure> {
         for &vr in vrs {
             self.variable(vr, ty)?;
@@ -332,7 +357,7 @@ impl Instance {
     pub fn set(&mut self, vrs: &[u32], values: Vec<Value>) -> CallResult {
         let state = self.core.state;
         for (&vr, val) in vrs.iter().zip(&values) {
-            let v = self.variable(vr, val.type_name())?;
+            let v = self.variable(vr, (self.dialect.type_name)(val))?;
             let settable = match (v.causality, v.variability) {
                 (Causality::Input, _) => true,
                 (Causality::Parameter, Variability::Tunable) => true,
@@ -345,7 +370,7 @@ impl Instance {
                 return Err(Failure::error(format!(
                     "{} (value reference {vr}) cannot be set in state {}",
                     v.name,
-                    state.name()
+                    (self.dialect.state_name)(state)
                 )));
             }
             if let Value::Real(x) = val {

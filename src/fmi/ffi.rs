@@ -1,0 +1,234 @@
+//! The C side shared by the FMI 2.0 and 3.0 exports: the guard that every call with an
+//! instance runs through, the checks of the host's pointers and arrays, and the FMU-state
+//! functions, whose C signatures are the same in both standards. Each layer passes its own
+//! instance magic and its own state table ([`super::states`], `fmi3::states`).
+use super::instance::{CallResult, Failure, Instance, Snapshot};
+use super::states::State;
+use super::types::Status;
+use std::ffi::{CStr, c_char, c_int, c_void};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+/// The guard: a live instance of the layer (`magic`), a legal state for the call (`legal`, the
+/// layer's table), no panic escaping. Returns the status as the C enum.
+pub fn guarded(
+    c: *mut c_void,
+    magic: u64,
+    legal: impl FnOnce(State) -> bool,
+    function: &str,
+    f: impl FnOnce(&mut Instance) -> CallResult,
+) -> c_int {
+    if c.is_null() {
+        return Status::Error as c_int;
+    }
+    // SAFETY: the host passes an instance from its layer's instantiate; the magic rejects
+    // most misuse (a freed instance, the other standard's instance, garbage).
+    let inst = unsafe { &mut *(c as *mut Instance) };
+    if inst.magic != magic {
+        return Status::Error as c_int;
+    }
+    if !legal(inst.state()) {
+        let f = Failure::error(format!(
+            "illegal call sequence in state {}",
+            inst.state_name()
+        ));
+        inst.log_failure(function, &f);
+        inst.fail_to(Status::Error);
+        return Status::Error as c_int;
+    }
+    if inst.tracing() {
+        inst.log(Status::Ok, "logCalls", function);
+    }
+    let outcome = catch_unwind(AssertUnwindSafe(|| f(&mut *inst)));
+    match outcome {
+        Ok(Ok(status)) => status as c_int,
+        Ok(Err(failure)) => {
+            inst.log_failure(function, &failure);
+            inst.fail_to(failure.status);
+            failure.status as c_int
+        }
+        Err(panic) => {
+            let why = panic
+                .downcast_ref::<String>()
+                .map(String::as_str)
+                .or_else(|| panic.downcast_ref::<&str>().copied())
+                .unwrap_or("unknown panic");
+            let failure = Failure {
+                status: Status::Fatal,
+                message: format!("internal error: {why}"),
+            };
+            inst.log_failure(function, &failure);
+            inst.fail_to(Status::Fatal);
+            Status::Fatal as c_int
+        }
+    }
+}
+
+/// Frees an instance after the guard found it live and `FreeInstance` legal.
+///
+/// # Safety
+/// `c` came from `Box::into_raw` in the layer's instantiate.
+pub unsafe fn free_instance(
+    c: *mut c_void,
+    magic: u64,
+    legal: impl FnOnce(State) -> bool,
+    function: &str,
+) {
+    let mut ok = false;
+    guarded(c, magic, legal, function, |_| {
+        ok = true;
+        Ok(Status::Ok)
+    });
+    if ok {
+        // SAFETY: made by Box::into_raw in instantiate and checked by the guard.
+        let _ = catch_unwind(|| drop(unsafe { Box::from_raw(c as *mut Instance) }));
+    }
+}
+
+/// A C string argument, `None` if NULL or not UTF-8.
+///
+/// # Safety
+/// `s` is NULL or NUL-terminated.
+pub unsafe fn text(s: *const c_char) -> Option<String> {
+    if s.is_null() {
+        return None;
+    }
+    // SAFETY: a NUL-terminated string from the host.
+    unsafe { CStr::from_ptr(s) }
+        .to_str()
+        .ok()
+        .map(str::to_owned)
+}
+
+/// Checks a host array of `n` elements at `p`: NULL is an error unless `n` is 0, and so is an
+/// implausible length. `Ok(false)` for an empty array (whose pointer is never read).
+fn check_array<T>(p: *const T, n: usize, what: &str) -> Result<bool, Failure> {
+    if n == 0 {
+        return Ok(false);
+    }
+    if p.is_null() {
+        return Err(Failure::error(format!(
+            "{what} is NULL but its length is {n}"
+        )));
+    }
+    if n > (1 << 24) {
+        return Err(Failure::error(format!(
+            "{what} has an implausible length {n}"
+        )));
+    }
+    Ok(true)
+}
+
+/// The host's array as a slice ([`check_array`]'s rules).
+///
+/// # Safety
+/// `p` points to `n` valid elements when it is not NULL.
+pub unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Failure> {
+    if !check_array(p, n, what)? {
+        return Ok(&[]);
+    }
+    // SAFETY: the host promises n valid elements.
+    Ok(unsafe { std::slice::from_raw_parts(p, n) })
+}
+
+/// The host's output array as a mutable slice ([`check_array`]'s rules).
+///
+/// # Safety
+/// `p` points to `n` writable elements when it is not NULL.
+pub unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Failure> {
+    if !check_array(p, n, what)? {
+        return Ok(&mut []);
+    }
+    // SAFETY: the host promises n writable elements.
+    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+}
+
+/// Writes one value to a host output pointer; NULL is an error naming it.
+///
+/// # Safety
+/// `p` is NULL or writable.
+pub unsafe fn put<T>(p: *mut T, value: T, what: &str) -> Result<(), Failure> {
+    if p.is_null() {
+        return Err(Failure::error(format!("{what} is NULL")));
+    }
+    // SAFETY: a writable pointer from the host (checked for NULL).
+    unsafe { *p = value };
+    Ok(())
+}
+
+/// Reads the FMU-state pointer the host passes by address; NULL is an error.
+unsafe fn state_in(state: *mut *mut c_void) -> Result<*mut Snapshot, Failure> {
+    if state.is_null() {
+        return Err(Failure::error("FMUstate is NULL"));
+    }
+    // SAFETY: a readable pointer from the host (checked for NULL).
+    Ok(unsafe { *state } as *mut Snapshot)
+}
+
+/// `fmi2GetFMUstate` / `fmi3GetFMUState`.
+///
+/// # Safety
+/// `state` is NULL or points to a state pointer the host owns.
+pub unsafe fn get_fmu_state(inst: &mut Instance, state: *mut *mut c_void) -> CallResult {
+    let ptr = inst.get_fmu_state(unsafe { state_in(state) }?)?;
+    unsafe { *state = ptr as *mut c_void };
+    Ok(Status::Ok)
+}
+
+/// `fmi2FreeFMUstate` / `fmi3FreeFMUState`.
+///
+/// # Safety
+/// As [`get_fmu_state`].
+pub unsafe fn free_fmu_state(inst: &mut Instance, state: *mut *mut c_void) -> CallResult {
+    inst.free_fmu_state(unsafe { state_in(state) }?)?;
+    unsafe { *state = std::ptr::null_mut() };
+    Ok(Status::Ok)
+}
+
+/// `fmi2SerializedFMUstateSize` / `fmi3SerializedFMUStateSize`.
+///
+/// # Safety
+/// `size` is NULL or writable.
+pub unsafe fn serialized_size(inst: &Instance, state: *mut c_void, size: *mut usize) -> CallResult {
+    let bytes = inst.serialize(state as *mut Snapshot)?;
+    unsafe { put(size, bytes.len(), "size") }?;
+    Ok(Status::Ok)
+}
+
+/// `fmi2SerializeFMUstate` / `fmi3SerializeFMUState`.
+///
+/// # Safety
+/// `out` is NULL or points to `size` writable bytes.
+pub unsafe fn serialize(
+    inst: &Instance,
+    state: *mut c_void,
+    out: *mut u8,
+    size: usize,
+) -> CallResult {
+    let bytes = inst.serialize(state as *mut Snapshot)?;
+    if size < bytes.len() {
+        return Err(Failure::error(format!(
+            "buffer of {size} bytes is smaller than the state's {}",
+            bytes.len()
+        )));
+    }
+    let out = unsafe { slice_mut(out, bytes.len(), "serializedState") }?;
+    out.copy_from_slice(&bytes);
+    Ok(Status::Ok)
+}
+
+/// `fmi2DeSerializeFMUstate` / `fmi3DeserializeFMUState`.
+///
+/// # Safety
+/// `bytes` is NULL or points to `size` readable bytes; `state` as in [`get_fmu_state`].
+pub unsafe fn deserialize(
+    inst: &mut Instance,
+    bytes: *const u8,
+    size: usize,
+    state: *mut *mut c_void,
+) -> CallResult {
+    let existing = unsafe { state_in(state) }?;
+    let data = unsafe { slice(bytes, size, "serializedState") }?;
+    let ptr = inst.deserialize(data, existing)?;
+    unsafe { *state = ptr as *mut c_void };
+    Ok(Status::Ok)
+}
