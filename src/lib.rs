@@ -34,6 +34,7 @@
 //! library) is the one module that uses both models.
 pub mod controller;
 pub mod fmi;
+pub mod fmi3;
 #[cfg(any(test, feature = "harness"))]
 pub mod harness;
 pub mod integrator;
@@ -87,6 +88,47 @@ macro_rules! export_models {
                     functions,
                     visible,
                     logging_on,
+                )
+            }
+        }
+
+        /// `fmi3InstantiateCoSimulation`: the registered model with the host's
+        /// `instantiationToken` ([`fmi3::exports::instantiate`]($crate::fmi3::exports::instantiate)).
+        ///
+        /// # Safety
+        /// As FMI 3.0 says: NULL or NUL-terminated strings, arrays of the given lengths.
+        #[allow(non_snake_case, clippy::too_many_arguments)]
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
+            instance_name: $crate::fmi3::types::Fmi3String,
+            token: $crate::fmi3::types::Fmi3String,
+            resource_path: $crate::fmi3::types::Fmi3String,
+            visible: $crate::fmi3::types::Fmi3Boolean,
+            logging_on: $crate::fmi3::types::Fmi3Boolean,
+            event_mode_used: $crate::fmi3::types::Fmi3Boolean,
+            early_return_allowed: $crate::fmi3::types::Fmi3Boolean,
+            required_intermediate: *const u32,
+            n_required_intermediate: usize,
+            env: *mut ::std::ffi::c_void,
+            log: $crate::fmi3::types::LogMessageCallback,
+            intermediate_update: *const ::std::ffi::c_void,
+        ) -> $crate::fmi3::types::Fmi3Instance {
+            // SAFETY: the host's arguments, passed on unchanged.
+            unsafe {
+                $crate::fmi3::exports::instantiate(
+                    models(),
+                    instance_name,
+                    token,
+                    resource_path,
+                    visible,
+                    logging_on,
+                    event_mode_used,
+                    early_return_allowed,
+                    required_intermediate,
+                    n_required_intermediate,
+                    env,
+                    log,
+                    intermediate_update,
                 )
             }
         }

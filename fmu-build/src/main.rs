@@ -1,10 +1,13 @@
-//! fmu-build: builds the release cdylib once and packages one `.fmu` per model into `dist/`.
+//! fmu-build: builds the release cdylib once per platform and packages one `.fmu` per model and
+//! standard: FMI 2.0 into `dist/` (`binaries/linux64`, `binaries/win64`), FMI 3.0 into
+//! `dist/fmi3/` (`binaries/x86_64-linux`, `binaries/aarch64-linux`, `binaries/x86_64-windows`).
 //!
 //! The library is found from cargo's JSON artifact messages, not by guessing paths. The XML
 //! is generated from the Rust variable tables and must equal the committed
-//! `modelDescription/<id>.xml` (`--write-xml` updates them). Archives are reproducible: fixed
+//! `modelDescription/<id>.xml` and `modelDescription/fmi3/<id>.xml` (`--write-xml` updates them). Archives are reproducible: fixed
 //! entry order, timestamps and permissions, so two builds of one commit are byte-identical.
 use odin_fmu::fmi::{ModelInfo, xml};
+use odin_fmu::fmi3::xml as xml3;
 use odin_fmu::models;
 use std::fs;
 use std::io::{BufRead, BufReader, Write};
@@ -12,6 +15,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
 mod docs;
+mod toolchain;
 mod win64;
 
 type Result<T> = std::result::Result<T, String>;
@@ -27,6 +31,9 @@ fn root() -> PathBuf {
 /// The glibc the portable binary is linked against (Rust's own minimum on x86_64 Linux).
 const PORTABLE_TARGET: &str = "x86_64-unknown-linux-gnu.2.17";
 
+/// The Rust target of the aarch64 Linux binary (FMI 3.0 only: FMI 2.0 has no platform for it).
+const AARCH64_TARGET: &str = "aarch64-unknown-linux-gnu";
+
 /// `cargo-zigbuild` on PATH or in the project's `.venv` (scripts/setup installs it from PyPI
 /// with the `ziglang` toolchain it uses).
 fn zigbuild(root: &Path) -> Option<PathBuf> {
@@ -40,35 +47,42 @@ fn zigbuild(root: &Path) -> Option<PathBuf> {
         .find(|p| p.exists())
 }
 
-/// Builds the cdylib in release mode and returns its path: with `cargo zigbuild` against
-/// glibc 2.17 (portable), or with the host toolchain when `native` (needs this machine's glibc).
+/// Builds the x86_64 Linux cdylib in release mode and returns its path: with `cargo zigbuild`
+/// against glibc 2.17 (portable), or with the host toolchain when `native` (needs this
+/// machine's glibc).
 fn build_library(root: &Path, native: bool) -> Result<PathBuf> {
-    build_cdylib(root, linux_command(root, native)?, ".so")
-}
-
-/// The cargo command for the linux64 library (`build_cdylib` adds the common arguments).
-fn linux_command(root: &Path, native: bool) -> Result<Command> {
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let cmd = if native {
-        let mut c = Command::new(cargo);
+        let mut c = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
         c.arg("build");
         c
     } else {
-        let zb = zigbuild(root).ok_or("cargo-zigbuild not found (run scripts/setup, or pass --native for a binary that needs this machine's glibc)")?;
-        let mut c = Command::new(zb);
-        c.arg("zigbuild").args(["--target", PORTABLE_TARGET]);
-        // cargo-zigbuild finds zig as `python3 -m ziglang`: the venv's python has it.
-        if let Some(path) = std::env::var_os("PATH") {
-            let mut dirs = vec![root.join(".venv/bin")];
-            dirs.extend(std::env::split_paths(&path));
-            c.env(
-                "PATH",
-                std::env::join_paths(dirs).map_err(|e| e.to_string())?,
-            );
-        }
-        c
+        zigbuild_command(root, PORTABLE_TARGET).ok_or("cargo-zigbuild not found (run scripts/setup, or pass --native for a binary that needs this machine's glibc)")?
     };
-    Ok(cmd)
+    build_cdylib(root, cmd, ".so")
+}
+
+/// The `cargo zigbuild` command for `target` (`build_cdylib` adds the common arguments), or
+/// `None` without cargo-zigbuild.
+fn zigbuild_command(root: &Path, target: &str) -> Option<Command> {
+    let mut c = Command::new(zigbuild(root)?);
+    c.arg("zigbuild").args(["--target", target]);
+    // cargo-zigbuild finds zig as `python3 -m ziglang`: the venv's python has it.
+    if let Some(path) = std::env::var_os("PATH") {
+        let mut dirs = vec![root.join(".venv/bin")];
+        dirs.extend(std::env::split_paths(&path));
+        c.env("PATH", std::env::join_paths(dirs).ok()?);
+    }
+    Some(c)
+}
+
+/// The aarch64 Linux library (FMI 3.0's `binaries/aarch64-linux`): the same cdylib, linked by
+/// zig against glibc 2.17 like the x86_64 one; `Err(why)` when this machine cannot build it.
+fn build_aarch64(root: &Path) -> Result<PathBuf> {
+    toolchain::rust_target(AARCH64_TARGET)?;
+    let target = format!("{AARCH64_TARGET}.2.17");
+    let cmd = zigbuild_command(root, &target)
+        .ok_or("cargo-zigbuild not found (scripts/setup installs it into .venv)")?;
+    build_cdylib(root, cmd, ".so")
 }
 
 /// Runs a cargo build of the release cdylib and returns the artifact whose name ends in `ext`.
@@ -113,13 +127,9 @@ fn build_cdylib(root: &Path, mut cmd: Command, ext: &str) -> Result<PathBuf> {
     found.ok_or_else(|| "cargo reported no cdylib for odin_fmu".into())
 }
 
-/// Checks (or with `write`, updates) `modelDescription/<id>.xml` against the generated XML.
-fn check_xml(root: &Path, info: &ModelInfo, write: bool) -> Result<String> {
-    let generated = xml::model_description(info);
-    let path = root
-        .join("modelDescription")
-        .join(format!("{}.xml", info.identifier));
-    let committed = fs::read_to_string(&path).unwrap_or_default();
+/// Checks (or with `write`, updates) a committed model description against the generated one.
+fn check_xml(path: &Path, generated: String, write: bool) -> Result<String> {
+    let committed = fs::read_to_string(path).unwrap_or_default();
     if committed != generated {
         if !write {
             return Err(format!(
@@ -127,7 +137,10 @@ fn check_xml(root: &Path, info: &ModelInfo, write: bool) -> Result<String> {
                 path.display()
             ));
         }
-        fs::write(&path, &generated).map_err(|e| format!("{}: {e}", path.display()))?;
+        if let Some(dir) = path.parent() {
+            fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        }
+        fs::write(path, &generated).map_err(|e| format!("{}: {e}", path.display()))?;
         eprintln!("fmu-build: wrote {}", path.display());
     }
     Ok(generated)
@@ -182,6 +195,20 @@ fn package(
     Ok(path)
 }
 
+/// Which standards to package (`--fmi 2`, `--fmi 3`, both by default).
+fn standards(args: &[String]) -> Result<(bool, bool)> {
+    match args
+        .iter()
+        .position(|a| a == "--fmi")
+        .map(|i| args.get(i + 1))
+    {
+        None => Ok((true, true)),
+        Some(Some(v)) if v == "2" => Ok((true, false)),
+        Some(Some(v)) if v == "3" => Ok((false, true)),
+        Some(v) => Err(format!("--fmi takes 2 or 3, not {v:?}")),
+    }
+}
+
 fn run() -> Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let write_xml = args.iter().any(|a| a == "--write-xml");
@@ -192,44 +219,108 @@ fn run() -> Result<()> {
         .map(PathBuf::from)
         .unwrap_or_else(|| root().join("dist"));
     if args.iter().any(|a| a == "--help" || a == "-h") {
-        println!("usage: fmu-build [--out DIR] [--write-xml] [--native]");
+        println!("usage: fmu-build [--fmi 2|3] [--out DIR] [--write-xml] [--native]");
+        println!(
+            "  --fmi 2   only DIR/<id>.fmu (FMI 2.0); --fmi 3: only DIR/fmi3/<id>.fmu; default both"
+        );
         println!(
             "  --native  link with the host toolchain (the binary then needs this machine's glibc)"
         );
         println!(
-            "binaries/win64 too when the Rust target {} and its mingw-w64 linker are installed",
+            "win64 / x86_64-windows when the Rust target {} and its mingw-w64 linker are installed;",
             win64::TARGET
         );
+        println!("aarch64-linux (FMI 3.0) when the Rust target {AARCH64_TARGET} is installed");
         return Ok(());
     }
+    let (fmi2, fmi3) = standards(&args)?;
     let native = args.iter().any(|a| a == "--native");
     let root = root();
-    let xmls = models()
+    let md = root.join("modelDescription");
+    let xmls2 = models()
         .iter()
-        .map(|m| check_xml(&root, m, write_xml))
+        .map(|m| {
+            check_xml(
+                &md.join(format!("{}.xml", m.identifier)),
+                xml::model_description(m),
+                write_xml,
+            )
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let xmls3 = models()
+        .iter()
+        .map(|m| {
+            check_xml(
+                &md.join("fmi3").join(format!("{}.xml", m.identifier)),
+                xml3::model_description(m),
+                write_xml,
+            )
+        })
         .collect::<Result<Vec<_>>>()?;
     let read = |p: &Path| fs::read(p).map_err(|e| format!("{}: {e}", p.display()));
-    let lib = build_library(&root, native)?;
-    let mut binaries = vec![Binary {
-        platform: "linux64",
-        ext: "so",
-        bytes: read(&lib)?,
-    }];
-    match win64::available() {
-        Ok(()) => {
-            let dll = build_cdylib(&root, win64::command(), ".dll")?;
-            binaries.push(Binary {
-                platform: "win64",
-                ext: "dll",
-                bytes: read(&dll)?,
-            });
+    // One library serves both models and both standards (src/lib.rs): each platform is built once.
+    let linux = read(&build_library(&root, native)?)?;
+    let windows = match win64::available() {
+        Ok(()) => Some(read(&build_cdylib(&root, win64::command(), ".dll")?)?),
+        Err(why) => {
+            eprintln!("fmu-build: win64 NOT built: {why}; packaging without a Windows binary");
+            None
         }
-        Err(why) => eprintln!("fmu-build: win64 NOT built: {why}; packaging linux64 only"),
+    };
+    let aarch64 = if fmi3 {
+        match build_aarch64(&root) {
+            Ok(so) => Some(read(&so)?),
+            Err(why) => {
+                eprintln!(
+                    "fmu-build: aarch64-linux NOT built: {why}; the FMI 3.0 FMUs have no aarch64 binary"
+                );
+                None
+            }
+        }
+    } else {
+        None
+    };
+    let binary = |platform, ext, bytes: &Option<Vec<u8>>| {
+        bytes.as_ref().map(|b| Binary {
+            platform,
+            ext,
+            bytes: b.clone(),
+        })
+    };
+    let linux = Some(linux);
+    if fmi2 {
+        let binaries: Vec<Binary> = [
+            binary("linux64", "so", &linux),
+            binary("win64", "dll", &windows),
+        ]
+        .into_iter()
+        .flatten()
+        .collect();
+        fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+        for (info, xml) in models().iter().zip(&xmls2) {
+            println!(
+                "fmu-build: {}",
+                package(&out, info, xml, &binaries)?.display()
+            );
+        }
     }
-    fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
-    for (info, xml) in models().iter().zip(&xmls) {
-        let path = package(&out, info, xml, &binaries)?;
-        println!("fmu-build: {}", path.display());
+    if fmi3 {
+        let binaries: Vec<Binary> = [
+            binary("aarch64-linux", "so", &aarch64),
+            binary("x86_64-linux", "so", &linux),
+            binary("x86_64-windows", "dll", &windows),
+        ]
+        .into_iter()
+        .flatten()
+        .collect();
+        let out = out.join("fmi3");
+        fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+        for (info, xml) in models().iter().zip(&xmls3) {
+            println!(
+                "fmu-build: {}",
+                package(&out, info, xml, &binaries)?.display()
+            );
+        }
     }
     Ok(())
 }

@@ -10,7 +10,7 @@
 //!
 //! When the Rust target or the mingw linker is missing, fmu-build says so and packages linux64
 //! only (the win64 tests then fail, naming what is missing).
-use std::path::{Path, PathBuf};
+use crate::toolchain;
 use std::process::Command;
 
 pub const TARGET: &str = "x86_64-pc-windows-gnu";
@@ -21,35 +21,11 @@ fn linker() -> String {
         .unwrap_or_else(|_| "x86_64-w64-mingw32-gcc".into())
 }
 
-fn on_path(program: &str) -> bool {
-    let p = Path::new(program);
-    if p.components().count() > 1 {
-        return p.is_file();
-    }
-    std::env::var_os("PATH")
-        .map(|path| std::env::split_paths(&path).any(|d| d.join(program).is_file()))
-        .unwrap_or(false)
-}
-
 /// `Err(why)` when this machine cannot build the win64 binary.
 pub fn available() -> std::result::Result<(), String> {
-    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
-    let sysroot = Command::new(&rustc)
-        .args(["--print", "sysroot"])
-        .output()
-        .ok()
-        .filter(|o| o.status.success())
-        .map(|o| PathBuf::from(String::from_utf8_lossy(&o.stdout).trim()));
-    let installed = sysroot
-        .map(|s| s.join("lib/rustlib").join(TARGET).join("lib").is_dir())
-        .unwrap_or(false);
-    if !installed {
-        return Err(format!(
-            "the Rust target {TARGET} is not installed (`rustup target add {TARGET}`, which scripts/setup runs)"
-        ));
-    }
+    toolchain::rust_target(TARGET)?;
     let linker = linker();
-    if !on_path(&linker) {
+    if !toolchain::on_path(&linker) {
         return Err(format!(
             "the mingw-w64 linker {linker} was not found (Debian package gcc-mingw-w64-x86-64, which scripts/setup installs)"
         ));

@@ -6,7 +6,7 @@
 
 use super::ModelInfo;
 use super::ffi::{self, slice, slice_mut, text};
-use super::instance::{CallResult, Dialect, Failure, Instance, Logger, Snapshot};
+use super::instance::{CallResult, Dialect, Failure, Instance, Logger};
 use super::states::{Call, State};
 use super::types::*;
 use super::variables::Value;
@@ -50,12 +50,12 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     n: usize,
     categories: *const Fmi2String,
 ) -> c_int {
-    guarded(c, Call::SetDebugLogging, "fmi2SetDebugLogging", |inst| {
-        let cats = unsafe { slice(categories, n, "categories") }?;
-        let names: Option<Vec<String>> = cats.iter().map(|&s| unsafe { text(s) }).collect();
-        let names = names.ok_or_else(|| Failure::error("a category is NULL or not UTF-8"))?;
-        inst.set_debug_logging(on != FMI2_FALSE, &names)
-    })
+    guarded(
+        c,
+        Call::SetDebugLogging,
+        "fmi2SetDebugLogging",
+        |inst| unsafe { ffi::set_debug_logging(inst, on != FMI2_FALSE, n, categories) },
+    )
 }
 
 /// The host's `fmi2CallbackLogger` as the instance's [`Logger`]: always format `"%s"`.
@@ -125,21 +125,9 @@ pub unsafe fn instantiate(
             log_without_instance(&functions, &name, &format!("fmi2Instantiate: {msg}"));
             std::ptr::null_mut()
         };
-        if name.is_empty() {
-            return fail("instanceName is NULL or empty".into());
-        }
-        let Some(guid) = (unsafe { text(guid) }) else {
-            return fail("GUID is NULL".into());
-        };
-        let Some(info) = models.iter().find(|m| m.guid == guid) else {
-            return fail(format!(
-                "unknown GUID {guid}: this library serves {}",
-                models
-                    .iter()
-                    .map(|m| format!("{} {}", m.identifier, m.guid))
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            ));
+        let info = match ffi::identify(models, &name, unsafe { text(guid) }, "GUID") {
+            Ok(info) => info,
+            Err(why) => return fail(why),
         };
         if fmu_type != FMI2_CO_SIMULATION {
             return fail(format!(
@@ -376,66 +364,10 @@ pub unsafe extern "C" fn fmi2SetString(
     }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> c_int {
-    guarded(c, Call::FmuState, "fmi2GetFMUstate", |inst| unsafe {
-        ffi::get_fmu_state(inst, state)
-    })
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) -> c_int {
-    guarded(c, Call::FmuState, "fmi2SetFMUstate", |inst| {
-        inst.set_fmu_state(state as *mut Snapshot)
-    })
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> c_int {
-    guarded(c, Call::FmuState, "fmi2FreeFMUstate", |inst| unsafe {
-        ffi::free_fmu_state(inst, state)
-    })
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
-    c: Fmi2Component,
-    state: Fmi2FmuState,
-    size: *mut usize,
-) -> c_int {
-    guarded(
-        c,
-        Call::FmuState,
-        "fmi2SerializedFMUstateSize",
-        |inst| unsafe { ffi::serialized_size(inst, state, size) },
-    )
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(
-    c: Fmi2Component,
-    state: Fmi2FmuState,
-    out: *mut Fmi2Byte,
-    size: usize,
-) -> c_int {
-    guarded(c, Call::FmuState, "fmi2SerializeFMUstate", |inst| unsafe {
-        ffi::serialize(inst, state, out as *mut u8, size)
-    })
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
-    c: Fmi2Component,
-    bytes: *const Fmi2Byte,
-    size: usize,
-    state: *mut Fmi2FmuState,
-) -> c_int {
-    guarded(
-        c,
-        Call::FmuState,
-        "fmi2DeSerializeFMUstate",
-        |inst| unsafe { ffi::deserialize(inst, bytes as *const u8, size, state) },
-    )
+ffi::fmu_state_exports! {
+    guarded, Call::FmuState, Fmi2Byte,
+    fmi2GetFMUstate, fmi2SetFMUstate, fmi2FreeFMUstate,
+    fmi2SerializedFMUstateSize, fmi2SerializeFMUstate, fmi2DeSerializeFMUstate
 }
 
 #[unsafe(no_mangle)]

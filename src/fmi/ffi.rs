@@ -2,6 +2,7 @@
 //! instance runs through, the checks of the host's pointers and arrays, and the FMU-state
 //! functions, whose C signatures are the same in both standards. Each layer passes its own
 //! instance magic and its own state table ([`super::states`], `fmi3::states`).
+use super::ModelInfo;
 use super::instance::{CallResult, Failure, Instance, Snapshot};
 use super::states::State;
 use super::types::Status;
@@ -84,6 +85,31 @@ pub unsafe fn free_instance(
     }
 }
 
+/// The common checks of both standards' instantiate: a name, and the model among `models`
+/// whose GUID is the host's `token` (FMI 2.0's `GUID`, FMI 3.0's `instantiationToken`, called
+/// `what` in the message).
+pub fn identify(
+    models: &'static [ModelInfo],
+    name: &str,
+    token: Option<String>,
+    what: &str,
+) -> Result<&'static ModelInfo, String> {
+    if name.is_empty() {
+        return Err("instanceName is NULL or empty".into());
+    }
+    let token = token.ok_or_else(|| format!("{what} is NULL"))?;
+    models.iter().find(|m| m.guid == token).ok_or_else(|| {
+        let served: Vec<String> = models
+            .iter()
+            .map(|m| format!("{} {}", m.identifier, m.guid))
+            .collect();
+        format!(
+            "unknown {what} {token}: this library serves {}",
+            served.join(", ")
+        )
+    })
+}
+
 /// A C string argument, `None` if NULL or not UTF-8.
 ///
 /// # Safety
@@ -153,6 +179,22 @@ pub unsafe fn put<T>(p: *mut T, value: T, what: &str) -> Result<(), Failure> {
     // SAFETY: a writable pointer from the host (checked for NULL).
     unsafe { *p = value };
     Ok(())
+}
+
+/// `fmi2SetDebugLogging` / `fmi3SetDebugLogging`: `n` category names at `categories`.
+///
+/// # Safety
+/// `categories` is NULL or points to `n` strings that are NULL or NUL-terminated.
+pub unsafe fn set_debug_logging(
+    inst: &mut Instance,
+    on: bool,
+    n: usize,
+    categories: *const *const c_char,
+) -> CallResult {
+    let cats = unsafe { slice(categories, n, "categories") }?;
+    let names: Option<Vec<String>> = cats.iter().map(|&s| unsafe { text(s) }).collect();
+    let names = names.ok_or_else(|| Failure::error("a category is NULL or not UTF-8"))?;
+    inst.set_debug_logging(on, &names)
 }
 
 /// Reads the FMU-state pointer the host passes by address; NULL is an error.
@@ -232,3 +274,78 @@ pub unsafe fn deserialize(
     unsafe { *state = ptr as *mut c_void };
     Ok(Status::Ok)
 }
+
+/// The six FMU-state exports of a layer, whose C signatures are the same in FMI 2.0 and 3.0:
+/// `guard` is the layer's guard, `call` its table's row for them, `byte` its byte type.
+macro_rules! fmu_state_exports {
+    (
+        $guard:ident, $call:expr, $byte:ty,
+        $get:ident, $set:ident, $free:ident, $size:ident, $serialize:ident, $deserialize:ident
+    ) => {
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $get(
+            c: *mut ::std::ffi::c_void,
+            state: *mut *mut ::std::ffi::c_void,
+        ) -> ::std::ffi::c_int {
+            $guard(c, $call, stringify!($get), |inst| unsafe {
+                $crate::fmi::ffi::get_fmu_state(inst, state)
+            })
+        }
+
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $set(
+            c: *mut ::std::ffi::c_void,
+            state: *mut ::std::ffi::c_void,
+        ) -> ::std::ffi::c_int {
+            $guard(c, $call, stringify!($set), |inst| {
+                inst.set_fmu_state(state as *mut $crate::fmi::instance::Snapshot)
+            })
+        }
+
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $free(
+            c: *mut ::std::ffi::c_void,
+            state: *mut *mut ::std::ffi::c_void,
+        ) -> ::std::ffi::c_int {
+            $guard(c, $call, stringify!($free), |inst| unsafe {
+                $crate::fmi::ffi::free_fmu_state(inst, state)
+            })
+        }
+
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $size(
+            c: *mut ::std::ffi::c_void,
+            state: *mut ::std::ffi::c_void,
+            size: *mut usize,
+        ) -> ::std::ffi::c_int {
+            $guard(c, $call, stringify!($size), |inst| unsafe {
+                $crate::fmi::ffi::serialized_size(inst, state, size)
+            })
+        }
+
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $serialize(
+            c: *mut ::std::ffi::c_void,
+            state: *mut ::std::ffi::c_void,
+            out: *mut $byte,
+            size: usize,
+        ) -> ::std::ffi::c_int {
+            $guard(c, $call, stringify!($serialize), |inst| unsafe {
+                $crate::fmi::ffi::serialize(inst, state, out as *mut u8, size)
+            })
+        }
+
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $deserialize(
+            c: *mut ::std::ffi::c_void,
+            bytes: *const $byte,
+            size: usize,
+            state: *mut *mut ::std::ffi::c_void,
+        ) -> ::std::ffi::c_int {
+            $guard(c, $call, stringify!($deserialize), |inst| unsafe {
+                $crate::fmi::ffi::deserialize(inst, bytes as *const u8, size, state)
+            })
+        }
+    };
+}
+pub(crate) use fmu_state_exports;

@@ -52,6 +52,8 @@ pub struct ModelInfo {
     pub description: &'static str,
     /// The variable table.
     pub variables: Vec<Variable>,
+    /// The table's arrays and scalars (FMI 3.0 shows each block as one variable).
+    pub blocks: variables::Blocks,
     /// A fresh model, before initialization.
     pub new: fn() -> Box<dyn Model>,
     /// `DefaultExperiment`: start, stop, step.
@@ -76,6 +78,7 @@ impl ModelInfo {
             name: identifier,
             guid: Box::leak(variables::guid(identifier, &variables).into_boxed_str()),
             description,
+            blocks: variables::Blocks::new(&variables),
             variables,
             new,
             default_experiment,

@@ -1,0 +1,602 @@
+//! The `fmi3*` C entry points of Co-Simulation: thin shims over the shared instance
+//! ([`crate::fmi::ffi`] for the guard, pointer checks and FMU states) with this layer's magic
+//! and state table ([`super::states`]). `fmi3InstantiateCoSimulation` is defined by
+//! [`crate::export_models!`] over its registry and calls [`instantiate`].
+//!
+//! Arrays: a variable of FMI 3.0 is a [`crate::fmi::variables::Block`] of the shared table; its
+//! value reference is that of its first element, and a get or set of it moves all its
+//! elements (`nValues` counts them). The elements' own value references are not FMI 3.0
+//! variables and are refused.
+#![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
+
+use super::states::{Call, State};
+use super::types::*;
+use crate::fmi::ModelInfo;
+use crate::fmi::ffi::{self, put, slice, slice_mut, text};
+use crate::fmi::instance::{CallResult, Dialect, Failure, Instance, Logger};
+use crate::fmi::types::Status;
+use crate::fmi::variables::Value;
+use std::ffi::{CString, c_char, c_void};
+use std::panic::catch_unwind;
+
+/// The magic of a live FMI 3.0 instance ("ODINFMU3"): an FMI 2.0 instance passed to an `fmi3*`
+/// function (or the reverse) is refused.
+pub const INSTANCE_MAGIC: u64 = 0x4F44_494E_464D_5533;
+
+/// FMI 3.0's type names of the shared values.
+pub fn type_name(v: &Value) -> &'static str {
+    match v {
+        Value::Real(_) => "Float64",
+        Value::Integer(_) => "Int32",
+        Value::Boolean(_) => "Boolean",
+        Value::String(_) => "String",
+    }
+}
+
+/// FMI 3.0's names for the instance.
+static DIALECT: Dialect = Dialect {
+    magic: INSTANCE_MAGIC,
+    state_name: super::states::name_of,
+    type_name,
+};
+
+/// The one guard of FMI 3.0: [`ffi::guarded`] with this layer's magic and state table.
+fn guarded(
+    c: Fmi3Instance,
+    call: Call,
+    function: &str,
+    f: impl FnOnce(&mut Instance) -> CallResult,
+) -> Fmi3Status {
+    ffi::guarded(
+        c,
+        INSTANCE_MAGIC,
+        |p| call.legal_in(State::of(p)),
+        function,
+        f,
+    )
+}
+
+/// The host's `fmi3LogMessageCallback` as the instance's [`Logger`].
+fn logger(env: *mut c_void, log: LogMessageCallback) -> Option<Logger> {
+    let log = log?;
+    Some(Box::new(move |_name, status, category, message| {
+        // SAFETY: the host gave this callback and environment for this instance.
+        unsafe {
+            log(
+                env,
+                status as Fmi3Status,
+                category.as_ptr(),
+                message.as_ptr(),
+            )
+        }
+    }))
+}
+
+/// Logs an instantiation failure through the host's callback (there is no instance yet).
+fn refuse(env: *mut c_void, log: LogMessageCallback, message: &str) -> Fmi3Instance {
+    if let Some(logger) = logger(env, log) {
+        let msg = CString::new(message.replace('\0', " ")).unwrap_or_default();
+        logger(c"", Status::Error, c"logStatusError", &msg);
+    }
+    std::ptr::null_mut()
+}
+
+/// The body of `fmi3InstantiateCoSimulation` over the models a library serves: the model with
+/// the host's `instantiationToken` (the GUID of its FMI 2.0 description: one table, one token),
+/// without Event Mode. The export is defined by [`crate::export_models!`].
+///
+/// # Safety
+/// The arguments of `fmi3InstantiateCoSimulation` as a host passes them.
+pub unsafe fn instantiate(
+    models: &'static [ModelInfo],
+    instance_name: Fmi3String,
+    token: Fmi3String,
+    _resource_path: Fmi3String,
+    _visible: Fmi3Boolean,
+    logging_on: Fmi3Boolean,
+    event_mode_used: Fmi3Boolean,
+    _early_return_allowed: Fmi3Boolean,
+    required_intermediate: *const u32,
+    n_required_intermediate: usize,
+    env: *mut c_void,
+    log: LogMessageCallback,
+    _intermediate_update: *const c_void,
+) -> Fmi3Instance {
+    let made = catch_unwind(|| {
+        let fail = |msg: String| refuse(env, log, &format!("fmi3InstantiateCoSimulation: {msg}"));
+        let name = unsafe { text(instance_name) }.unwrap_or_default();
+        let info = match ffi::identify(models, &name, unsafe { text(token) }, "instantiationToken")
+        {
+            Ok(info) => info,
+            Err(why) => return fail(why),
+        };
+        if event_mode_used != FMI3_FALSE {
+            return fail(format!(
+                "{} has no Event Mode (hasEventMode=\"false\"): eventModeUsed must be false",
+                info.identifier
+            ));
+        }
+        // No intermediate update is ever made, so the requested variables are only checked.
+        if let Err(f) = unsafe {
+            slice(
+                required_intermediate,
+                n_required_intermediate,
+                "requiredIntermediateVariables",
+            )
+        } {
+            return fail(f.message);
+        }
+        // The models need no resources: `resourcePath` is not read.
+        let inst = Instance::new(info, &DIALECT, &name, logger(env, log), logging_on != 0);
+        Box::into_raw(Box::new(inst)) as Fmi3Instance
+    });
+    made.unwrap_or(std::ptr::null_mut())
+}
+
+/// Model Exchange and Scheduled Execution are not provided: NULL, and the log says why.
+unsafe fn not_provided(function: &str, env: *mut c_void, log: LogMessageCallback) -> Fmi3Instance {
+    let why = format!("{function}: these FMUs provide Co-Simulation only");
+    catch_unwind(|| refuse(env, log, &why)).unwrap_or(std::ptr::null_mut())
+}
+
+/// `fmi3InstantiateModelExchange` and `fmi3InstantiateScheduledExecution`: the common
+/// arguments, then each one's own (unused).
+macro_rules! instantiate_not_provided {
+    ($($name:ident($($arg:ident: $ty:ty),*);)*) => {$(
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name(
+            _instance_name: Fmi3String,
+            _token: Fmi3String,
+            _resource_path: Fmi3String,
+            _visible: Fmi3Boolean,
+            _logging_on: Fmi3Boolean,
+            env: *mut c_void,
+            log: LogMessageCallback,
+            $($arg: $ty),*
+        ) -> Fmi3Instance {
+            $(let _ = $arg;)*
+            unsafe { not_provided(stringify!($name), env, log) }
+        }
+    )*};
+}
+
+instantiate_not_provided! {
+    fmi3InstantiateModelExchange();
+    fmi3InstantiateScheduledExecution(clock_update: *const c_void, lock: *const c_void,
+        unlock: *const c_void);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi3GetVersion() -> *const c_char {
+    c"3.0".as_ptr()
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetDebugLogging(
+    c: Fmi3Instance,
+    on: Fmi3Boolean,
+    n: usize,
+    categories: *const Fmi3String,
+) -> Fmi3Status {
+    guarded(
+        c,
+        Call::SetDebugLogging,
+        "fmi3SetDebugLogging",
+        |inst| unsafe { ffi::set_debug_logging(inst, on != FMI3_FALSE, n, categories) },
+    )
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3FreeInstance(c: Fmi3Instance) {
+    let legal = |p| Call::FreeInstance.legal_in(State::of(p));
+    unsafe { ffi::free_instance(c, INSTANCE_MAGIC, legal, "fmi3FreeInstance") }
+}
+
+/// `fmi3EnterInitializationMode`: the experiment (FMI 2.0's `fmi2SetupExperiment`) and the
+/// change of state in one call.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3EnterInitializationMode(
+    c: Fmi3Instance,
+    _tolerance_defined: Fmi3Boolean,
+    _tolerance: f64,
+    start: f64,
+    stop_defined: Fmi3Boolean,
+    stop: f64,
+) -> Fmi3Status {
+    let stop = (stop_defined != FMI3_FALSE).then_some(stop);
+    guarded(
+        c,
+        Call::EnterInitializationMode,
+        "fmi3EnterInitializationMode",
+        |i| {
+            i.setup_experiment(start, stop)?;
+            i.enter_initialization_mode()
+        },
+    )
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3ExitInitializationMode(c: Fmi3Instance) -> Fmi3Status {
+    guarded(
+        c,
+        Call::ExitInitializationMode,
+        "fmi3ExitInitializationMode",
+        |i| i.exit_initialization_mode(),
+    )
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3Terminate(c: Fmi3Instance) -> Fmi3Status {
+    guarded(c, Call::Terminate, "fmi3Terminate", |i| i.terminate())
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3Reset(c: Fmi3Instance) -> Fmi3Status {
+    guarded(c, Call::Reset, "fmi3Reset", |i| i.reset())
+}
+
+/// The value reference of `time`, the independent variable that FMI 3.0 asks every model
+/// description for: beyond any table's value references (which count from 0).
+pub const TIME_VR: u32 = 1_000_000;
+
+/// [`elements`]' stand-in for `time`, which is no variable of the table.
+const TIME: u32 = u32::MAX;
+
+/// The shared table's value references of the FMI 3.0 variables `vrs`, every array's elements
+/// in order (`time` as [`TIME`]); their count must be the host's `nValues`.
+fn elements(inst: &Instance, vrs: &[u32], n_values: usize) -> Result<Vec<u32>, Failure> {
+    let blocks = &inst.info().blocks;
+    let mut out = Vec::with_capacity(n_values);
+    for &vr in vrs {
+        if vr == TIME_VR {
+            out.push(TIME);
+            continue;
+        }
+        let b = blocks
+            .starting_at(vr)
+            .ok_or_else(|| Failure::error(format!("unknown value reference {vr}")))?;
+        out.extend(b.elements());
+    }
+    if out.len() != n_values {
+        return Err(Failure::error(format!(
+            "nValues = {n_values}, but the {} value references have {} values",
+            vrs.len(),
+            out.len()
+        )));
+    }
+    Ok(out)
+}
+
+/// A host array of values: (value references, their count, values, their count).
+type Values<T> = (*const u32, usize, T, usize);
+
+/// The body of the getters: `convert` writes the values read.
+unsafe fn get<T>(
+    c: Fmi3Instance,
+    function: &str,
+    ty: &str,
+    (vr, n, out, n_values): Values<*mut T>,
+    convert: impl Fn(&mut Instance, Vec<Value>, &mut [T]),
+) -> Fmi3Status {
+    guarded(c, Call::Get, function, |inst| {
+        let vrs = unsafe { slice(vr, n, "valueReferences") }?;
+        let out = unsafe { slice_mut(out, n_values, "values") }?;
+        let targets = elements(inst, vrs, n_values)?;
+        let (status, values) = if targets.contains(&TIME) {
+            with_time(inst, &targets, ty)?
+        } else {
+            inst.get(&targets, ty)?
+        };
+        convert(inst, values, out);
+        Ok(status)
+    })
+}
+
+/// A get that includes `time`: the instance's time where [`TIME`] stands.
+fn with_time(
+    inst: &mut Instance,
+    targets: &[u32],
+    ty: &str,
+) -> Result<(Status, Vec<Value>), Failure> {
+    if ty != "Float64" {
+        return Err(Failure::error(format!(
+            "value reference {TIME_VR} (time) is a Float64, not a {ty}"
+        )));
+    }
+    let rest: Vec<u32> = targets.iter().copied().filter(|&e| e != TIME).collect();
+    let (status, values) = inst.get(&rest, ty)?;
+    let mut values = values.into_iter();
+    let now = Value::Real(inst.time());
+    let all = targets
+        .iter()
+        .map(|&e| match e {
+            TIME => now.clone(),
+            _ => values.next().unwrap_or(Value::Real(0.0)),
+        })
+        .collect();
+    Ok((status, all))
+}
+
+/// The body of the setters: `convert` reads one value. A rejected call changes nothing.
+unsafe fn set<T: Copy>(
+    c: Fmi3Instance,
+    function: &str,
+    (vr, n, value, n_values): Values<*const T>,
+    convert: impl Fn(T) -> Result<Value, Failure>,
+) -> Fmi3Status {
+    guarded(c, Call::Set, function, |inst| {
+        let vrs = unsafe { slice(vr, n, "valueReferences") }?;
+        let vals = unsafe { slice(value, n_values, "values") }?;
+        let targets = elements(inst, vrs, n_values)?;
+        if targets.contains(&TIME) {
+            return Err(Failure::error(format!(
+                "time (value reference {TIME_VR}) is the independent variable: it cannot be set"
+            )));
+        }
+        let values = vals.iter().map(|&v| convert(v)).collect::<Result<_, _>>()?;
+        inst.set(&targets, values)
+    })
+}
+
+/// Writes values of a numeric type (the layer checked every value's type before).
+fn numbers<T>(out: &mut [T], values: &[Value], convert: fn(&Value) -> Option<T>) {
+    for (o, v) in out.iter_mut().zip(values) {
+        if let Some(x) = convert(v) {
+            *o = x;
+        }
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetString(
+    c: Fmi3Instance,
+    vr: *const u32,
+    n: usize,
+    values: *mut Fmi3String,
+    n_values: usize,
+) -> Fmi3Status {
+    let io = (vr, n, values, n_values);
+    unsafe {
+        get(c, "fmi3GetString", "String", io, |inst, v, out| {
+            for (o, s) in out.iter_mut().zip(inst.hold_strings(&v)) {
+                *o = s.as_ptr();
+            }
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetString(
+    c: Fmi3Instance,
+    vr: *const u32,
+    n: usize,
+    values: *const Fmi3String,
+    n_values: usize,
+) -> Fmi3Status {
+    let io = (vr, n, values, n_values);
+    unsafe {
+        set(c, "fmi3SetString", io, |s| {
+            text(s)
+                .map(Value::String)
+                .ok_or_else(|| Failure::error("a string value is NULL or not UTF-8"))
+        })
+    }
+}
+
+/// A get or set of a type that no variable has: legal for no value reference, so it succeeds
+/// only for none (after the pointer checks), and otherwise names the variable's real type.
+fn none_of_type(inst: &Instance, vrs: &[u32], ty: &str) -> CallResult {
+    for &vr in vrs {
+        if vr == TIME_VR {
+            return Err(Failure::error(format!(
+                "value reference {vr} (time) is a Float64, not a {ty}"
+            )));
+        }
+        if inst.info().blocks.starting_at(vr).is_none() {
+            return Err(Failure::error(format!("unknown value reference {vr}")));
+        }
+        inst.variable(vr, ty)?;
+    }
+    Ok(Status::Ok)
+}
+
+/// A get or set of type `ty`, which no variable has ([`none_of_type`]); `values` checks the
+/// host's value array.
+unsafe fn untyped(
+    c: Fmi3Instance,
+    call: Call,
+    function: &str,
+    (vr, n): (*const u32, usize),
+    ty: &str,
+    values: impl FnOnce() -> Result<(), Failure>,
+) -> Fmi3Status {
+    guarded(c, call, function, |inst| {
+        let vrs = unsafe { slice(vr, n, "valueReferences") }?;
+        values()?;
+        none_of_type(inst, vrs, ty)
+    })
+}
+
+/// The getter and setter of each numeric type. For a type the FMUs have variables of,
+/// `(read, make)`: `read` takes a value of the type (the layer checked every value
+/// reference's type before), `make` builds one; for the others, `none` ([`untyped`]).
+macro_rules! value_exports {
+    ($($get:ident, $set:ident, $t:ty, $ty:literal, $kind:tt;)*) => {$(
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $get(
+            c: Fmi3Instance,
+            vr: *const u32,
+            n: usize,
+            values: *mut $t,
+            n_values: usize,
+        ) -> Fmi3Status {
+            let io = (vr, n, values, n_values);
+            unsafe { value_exports!(@get $kind, c, stringify!($get), $ty, io) }
+        }
+
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $set(
+            c: Fmi3Instance,
+            vr: *const u32,
+            n: usize,
+            values: *const $t,
+            n_values: usize,
+        ) -> Fmi3Status {
+            let io = (vr, n, values, n_values);
+            unsafe { value_exports!(@set $kind, c, stringify!($set), $ty, io) }
+        }
+    )*};
+    (@get ($read:expr, $make:expr), $c:ident, $f:expr, $ty:literal, $io:ident) => {
+        get($c, $f, $ty, $io, |_, v, out| numbers(out, &v, $read))
+    };
+    (@set ($read:expr, $make:expr), $c:ident, $f:expr, $ty:literal, $io:ident) => {
+        set($c, $f, $io, |x| Ok($make(x)))
+    };
+    (@get none, $c:ident, $f:expr, $ty:literal, $io:ident) => {{
+        let (vr, n, values, n_values) = $io;
+        let values = || slice_mut(values, n_values, "values").map(drop);
+        untyped($c, Call::Get, $f, (vr, n), $ty, values)
+    }};
+    (@set none, $c:ident, $f:expr, $ty:literal, $io:ident) => {{
+        let (vr, n, values, n_values) = $io;
+        let values = || slice(values, n_values, "values").map(drop);
+        untyped($c, Call::Set, $f, (vr, n), $ty, values)
+    }};
+}
+
+value_exports! {
+    fmi3GetFloat64, fmi3SetFloat64, f64, "Float64", (Value::as_real, Value::Real);
+    fmi3GetInt32, fmi3SetInt32, i32, "Int32", (Value::as_integer, Value::Integer);
+    fmi3GetBoolean, fmi3SetBoolean, Fmi3Boolean, "Boolean", (
+        |v: &Value| v.as_boolean().map(Fmi3Boolean::from),
+        |x: Fmi3Boolean| Value::Boolean(x != FMI3_FALSE)
+    );
+    fmi3GetFloat32, fmi3SetFloat32, f32, "Float32", none;
+    fmi3GetInt8, fmi3SetInt8, i8, "Int8", none;
+    fmi3GetUInt8, fmi3SetUInt8, u8, "UInt8", none;
+    fmi3GetInt16, fmi3SetInt16, i16, "Int16", none;
+    fmi3GetUInt16, fmi3SetUInt16, u16, "UInt16", none;
+    fmi3GetUInt32, fmi3SetUInt32, u32, "UInt32", none;
+    fmi3GetInt64, fmi3SetInt64, i64, "Int64", none;
+    fmi3GetUInt64, fmi3SetUInt64, u64, "UInt64", none;
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetBinary(
+    c: Fmi3Instance,
+    vr: *const u32,
+    n: usize,
+    _value_sizes: *mut usize,
+    values: *mut *const u8,
+    n_values: usize,
+) -> Fmi3Status {
+    let values = || unsafe { slice_mut(values, n_values, "values") }.map(drop);
+    unsafe { untyped(c, Call::Get, "fmi3GetBinary", (vr, n), "Binary", values) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetBinary(
+    c: Fmi3Instance,
+    vr: *const u32,
+    n: usize,
+    _value_sizes: *const usize,
+    values: *const *const u8,
+    n_values: usize,
+) -> Fmi3Status {
+    let values = || unsafe { slice(values, n_values, "values") }.map(drop);
+    unsafe { untyped(c, Call::Set, "fmi3SetBinary", (vr, n), "Binary", values) }
+}
+
+ffi::fmu_state_exports! {
+    guarded, Call::FmuState, u8,
+    fmi3GetFMUState, fmi3SetFMUState, fmi3FreeFMUState,
+    fmi3SerializedFMUStateSize, fmi3SerializeFMUState, fmi3DeserializeFMUState
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3DoStep(
+    c: Fmi3Instance,
+    t: f64,
+    h: f64,
+    _no_set_fmu_state_prior: Fmi3Boolean,
+    event_handling_needed: *mut Fmi3Boolean,
+    terminate_simulation: *mut Fmi3Boolean,
+    early_return: *mut Fmi3Boolean,
+    last_successful_time: *mut f64,
+) -> Fmi3Status {
+    guarded(c, Call::DoStep, "fmi3DoStep", |inst| unsafe {
+        put(event_handling_needed, FMI3_FALSE, "eventHandlingNeeded")?;
+        put(terminate_simulation, FMI3_FALSE, "terminateSimulation")?;
+        put(early_return, FMI3_FALSE, "earlyReturn")?;
+        put(last_successful_time, inst.time(), "lastSuccessfulTime")?;
+        let status = inst.do_step(t, h)?;
+        *last_successful_time = inst.time();
+        Ok(status)
+    })
+}
+
+/// The functions of what the FMUs do not provide: each fails, with its reason, in the states
+/// its group is legal in (and as an illegal call in every other).
+macro_rules! not_provided {
+    (@why ME) => { "a Model Exchange function: these FMUs provide Co-Simulation only" };
+    (@why $why:literal) => { $why };
+    ($($name:ident($($arg:ident: $ty:ty),*) => $call:ident, $why:tt;)*) => {$(
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name(c: Fmi3Instance, $($arg: $ty),*) -> Fmi3Status {
+            $(let _ = $arg;)*
+            guarded(c, Call::$call, stringify!($name), |_| {
+                Err(Failure::error(not_provided!(@why $why)))
+            })
+        }
+    )*};
+}
+
+type Vrs = *const u32;
+
+not_provided! {
+    fmi3EnterEventMode() => EventMode, "no Event Mode";
+    fmi3EnterStepMode() => EventMode, "no Event Mode: Step Mode follows Initialization Mode";
+    fmi3EvaluateDiscreteStates() => EventMode, "no Event Mode";
+    fmi3UpdateDiscreteStates(a: *mut u8, b: *mut u8, d: *mut u8, e: *mut u8, f: *mut u8,
+        g: *mut f64) => EventMode, "no Event Mode";
+    fmi3EnterConfigurationMode() => ConfigurationMode, "no structural parameters";
+    fmi3ExitConfigurationMode() => ConfigurationMode, "no structural parameters";
+    fmi3GetClock(vr: Vrs, n: usize, v: *mut u8) => Clocks, "no clocks";
+    fmi3SetClock(vr: Vrs, n: usize, v: *const u8) => Clocks, "no clocks";
+    fmi3GetIntervalDecimal(vr: Vrs, n: usize, i: *mut f64, q: *mut i32) => Clocks, "no clocks";
+    fmi3GetIntervalFraction(vr: Vrs, n: usize, k: *mut u64, r: *mut u64, q: *mut i32)
+        => Clocks, "no clocks";
+    fmi3GetShiftDecimal(vr: Vrs, n: usize, s: *mut f64) => Clocks, "no clocks";
+    fmi3GetShiftFraction(vr: Vrs, n: usize, k: *mut u64, r: *mut u64) => Clocks, "no clocks";
+    fmi3SetIntervalDecimal(vr: Vrs, n: usize, i: *const f64) => Clocks, "no clocks";
+    fmi3SetIntervalFraction(vr: Vrs, n: usize, k: *const u64, r: *const u64)
+        => Clocks, "no clocks";
+    fmi3SetShiftDecimal(vr: Vrs, n: usize, s: *const f64) => Clocks, "no clocks";
+    fmi3SetShiftFraction(vr: Vrs, n: usize, k: *const u64, r: *const u64)
+        => Clocks, "no clocks";
+    fmi3GetNumberOfVariableDependencies(vr: u32, n: *mut usize) => VariableDependencies,
+        "not provided (providesPerElementDependencies=\"false\"): see ModelStructure";
+    fmi3GetVariableDependencies(vr: u32, ed: *mut usize, i: *mut u32, ei: *mut usize,
+        k: *mut i32, n: usize) => VariableDependencies,
+        "not provided (providesPerElementDependencies=\"false\"): see ModelStructure";
+    fmi3GetDirectionalDerivative(u: Vrs, nu: usize, k: Vrs, nk: usize, s: *const f64,
+        ns: usize, d: *mut f64, nd: usize) => Derivatives,
+        "not provided (providesDirectionalDerivatives=\"false\")";
+    fmi3GetAdjointDerivative(u: Vrs, nu: usize, k: Vrs, nk: usize, s: *const f64,
+        ns: usize, d: *mut f64, nd: usize) => Derivatives,
+        "not provided (providesAdjointDerivatives=\"false\")";
+    fmi3GetOutputDerivatives(vr: Vrs, n: usize, o: *const i32, v: *mut f64, nv: usize)
+        => GetOutputDerivatives, "no output derivatives (maxOutputDerivativeOrder=\"0\")";
+    fmi3EnterContinuousTimeMode() => OtherInterfaces, ME;
+    fmi3CompletedIntegratorStep(p: Fmi3Boolean, e: *mut u8, t: *mut u8) => OtherInterfaces, ME;
+    fmi3SetTime(t: f64) => OtherInterfaces, ME;
+    fmi3SetContinuousStates(x: *const f64, n: usize) => OtherInterfaces, ME;
+    fmi3GetContinuousStateDerivatives(x: *mut f64, n: usize) => OtherInterfaces, ME;
+    fmi3GetEventIndicators(x: *mut f64, n: usize) => OtherInterfaces, ME;
+    fmi3GetContinuousStates(x: *mut f64, n: usize) => OtherInterfaces, ME;
+    fmi3GetNominalsOfContinuousStates(x: *mut f64, n: usize) => OtherInterfaces, ME;
+    fmi3GetNumberOfEventIndicators(n: *mut usize) => OtherInterfaces, ME;
+    fmi3GetNumberOfContinuousStates(n: *mut usize) => OtherInterfaces, ME;
+    fmi3ActivateModelPartition(clock: u32, t: f64) => OtherInterfaces,
+        "a Scheduled Execution function: these FMUs provide Co-Simulation only";
+}

@@ -1,0 +1,142 @@
+//! The calling-sequence table of FMI 3.0 Co-Simulation without Event Mode (standard section
+//! 4.3, `hasEventMode="false"`: Step Mode follows Initialization Mode directly) and its one
+//! guard's view of the instance's phase.
+//!
+//! The shared instance keeps its phase as an FMI 2.0 Co-Simulation state ([`Phase`]); FMI 3.0
+//! names the same phases as [`State`]. Configuration, Reconfiguration, Event, Clock
+//! Activation and Intermediate Update Mode are never entered: the FMUs have no structural
+//! parameters, no clocks, no events and no intermediate updates, so every function that
+//! belongs to them is illegal in every state.
+use crate::fmi::states::State as Phase;
+
+/// The FMI 3.0 Co-Simulation states an instance can be in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum State {
+    /// After `fmi3InstantiateCoSimulation` or `fmi3Reset`.
+    Instantiated,
+    /// Between `fmi3EnterInitializationMode` and `fmi3ExitInitializationMode`.
+    InitializationMode,
+    /// Ready for `fmi3DoStep`.
+    StepMode,
+    /// A step returned `fmi3Discard` (unreachable: no step discards).
+    StepDiscarded,
+    /// After `fmi3Terminate`.
+    Terminated,
+    /// After `fmi3Error`: only get, FMU state, reset and free.
+    Error,
+    /// After `fmi3Fatal`: only free.
+    Fatal,
+}
+
+impl State {
+    /// The FMI 3.0 state of an instance in `phase`.
+    pub fn of(phase: Phase) -> State {
+        match phase {
+            Phase::Instantiated => State::Instantiated,
+            Phase::InitializationMode => State::InitializationMode,
+            Phase::StepComplete => State::StepMode,
+            Phase::StepFailed | Phase::StepCanceled => State::StepDiscarded,
+            Phase::Terminated => State::Terminated,
+            Phase::Error => State::Error,
+            Phase::Fatal => State::Fatal,
+        }
+    }
+
+    /// The name the standard uses, for log messages.
+    pub fn name(self) -> &'static str {
+        match self {
+            State::Instantiated => "Instantiated",
+            State::InitializationMode => "Initialization Mode",
+            State::StepMode => "Step Mode",
+            State::StepDiscarded => "Step Discarded",
+            State::Terminated => "Terminated",
+            State::Error => "Error",
+            State::Fatal => "Fatal",
+        }
+    }
+}
+
+/// The name of the FMI 3.0 state of an instance in `phase` (the layer's dialect).
+pub fn name_of(phase: Phase) -> &'static str {
+    State::of(phase).name()
+}
+
+/// Every group of `fmi3*` functions that takes an instance, with the states it may be called in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Call {
+    /// `fmi3EnterInitializationMode` (with the experiment's times).
+    EnterInitializationMode,
+    ExitInitializationMode,
+    DoStep,
+    /// `fmi3Get{Float64, Int32, Boolean, String, ...}`.
+    Get,
+    /// `fmi3Set{Float64, Int32, Boolean, String, ...}`.
+    Set,
+    Terminate,
+    /// `fmi3Get/Set/FreeFMUState`, `fmi3SerializedFMUStateSize`, `fmi3(De)SerializeFMUState`.
+    FmuState,
+    Reset,
+    FreeInstance,
+    SetDebugLogging,
+    /// `fmi3GetNumberOfVariableDependencies`, `fmi3GetVariableDependencies`.
+    VariableDependencies,
+    /// `fmi3GetDirectionalDerivative`, `fmi3GetAdjointDerivative`.
+    Derivatives,
+    GetOutputDerivatives,
+    /// `fmi3EnterEventMode`, `fmi3EnterStepMode`, `fmi3EvaluateDiscreteStates`,
+    /// `fmi3UpdateDiscreteStates`: Event Mode (`hasEventMode="false"`).
+    EventMode,
+    /// `fmi3Enter/ExitConfigurationMode`: no structural parameters.
+    ConfigurationMode,
+    /// `fmi3Get/SetClock`, `fmi3Get/SetInterval*`, `fmi3Get/SetShift*`: no clocks.
+    Clocks,
+    /// The functions of Model Exchange and Scheduled Execution (`fmi3SetTime`,
+    /// `fmi3ActivateModelPartition`, ...): a Co-Simulation instance takes none of them.
+    OtherInterfaces,
+}
+
+/// The states in which an instance is alive: all but Fatal.
+const ALIVE: &[State] = ALL_STATES.split_last().unwrap().1;
+
+impl Call {
+    /// The states in which the call is legal.
+    pub fn allowed(self) -> &'static [State] {
+        use State::*;
+        match self {
+            Call::SetDebugLogging | Call::Reset | Call::FmuState => ALIVE,
+            Call::FreeInstance => &ALL_STATES,
+            Call::EnterInitializationMode => &[Instantiated],
+            Call::ExitInitializationMode => &[InitializationMode],
+            Call::Terminate => &[StepMode, StepDiscarded],
+            Call::Get => &[
+                InitializationMode,
+                StepMode,
+                StepDiscarded,
+                Terminated,
+                Error,
+            ],
+            Call::Set => &[Instantiated, InitializationMode, StepMode],
+            Call::VariableDependencies => &ALIVE[..5],
+            Call::Derivatives => &[InitializationMode, StepMode, StepDiscarded, Terminated],
+            Call::GetOutputDerivatives => &[StepMode, StepDiscarded, Terminated],
+            Call::DoStep => &[StepMode],
+            Call::EventMode | Call::ConfigurationMode | Call::Clocks | Call::OtherInterfaces => &[],
+        }
+    }
+
+    /// Whether the call is legal in `state`.
+    pub fn legal_in(self, state: State) -> bool {
+        self.allowed().contains(&state)
+    }
+}
+
+/// Every state, for exhaustive tests.
+pub const ALL_STATES: [State; 7] = [
+    State::Instantiated,
+    State::InitializationMode,
+    State::StepMode,
+    State::StepDiscarded,
+    State::Terminated,
+    State::Error,
+    State::Fatal,
+];
