@@ -110,14 +110,21 @@ class CoSim:
     """The plant and controller instances, kept between runs (fmi2Reset), and the
     value-reference tables of the wiring."""
 
-    def __init__(self, plant_fmu=None, ctrl_fmu=None, logging_on: bool = False, dist=None):
+    def __init__(self, plant_fmu=None, ctrl_fmu=None, logging_on: bool = False, dist=None,
+                 fmi: int = 2):
         """`plant_fmu`, `ctrl_fmu`: paths; either left out comes from `dist` (a directory,
-        default `odin_fmu.paths.dist_dir()`: ODIN_DIST or the checkout's dist/)."""
+        default `odin_fmu.paths.dist_dir()`: ODIN_DIST or the checkout's dist/; its `fmi3/`
+        with `fmi=3`). `fmi`: the standard, 2 (`Slave`) or 3 (`odin_fmu.slave3.Slave3`)."""
+        if fmi not in (2, 3):
+            raise ValueError(f"fmi={fmi!r}: 2 or 3")
         if plant_fmu is None or ctrl_fmu is None:
-            p_def, c_def = paths.require_fmus(dist)
+            p_def, c_def = paths.require_fmus(paths.dist_dir(dist) / "fmi3" if fmi == 3 else dist)
             plant_fmu, ctrl_fmu = plant_fmu or p_def, ctrl_fmu or c_def
-        self.plant = Slave(plant_fmu, "plant", logging_on)
-        self.ctrl = Slave(ctrl_fmu, "controller", logging_on)
+        slave = Slave
+        if fmi == 3:
+            from .slave3 import Slave3 as slave  # the same interface
+        self.plant = slave(plant_fmu, "plant", logging_on)
+        self.ctrl = slave(ctrl_fmu, "controller", logging_on)
         p, c = self.plant, self.ctrl
         meas = p.names("eta_meas") + p.names("nu_meas")
         if meas != c.names("eta_meas") + c.names("nu_meas") or len(meas) != 12:
@@ -371,6 +378,8 @@ def add_arguments(ap: argparse.ArgumentParser) -> argparse.ArgumentParser:
     ap.add_argument("--dist", type=Path, default=None,
                     help="directory of the two FMUs (default: ODIN_DIST, else the checkout's dist/)")
     ap.add_argument("--no-build", action="store_true", help="do not rebuild stale FMUs")
+    ap.add_argument("--fmi", type=int, default=2, choices=(2, 3),
+                    help="the standard: DIST/*.fmu (FMI 2.0) or DIST/fmi3/*.fmu (FMI 3.0)")
     ap.add_argument("--plant", action="append", default=[], metavar="NAME=VALUE",
                     help="a plant parameter, e.g. --plant noise_enabled=false (repeatable)")
     ap.add_argument("--ctrl", action="append", default=[], metavar="NAME=VALUE",
@@ -396,7 +405,7 @@ def simulate(a: argparse.Namespace) -> int:
         paths.build_fmus(dist=a.dist)
     overrides = dict(plant_params=_assignments(a.plant, "--plant"),
                      ctrl_params=_assignments(a.ctrl, "--ctrl"))
-    with CoSim(dist=a.dist) as cs:
+    with CoSim(dist=a.dist, fmi=a.fmi) as cs:
         print("methods:", cs.methods())
         # warm-up; a run the FMUs refuse (a bad parameter) ends here with their own message
         r = cs.run(case=a.case, method=a.method, seed=a.seed, stop=a.stop, step=a.step, **overrides)
