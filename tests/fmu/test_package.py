@@ -24,6 +24,15 @@ FMI2_FUNCTIONS = sorted(
     fmi2DoStep fmi2CancelStep fmi2GetStatus fmi2GetRealStatus fmi2GetIntegerStatus
     fmi2GetBooleanStatus fmi2GetStringStatus""".split()
 )
+# One library serves both standards (src/lib.rs): the FMI 3.0 functions are every function that
+# fmpy's copy of the standard's fmi3Functions.h declares.
+FMI3_FUNCTIONS = sorted(
+    set(__import__("re").findall(
+        r"^#define (fmi3\w+) +fmi3FullName",
+        (Path(fmpy.__file__).parent / "c-code" / "fmi3Functions.h").read_text(), __import__("re").M,
+    ))
+)
+FUNCTIONS = sorted(FMI2_FUNCTIONS + FMI3_FUNCTIONS)
 
 
 @pytest.mark.parametrize("model", FMUS)
@@ -43,7 +52,7 @@ def test_model_description_passes_the_fmi2_xsd(dist, model):
 
 
 @pytest.mark.parametrize("model", FMUS)
-def test_exactly_the_34_fmi2_functions_are_exported(dist, model, tmp_path):
+def test_exactly_the_34_fmi2_and_the_fmi3_functions_are_exported(dist, model, tmp_path):
     with zipfile.ZipFile(dist / f"{model}.fmu") as z:
         so = tmp_path / f"{model}.so"
         so.write_bytes(z.read(f"binaries/linux64/{model}.so"))
@@ -51,7 +60,8 @@ def test_exactly_the_34_fmi2_functions_are_exported(dist, model, tmp_path):
         ["nm", "-D", "--defined-only", str(so)], capture_output=True, text=True, check=True
     ).stdout
     symbols = sorted(line.split()[-1] for line in out.splitlines() if line.strip())
-    assert symbols == FMI2_FUNCTIONS
+    assert len(FMI3_FUNCTIONS) == 75
+    assert symbols == FUNCTIONS
 
 
 @pytest.mark.parametrize("model", FMUS)

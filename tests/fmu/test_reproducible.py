@@ -8,6 +8,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 FMUS = ["OdinAuv", "RegionTrackingController"]
+# Both standards: dist/<id>.fmu (FMI 2.0) and dist/fmi3/<id>.fmu (FMI 3.0, aarch64 binary included).
+FILES = [f"{m}.fmu" for m in FMUS] + [f"fmi3/{m}.fmu" for m in FMUS]
 
 
 def test_a_second_build_in_another_directory_is_byte_identical(dist, tmp_path):
@@ -20,17 +22,17 @@ def test_a_second_build_in_another_directory_is_byte_identical(dist, tmp_path):
     subprocess.run(
         ["cargo", "run", "-q", "--locked", "-p", "fmu-build", "--release"], cwd=clone, env=env, check=True
     )
-    for m in FMUS:
-        a = (dist / f"{m}.fmu").read_bytes()
-        b = (clone / "dist" / f"{m}.fmu").read_bytes()
+    for m in FILES:
+        a = (dist / m).read_bytes()
+        b = (clone / "dist" / m).read_bytes()
         if dirty:
             # A work tree with uncommitted changes cannot be compared with its HEAD.
             continue
-        assert a == b, f"{m}.fmu differs between two builds of one commit"
+        assert a == b, f"{m} differs between two builds of one commit"
     # Always: two packagings in the clone are identical (fixed order, times, permissions).
-    first = {m: (clone / "dist" / f"{m}.fmu").read_bytes() for m in FMUS}
+    first = {m: (clone / "dist" / m).read_bytes() for m in FILES}
     subprocess.run(
         ["cargo", "run", "-q", "--locked", "-p", "fmu-build", "--release"], cwd=clone, env=env, check=True
     )
-    for m in FMUS:
-        assert (clone / "dist" / f"{m}.fmu").read_bytes() == first[m]
+    for m in FILES:
+        assert (clone / "dist" / m).read_bytes() == first[m]

@@ -116,7 +116,7 @@ def pe_exports(dump):
 
 
 @pytest.mark.parametrize("model", FMUS)
-def test_win64_dll_exports_exactly_the_34_fmi2_functions_and_imports_only_system_dlls(dist, model, tmp_path):
+def test_win64_dll_exports_the_fmi2_and_fmi3_functions_and_imports_only_system_dlls(dist, model, tmp_path):
     dll, so, _ = win64_dll(dist, model, tmp_path)
     dump = pe_dump(dll)
     assert (
@@ -131,8 +131,9 @@ def test_win64_dll_exports_exactly_the_34_fmi2_functions_and_imports_only_system
         ).stdout.splitlines()
         if line.strip()
     )
-    assert len(exports) == 34 and all(e.startswith("fmi2") for e in exports), exports[:40]
-    assert exports == linux, "the same 34 functions as linux64"
+    assert len(exports) == 34 + 75, exports[:40]
+    assert all(e.startswith(("fmi2", "fmi3")) for e in exports), exports[:40]
+    assert exports == linux, "the same 34 + 75 functions as linux64"
     imports = {
         line.split("DLL Name:")[1].strip().lower() for line in dump.splitlines() if "DLL Name:" in line
     }
