@@ -16,6 +16,7 @@ translate each call into one `fmi3GetFloat64` / `fmi3SetFloat64` / `fmi3GetBoole
 fmi3Boolean bytes and are written as the C ints the master's records hold. The FMI 3.0 logger
 is not variadic: the message is the message.
 """
+
 from __future__ import annotations
 
 import ctypes
@@ -36,6 +37,7 @@ _C = {"Float64": ctypes.c_double, "Int32": ctypes.c_int32, "Boolean": ctypes.c_b
 @dataclass
 class Element:
     """One scalar of an FMI 3.0 variable, as `Slave` shows it (FMI 2.0 name and type)."""
+
     name: str
     valueReference: int
     type: str
@@ -47,7 +49,7 @@ class Element:
     min: object = None
     max: object = None
     var: object = field(default=None, repr=False)  # the FMI 3.0 variable
-    index: int = 0                                  # 0-based in the variable
+    index: int = 0  # 0-based in the variable
 
 
 def _starts(v) -> list:
@@ -70,12 +72,22 @@ class Slave3(Slave):
                 continue
             n = int(np.prod(v.shape)) if v.shape else 1
             for i, s in enumerate(_starts(v)[:n] if v.start is not None else [None] * n):
-                self.elements.append(Element(
-                    name=f"{v.name}[{i + 1}]" if v.shape else v.name,
-                    valueReference=len(self.elements), type=_TYPES[v.type],
-                    causality=v.causality, variability=v.variability, initial=v.initial,
-                    start=s, declaredType=v.declaredType if v.type != "Float64" else None,
-                    min=v.min, max=v.max, var=v, index=i))
+                self.elements.append(
+                    Element(
+                        name=f"{v.name}[{i + 1}]" if v.shape else v.name,
+                        valueReference=len(self.elements),
+                        type=_TYPES[v.type],
+                        causality=v.causality,
+                        variability=v.variability,
+                        initial=v.initial,
+                        start=s,
+                        declaredType=v.declaredType if v.type != "Float64" else None,
+                        min=v.min,
+                        max=v.max,
+                        var=v,
+                        index=i,
+                    )
+                )
         self.vars = {e.name: e for e in self.elements}
         self.instance_name, self.logging_on = instance_name, logging_on
         self.log: list[tuple[str, str, str]] = []
@@ -85,23 +97,36 @@ class Slave3(Slave):
 
     def _logger(self, env, status, category, message):
         s = STATUS[status] if 0 <= status < len(STATUS) else str(status)
-        self.log.append((s, (category or b"").decode(errors="replace"),
-                         (message or b"").decode(errors="replace")))
+        self.log.append(
+            (s, (category or b"").decode(errors="replace"), (message or b"").decode(errors="replace"))
+        )
 
     def _instantiate(self):
-        self.fmu = FMU3Slave(guid=self.md.guid, unzipDirectory=self.unzipdir,
-                             modelIdentifier=self.md.coSimulation.modelIdentifier,
-                             instanceName=self.instance_name)
+        self.fmu = FMU3Slave(
+            guid=self.md.guid,
+            unzipDirectory=self.unzipdir,
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName=self.instance_name,
+        )
         self.fmu.instantiate(loggingOn=self.logging_on, logMessage=self._logger)
         dll = self.fmu.dll
         self.c = self.fmu.component
-        proto = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_size_t,
-                                 ctypes.c_void_p, ctypes.c_size_t)
+        proto = ctypes.CFUNCTYPE(
+            ctypes.c_int, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_size_t, ctypes.c_void_p, ctypes.c_size_t
+        )
         self._get = {t: proto((f"fmi3Get{t}", dll)) for t in ("Float64", "Boolean")}
         self._setf = proto(("fmi3SetFloat64", dll))
-        step = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_double, ctypes.c_double,
-                                ctypes.c_bool, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p,
-                                ctypes.c_void_p)
+        step = ctypes.CFUNCTYPE(
+            ctypes.c_int,
+            ctypes.c_void_p,
+            ctypes.c_double,
+            ctypes.c_double,
+            ctypes.c_bool,
+            ctypes.c_void_p,
+            ctypes.c_void_p,
+            ctypes.c_void_p,
+            ctypes.c_void_p,
+        )
         self._step = step(("fmi3DoStep", dll))
         self._flags = (ctypes.c_bool * 3)()
         self._last = ctypes.c_double()
@@ -156,7 +181,8 @@ class Slave3(Slave):
             raise ValueError("an FMI 3.0 array is set whole: every element, once")
         if n:
             np.ctypeslib.as_array(buf)[where] = np.ctypeslib.as_array(
-                (ctypes.c_double * n).from_address(values_addr))
+                (ctypes.c_double * n).from_address(values_addr)
+            )
         return self._setf(c, vr3, m, buf, total)
 
     def do_step(self, c, t, h, no_prior):
@@ -206,8 +232,7 @@ class Slave3(Slave):
             self.fmu.enterInitializationMode(startTime=start, stopTime=stop)
             self.fmu.exitInitializationMode()
         except FMICallException as exc:
-            raise CoSimError(f"{self.md.modelName}: {exc} with {params}: "
-                             f"{self.last_messages()}") from exc
+            raise CoSimError(f"{self.md.modelName}: {exc} with {params}: {self.last_messages()}") from exc
         self.state = "initialized"
 
     def reset(self) -> None:
@@ -228,5 +253,4 @@ class Slave3(Slave):
                 out.setdefault(b, {})[i] = _typed(e, e.start)
             else:
                 out[e.name] = _typed(e, e.start)
-        return {k: ([v[i] for i in sorted(v)] if isinstance(v, dict) else v)
-                for k, v in out.items()}
+        return {k: ([v[i] for i in sorted(v)] if isinstance(v, dict) else v) for k, v in out.items()}

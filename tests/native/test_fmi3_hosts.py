@@ -34,7 +34,9 @@ def unpack(dist, tmp, platform, ext, fmi3=True):
 
 def run_host(cmd, cwd, tokens, ext, prefix="./", env=None, timeout=300):
     args = [f"{prefix}{FMUS[0]}.{ext}", tokens[0], f"{prefix}{FMUS[1]}.{ext}", tokens[1], "100", "eta.csv"]
-    r = subprocess.run(cmd + args, cwd=cwd, env=env, capture_output=True, text=True, timeout=timeout, check=False)
+    r = subprocess.run(
+        cmd + args, cwd=cwd, env=env, capture_output=True, text=True, timeout=timeout, check=False
+    )
     assert r.returncode == 0, r.stdout + r.stderr[-4000:]
     assert "errors logged: 0" in r.stdout
     rows = (cwd / "eta.csv").read_text()
@@ -47,15 +49,19 @@ def x86_64(dist, tmp_path_factory):
     """The FMI 3.0 closed loop on x86_64 Linux: the CSV text of (t, eta)."""
     tmp = tmp_path_factory.mktemp("fmi3_x86_64")
     tokens = unpack(dist, tmp, "x86_64-linux", "so")
-    subprocess.run(["gcc", "-DFMI3", "-O1", "-Wall", "-Werror", "-o", str(tmp / "host3"),
-                    str(HERE / "host.c"), "-ldl"], check=True)
+    subprocess.run(
+        ["gcc", "-DFMI3", "-O1", "-Wall", "-Werror", "-o", str(tmp / "host3"), str(HERE / "host.c"), "-ldl"],
+        check=True,
+    )
     return run_host([str(tmp / "host3")], tmp, tokens, "so")
 
 
 def test_fmi3_closed_loop_from_c_equals_the_fmi2_one_bitwise(dist, x86_64, tmp_path):
     tokens = unpack(dist, tmp_path, "linux64", "so", fmi3=False)
-    subprocess.run(["gcc", "-O1", "-Wall", "-Werror", "-o", str(tmp_path / "host"), str(HERE / "host.c"), "-ldl"],
-                   check=True)
+    subprocess.run(
+        ["gcc", "-O1", "-Wall", "-Werror", "-o", str(tmp_path / "host"), str(HERE / "host.c"), "-ldl"],
+        check=True,
+    )
     assert run_host([str(tmp_path / "host")], tmp_path, tokens, "so") == x86_64
 
 
@@ -64,15 +70,24 @@ def test_aarch64_library_is_portable_and_exports_what_x86_64_does(dist, tmp_path
     unpack(dist, tmp_path / "x", "x86_64-linux", "so")
 
     def readelf(so, *flags):
-        return subprocess.run(["readelf", "-W", *flags, str(so)], capture_output=True, text=True, check=True).stdout
+        return subprocess.run(
+            ["readelf", "-W", *flags, str(so)], capture_output=True, text=True, check=True
+        ).stdout
 
     def exports(so):
-        return sorted({line.split()[-1] for line in readelf(so, "--dyn-syms").splitlines()
-                       if " FUNC " in line and " GLOBAL " in line and " UND " not in line})
+        return sorted(
+            {
+                line.split()[-1]
+                for line in readelf(so, "--dyn-syms").splitlines()
+                if " FUNC " in line and " GLOBAL " in line and " UND " not in line
+            }
+        )
 
     so = tmp_path / "a" / f"{FMUS[0]}.so"
     assert "AArch64" in readelf(so, "-h")
-    versions = {tuple(int(x) for x in v.split(".")) for v in re.findall(r"GLIBC_([0-9.]+)", readelf(so, "-V"))}
+    versions = {
+        tuple(int(x) for x in v.split(".")) for v in re.findall(r"GLIBC_([0-9.]+)", readelf(so, "-V"))
+    }
     assert versions and max(versions) <= (2, 17), f"needs glibc {max(versions)}"
     assert "NODELETE" in readelf(so, "-d"), "linked with -z nodelete (fmpy dlcloses the library)"
     assert exports(so) == exports(tmp_path / "x" / f"{FMUS[0]}.so")
@@ -82,11 +97,25 @@ def test_aarch64_closed_loop_under_qemu_is_bit_identical_to_x86_64(dist, x86_64,
     gcc = need("aarch64-linux-gnu-gcc", "gcc-aarch64-linux-gnu")
     qemu = need("qemu-aarch64", "qemu-user")
     if not os.path.isdir(f"{SYSROOT}/lib"):
-        pytest.fail(f"no {SYSROOT}/lib: Debian package libc6-dev-arm64-cross (scripts/setup installs it)",
-                    pytrace=False)
+        pytest.fail(
+            f"no {SYSROOT}/lib: Debian package libc6-dev-arm64-cross (scripts/setup installs it)",
+            pytrace=False,
+        )
     tokens = unpack(dist, tmp_path, "aarch64-linux", "so")
-    subprocess.run([gcc, "-DFMI3", "-O1", "-Wall", "-Werror", "-o", str(tmp_path / "host3"),
-                    str(HERE / "host.c"), "-ldl"], check=True)
+    subprocess.run(
+        [
+            gcc,
+            "-DFMI3",
+            "-O1",
+            "-Wall",
+            "-Werror",
+            "-o",
+            str(tmp_path / "host3"),
+            str(HERE / "host.c"),
+            "-ldl",
+        ],
+        check=True,
+    )
     rows = run_host([qemu, "-L", SYSROOT, str(tmp_path / "host3")], tmp_path, tokens, "so", timeout=600)
     assert rows == x86_64, "aarch64 and x86_64 give the same bits"
 
@@ -94,12 +123,41 @@ def test_aarch64_closed_loop_under_qemu_is_bit_identical_to_x86_64(dist, x86_64,
 def test_x86_64_windows_closed_loop_under_wine_equals_x86_64_linux(dist, x86_64, tmp_path):
     gcc = need(MINGW_GCC, "gcc-mingw-w64-x86-64")
     tokens = unpack(dist, tmp_path, "x86_64-windows", "dll")
-    subprocess.run([gcc, "-DFMI3", "-O1", "-Wall", "-Werror", "-D__USE_MINGW_ANSI_STDIO=1",
-                    "-o", str(tmp_path / "host3.exe"), str(HERE / "host.c")], check=True)
-    subprocess.run([gcc, "-O2", "-Wall", "-Werror", "-shared", "-o", str(tmp_path / "bcryptprimitives.dll"),
-                    str(HERE / "wine" / "bcryptprimitives.c"), "-ladvapi32"], check=True)
-    env = dict(os.environ, WINEPREFIX=str(tmp_path / "wineprefix"), WINEARCH="win64", WINEDEBUG="-all",
-               WINEDLLOVERRIDES="mscoree,mshtml=")
+    subprocess.run(
+        [
+            gcc,
+            "-DFMI3",
+            "-O1",
+            "-Wall",
+            "-Werror",
+            "-D__USE_MINGW_ANSI_STDIO=1",
+            "-o",
+            str(tmp_path / "host3.exe"),
+            str(HERE / "host.c"),
+        ],
+        check=True,
+    )
+    subprocess.run(
+        [
+            gcc,
+            "-O2",
+            "-Wall",
+            "-Werror",
+            "-shared",
+            "-o",
+            str(tmp_path / "bcryptprimitives.dll"),
+            str(HERE / "wine" / "bcryptprimitives.c"),
+            "-ladvapi32",
+        ],
+        check=True,
+    )
+    env = dict(
+        os.environ,
+        WINEPREFIX=str(tmp_path / "wineprefix"),
+        WINEARCH="win64",
+        WINEDEBUG="-all",
+        WINEDLLOVERRIDES="mscoree,mshtml=",
+    )
     run_host([wine(), "host3.exe"], tmp_path, tokens, "dll", prefix=".\\", env=env)
     (tmp_path / "lin.csv").write_text(x86_64)
     a, b = read_csv(tmp_path / "lin.csv"), read_csv(tmp_path / "eta.csv")
