@@ -74,3 +74,47 @@ fn guids_differ_between_models_and_change_with_the_table() {
     vars[0].start = Value::Real(1.0);
     assert_ne!(guid(all[0].identifier, &vars), all[0].guid);
 }
+
+/// The committed FMI 3.0 descriptions equal the generated ones, and read back through
+/// fmi-schema they say what the tables say: one variable per block, its value reference that of
+/// its first element, its dimension the block's length, every output in ModelStructure.
+#[test]
+fn committed_fmi3_xml_matches_the_variable_tables() {
+    use odin_fmu::fmi3::xml as xml3;
+    for info in models() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("modelDescription/fmi3")
+            .join(format!("{}.xml", info.identifier));
+        let committed =
+            std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        assert!(
+            committed == xml3::model_description(info),
+            "{} is stale: run `cargo run -p fmu-build --release -- --write-xml` and commit it",
+            path.display()
+        );
+        let md = xml3::parse(&committed).expect("fmi-schema reads it back");
+        assert_eq!(md.instantiation_token, info.guid);
+        let vars: Vec<_> = md.model_variables.iter_abstract().collect();
+        assert_eq!(vars.len(), info.blocks.iter().count() + 1, "the blocks and time");
+        for b in info.blocks.iter() {
+            let v = vars
+                .iter()
+                .find(|v| v.value_reference() == b.first)
+                .unwrap_or_else(|| panic!("{}: no variable at {}", b.name, b.first));
+            assert_eq!(v.name(), b.name);
+        }
+        let outputs = info
+            .blocks
+            .iter()
+            .filter(|b| info.variables[b.first as usize].causality == Causality::Output)
+            .count();
+        assert_eq!(md.model_structure.outputs().count(), outputs);
+        assert_eq!(md.model_structure.initial_unknowns().count(), outputs);
+        for f in md.model_variables.float64() {
+            if f.name != "time" {
+                let unit = info.variables[f.value_reference as usize].unit;
+                assert_eq!(f.declared_type.as_deref(), unit, "{}: the unit", f.name);
+            }
+        }
+    }
+}

@@ -13,19 +13,25 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 
 
+# (test binary, test filter, sequences per FMU): FMI 2.0's campaign, then FMI 3.0's
+# (tests/fmi3_c_api.rs, hostile_host) with fewer sequences, to keep CI's time.
+CAMPAIGNS = [("hostile", None, 10000), ("fmi3_c_api", "hostile_host", 2000)]
+
+
 @pytest.mark.skipif(shutil.which("valgrind") is None, reason="valgrind is installed by scripts/setup")
-def test_hostile_host_under_valgrind():
+@pytest.mark.parametrize("binary,only,sequences", CAMPAIGNS)
+def test_hostile_host_under_valgrind(binary, only, sequences):
     out = subprocess.run(
-        ["cargo", "test", "--locked", "--release", "--test", "hostile", "--no-run", "--message-format=json"],
+        ["cargo", "test", "--locked", "--release", "--test", binary, "--no-run", "--message-format=json"],
         cwd=ROOT,
         capture_output=True,
         text=True,
         check=True,
     ).stdout
     exes = [json.loads(line)["executable"] for line in out.splitlines()
-            if '"executable":"' in line and "hostile" in line]
+            if '"executable":"' in line and binary in line]
     exe = exes[-1]
-    env = dict(os.environ, HOSTILE_SEQUENCES="10000")
+    env = dict(os.environ, HOSTILE_SEQUENCES=str(sequences))
     # "possibly lost" is not counted here: libtest's own main-thread channel context (48 bytes)
     # shows up as possibly lost; the C-host test (test_native_host.py) counts all three kinds.
     cmd = [
@@ -36,10 +42,12 @@ def test_hostile_host_under_valgrind():
         "--errors-for-leak-kinds=definite,indirect",
         "--error-exitcode=9",
         exe,
+        *([only, "--exact"] if only else []),
         "--test-threads=1",
         "--nocapture",
     ]
     r = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=1500)
     assert r.returncode == 0, r.stderr[-4000:]
-    assert "10000 sequences" in r.stderr
+    assert only or f"{sequences} sequences" in r.stderr
+    assert only is None or "1 passed" in r.stdout + r.stderr
     assert re.search(r"ERROR SUMMARY: 0 errors", r.stderr), r.stderr[-2000:]
