@@ -95,7 +95,11 @@ fn committed_fmi3_xml_matches_the_variable_tables() {
         let md = xml3::parse(&committed).expect("fmi-schema reads it back");
         assert_eq!(md.instantiation_token, info.guid);
         let vars: Vec<_> = md.model_variables.iter_abstract().collect();
-        assert_eq!(vars.len(), info.blocks.iter().count() + 1, "the blocks and time");
+        assert_eq!(
+            vars.len(),
+            info.blocks.iter().count() + 1,
+            "the blocks and time"
+        );
         for b in info.blocks.iter() {
             let v = vars
                 .iter()
