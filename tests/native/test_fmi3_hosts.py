@@ -14,7 +14,7 @@ import xml.etree.ElementTree as ET
 import zipfile
 
 import pytest
-from test_win64 import HERE, MINGW_GCC, TOLERANCE, need, read_csv, wine
+from test_win64 import HERE, TOLERANCE, need, read_csv, wine, wine_host
 
 FMUS = ["OdinAuv", "RegionTrackingController"]
 SYSROOT = "/usr/aarch64-linux-gnu"
@@ -30,6 +30,13 @@ def unpack(dist, tmp, platform, ext, fmi3=True):
             md = ET.fromstring(z.read("modelDescription.xml"))
         tokens.append(md.get("instantiationToken") if fmi3 else md.get("guid"))
     return tokens
+
+
+def build_host(gcc, out):
+    subprocess.run(
+        [gcc, "-DFMI3", "-O1", "-Wall", "-Werror", "-o", str(out), str(HERE / "host.c"), "-ldl"], check=True
+    )
+    return str(out)
 
 
 def run_host(cmd, cwd, tokens, ext, prefix="./", env=None, timeout=300):
@@ -49,11 +56,7 @@ def x86_64(dist, tmp_path_factory):
     """The FMI 3.0 closed loop on x86_64 Linux: the CSV text of (t, eta)."""
     tmp = tmp_path_factory.mktemp("fmi3_x86_64")
     tokens = unpack(dist, tmp, "x86_64-linux", "so")
-    subprocess.run(
-        ["gcc", "-DFMI3", "-O1", "-Wall", "-Werror", "-o", str(tmp / "host3"), str(HERE / "host.c"), "-ldl"],
-        check=True,
-    )
-    return run_host([str(tmp / "host3")], tmp, tokens, "so")
+    return run_host([build_host("gcc", tmp / "host3")], tmp, tokens, "so")
 
 
 def test_fmi3_closed_loop_from_c_equals_the_fmi2_one_bitwise(dist, x86_64, tmp_path):
@@ -102,62 +105,14 @@ def test_aarch64_closed_loop_under_qemu_is_bit_identical_to_x86_64(dist, x86_64,
             pytrace=False,
         )
     tokens = unpack(dist, tmp_path, "aarch64-linux", "so")
-    subprocess.run(
-        [
-            gcc,
-            "-DFMI3",
-            "-O1",
-            "-Wall",
-            "-Werror",
-            "-o",
-            str(tmp_path / "host3"),
-            str(HERE / "host.c"),
-            "-ldl",
-        ],
-        check=True,
-    )
-    rows = run_host([qemu, "-L", SYSROOT, str(tmp_path / "host3")], tmp_path, tokens, "so", timeout=600)
+    host = build_host(gcc, tmp_path / "host3")
+    rows = run_host([qemu, "-L", SYSROOT, host], tmp_path, tokens, "so", timeout=600)
     assert rows == x86_64, "aarch64 and x86_64 give the same bits"
 
 
 def test_x86_64_windows_closed_loop_under_wine_equals_x86_64_linux(dist, x86_64, tmp_path):
-    gcc = need(MINGW_GCC, "gcc-mingw-w64-x86-64")
     tokens = unpack(dist, tmp_path, "x86_64-windows", "dll")
-    subprocess.run(
-        [
-            gcc,
-            "-DFMI3",
-            "-O1",
-            "-Wall",
-            "-Werror",
-            "-D__USE_MINGW_ANSI_STDIO=1",
-            "-o",
-            str(tmp_path / "host3.exe"),
-            str(HERE / "host.c"),
-        ],
-        check=True,
-    )
-    subprocess.run(
-        [
-            gcc,
-            "-O2",
-            "-Wall",
-            "-Werror",
-            "-shared",
-            "-o",
-            str(tmp_path / "bcryptprimitives.dll"),
-            str(HERE / "wine" / "bcryptprimitives.c"),
-            "-ladvapi32",
-        ],
-        check=True,
-    )
-    env = dict(
-        os.environ,
-        WINEPREFIX=str(tmp_path / "wineprefix"),
-        WINEARCH="win64",
-        WINEDEBUG="-all",
-        WINEDLLOVERRIDES="mscoree,mshtml=",
-    )
+    env = wine_host(tmp_path, "host3.exe", "-DFMI3")
     run_host([wine(), "host3.exe"], tmp_path, tokens, "dll", prefix=".\\", env=env)
     (tmp_path / "lin.csv").write_text(x86_64)
     a, b = read_csv(tmp_path / "lin.csv"), read_csv(tmp_path / "eta.csv")

@@ -149,6 +149,50 @@ def test_one_dll_serves_both_fmus(dist, tmp_path):
     assert a.read_bytes() == b.read_bytes()
 
 
+def wine_host(win, exe, *defines):
+    """host.c built with mingw as win/exe (with `defines`, e.g. -DFMI3), the bcryptprimitives.dll
+    stand-in beside it, and the environment of a private wine prefix to run it in."""
+    gcc = need(MINGW_GCC, "gcc-mingw-w64-x86-64")
+    # Mingw's own printf, not msvcrt's: %.17g then prints the shortest exact digits, as glibc does.
+    subprocess.run(
+        [
+            gcc,
+            *defines,
+            "-O1",
+            "-Wall",
+            "-Werror",
+            "-D__USE_MINGW_ANSI_STDIO=1",
+            "-o",
+            str(win / exe),
+            str(HERE / "host.c"),
+        ],
+        check=True,
+    )
+    # The stand-in for bcryptprimitives.dll that wine 8.0 lacks (tests/native/wine/): for this
+    # test host only, beside its .exe, never in a .fmu.
+    subprocess.run(
+        [
+            gcc,
+            "-O2",
+            "-Wall",
+            "-Werror",
+            "-shared",
+            "-o",
+            str(win / "bcryptprimitives.dll"),
+            str(HERE / "wine" / "bcryptprimitives.c"),
+            "-ladvapi32",
+        ],
+        check=True,
+    )
+    return dict(
+        os.environ,
+        WINEPREFIX=str(win / "wineprefix"),
+        WINEARCH="win64",
+        WINEDEBUG="-all",
+        WINEDLLOVERRIDES="mscoree,mshtml=",
+    )
+
+
 def read_csv(path):
     return [[float(x) for x in row] for row in csv.reader(path.open())]
 
@@ -163,29 +207,7 @@ def test_win64_closed_loop_under_wine_equals_linux64(dist, tmp_path):
         _, so, md = win64_dll(dist, m, tmp_path / "win")
         so.replace(tmp_path / "lin" / so.name)
         args[m] = md.get("guid")
-    gcc = need(MINGW_GCC, "gcc-mingw-w64-x86-64")
-    exe = tmp_path / "win" / "host.exe"
-    # Mingw's own printf, not msvcrt's: %.17g then prints the shortest exact digits, as glibc does.
-    subprocess.run(
-        [gcc, "-O1", "-Wall", "-Werror", "-D__USE_MINGW_ANSI_STDIO=1", "-o", str(exe), str(HERE / "host.c")],
-        check=True,
-    )
-    # The stand-in for bcryptprimitives.dll that wine 8.0 lacks (tests/native/wine/): for this
-    # test host only, beside its .exe, never in a .fmu.
-    subprocess.run(
-        [
-            gcc,
-            "-O2",
-            "-Wall",
-            "-Werror",
-            "-shared",
-            "-o",
-            str(tmp_path / "win" / "bcryptprimitives.dll"),
-            str(HERE / "wine" / "bcryptprimitives.c"),
-            "-ladvapi32",
-        ],
-        check=True,
-    )
+    env = wine_host(tmp_path / "win", "host.exe")
     lin_exe = tmp_path / "lin" / "host"
     subprocess.run(
         ["gcc", "-O1", "-Wall", "-Werror", "-o", str(lin_exe), str(HERE / "host.c"), "-ldl"], check=True
@@ -211,13 +233,6 @@ def test_win64_closed_loop_under_wine_equals_linux64(dist, tmp_path):
     )
     assert lin.returncode == 0, lin.stdout + lin.stderr
 
-    env = dict(
-        os.environ,
-        WINEPREFIX=str(tmp_path / "wineprefix"),
-        WINEARCH="win64",
-        WINEDEBUG="-all",
-        WINEDLLOVERRIDES="mscoree,mshtml=",
-    )
     win = subprocess.run(
         [wine(), "host.exe"] + host_args(".\\", "dll"),
         cwd=tmp_path / "win",
