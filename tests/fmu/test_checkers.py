@@ -1,5 +1,5 @@
 """Two outside conformance checkers on both packaged FMUs, each with zero findings:
-`fmutool -check` (fmu-manipulation-toolbox) and FMI Library's parser, through libcosim
+`fmutool -check` (fmu-manipulation-toolbox; FMI 2.0 and FMI 3.0) and FMI Library's parser, through libcosim
 (libcosimpy), with its whole log captured. Each checker is also shown a copy of an FMU with a
 known defect (an input with initial="exact", which FMI 2.0 section 2.2.7 forbids), to prove
 that the harness sees what the checker reports."""
@@ -77,6 +77,16 @@ def test_fmutool_check_finds_nothing(dist, model):
     assert "No semantic error" in out, out
 
 
+@pytest.mark.parametrize("model", FMUS)
+def test_fmutool_check_finds_nothing_in_the_fmi3_fmus(dist, model):
+    rc, findings, out = fmutool_check(dist / "fmi3" / f"{model}.fmu")
+    assert rc == 0, out
+    assert findings == [], out
+    assert "compliant with FMI-3.0" in out and "No semantic error against the FMI-3 standard" in out, out
+
+
+# FMI Library's parser is only checked on FMI 2.0: the one libcosimpy 0.0.6 bundles has no FMI 3.0
+# support (no fmi3_* symbol), and libcosim crashes on an FMI 3.0 FMU.
 @pytest.mark.parametrize("model", FMUS)
 def test_fmi_library_parses_without_a_warning(dist, model):
     rc, findings, lines = libcosim_load(dist / f"{model}.fmu")
