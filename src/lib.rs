@@ -1,9 +1,11 @@
 //! odin-fmu: the ODIN AUV and its region-tracking controller (doi 10.3390/jmse11112119) as
-//! FMI 2.0 Co-Simulation FMUs. This file is the composition root: the one place that names the
-//! models and registers them with the FMI layer ([`export_models!`]).
+//! FMI 2.0 and FMI 3.0 Co-Simulation FMUs. This file is the composition root: the one place that
+//! names the models and registers them with the FMI layers ([`export_models!`]).
 //!
-//! **One cdylib serves both FMUs**: `fmi2Instantiate` picks the model by the GUID the host
-//! passes, and each `.fmu` carries the same library under its own `modelIdentifier`. The
+//! **One cdylib serves both FMUs and both standards**: `fmi2Instantiate` and
+//! `fmi3InstantiateCoSimulation` pick the model by the GUID (instantiation token) the host
+//! passes, and each `.fmu` carries the same library under its own `modelIdentifier`. The FMI 3.0
+//! layer ([`fmi3`]) is a sibling of the FMI 2.0 one ([`fmi`]) over the same instance. The
 //! anchors choose otherwise: the Modelica Reference FMUs build one library per model from shared
 //! sources, and rust-fmi has one crate per model (`export_fmu!` once in each). Ours: one binary,
 //! one FMI layer compiled once, the physics ([`marine`]) shared by plant and controller, and one
