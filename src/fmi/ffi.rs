@@ -144,7 +144,7 @@ fn check_array<T>(p: *const T, n: usize, what: &str) -> Result<bool, Failure> {
     Ok(true)
 }
 
-/// The host's array as a slice ([`check_array`]'s rules).
+/// The host's array as a slice (`check_array`'s rules: NULL only when empty, a plausible length).
 ///
 /// # Safety
 /// `p` points to `n` valid elements when it is not NULL.
@@ -156,7 +156,7 @@ pub unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T],
     Ok(unsafe { std::slice::from_raw_parts(p, n) })
 }
 
-/// The host's output array as a mutable slice ([`check_array`]'s rules).
+/// The host's output array as a mutable slice (`check_array`'s rules).
 ///
 /// # Safety
 /// `p` points to `n` writable elements when it is not NULL.

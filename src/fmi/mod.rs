@@ -1,5 +1,7 @@
 //! The one FMI 2.0 Co-Simulation layer shared by both FMUs: C exports, the state table and its
-//! guard, logging, the variable store, FMU state snapshots and the model description.
+//! guard, logging, the variable store, FMU state snapshots and the model description. The FMI
+//! 3.0 layer ([`crate::fmi3`]) shares everything here that is not FMI 2.0's own: the variables
+//! and their [`variables::Blocks`], [`params`], [`encoding`], the instance and [`ffi`].
 //!
 //! The layer names no model. A model plugs in behind [`Model`], describes itself with a
 //! [`ModelInfo`] (its [`variables`] table, parameters through [`params`]) and encodes its state
