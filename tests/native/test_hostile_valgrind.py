@@ -14,8 +14,8 @@ ROOT = Path(__file__).resolve().parents[2]
 
 
 # (test binary, test filter, sequences per FMU): FMI 2.0's campaign, then FMI 3.0's
-# (tests/fmi3_c_api.rs, hostile_host) with fewer sequences, to keep CI's time.
-CAMPAIGNS = [("hostile", None, 10000), ("fmi3_c_api", "hostile_host", 2000)]
+# (tests/fmi3_c_api.rs, hostile_host), 10,000 sequences per FMU each.
+CAMPAIGNS = [("hostile", None, 10000), ("fmi3_c_api", "hostile_host", 10000)]
 
 
 @pytest.mark.skipif(shutil.which("valgrind") is None, reason="valgrind is installed by scripts/setup")
