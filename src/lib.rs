@@ -1,10 +1,12 @@
 //! odin-fmu: the ODIN AUV, its region-tracking controller (doi 10.3390/jmse11112119) and a
-//! guidance block publishing the paper's reference trajectory, as FMI 2.0 Co-Simulation FMUs.
-//! This file is the composition root: the one place that names the models and registers them
-//! with the FMI layer ([`export_models!`]).
+//! guidance block publishing the paper's reference trajectory, as FMI 2.0 and FMI 3.0
+//! Co-Simulation FMUs. This file is the composition root: the one place that names the models
+//! and registers them with the FMI layers ([`export_models!`]).
 //!
-//! **One cdylib serves all three FMUs**: `fmi2Instantiate` picks the model by the GUID the host
-//! passes, and each `.fmu` carries the same library under its own `modelIdentifier`. The
+//! **One cdylib serves all three FMUs and both standards**: `fmi2Instantiate` and
+//! `fmi3InstantiateCoSimulation` pick the model by the GUID (instantiation token) the host
+//! passes, and each `.fmu` carries the same library under its own `modelIdentifier`. The FMI 3.0
+//! layer ([`fmi3`]) is a sibling of the FMI 2.0 one ([`fmi`]) over the same instance. The
 //! anchors choose otherwise: the Modelica Reference FMUs build one library per model from shared
 //! sources, and rust-fmi has one crate per model (`export_fmu!` once in each). Ours: one binary,
 //! one FMI layer compiled once, the physics ([`marine`]) shared by plant and controller, and one
@@ -39,6 +41,7 @@
 //! the one module that uses plant and controller together.
 pub mod controller;
 pub mod fmi;
+pub mod fmi3;
 pub mod guidance;
 #[cfg(any(test, feature = "harness"))]
 pub mod harness;
@@ -94,6 +97,47 @@ macro_rules! export_models {
                     functions,
                     visible,
                     logging_on,
+                )
+            }
+        }
+
+        /// `fmi3InstantiateCoSimulation`: the registered model with the host's
+        /// `instantiationToken` ([`fmi3::exports::instantiate`]($crate::fmi3::exports::instantiate)).
+        ///
+        /// # Safety
+        /// As FMI 3.0 says: NULL or NUL-terminated strings, arrays of the given lengths.
+        #[allow(non_snake_case, clippy::too_many_arguments)]
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
+            instance_name: $crate::fmi3::types::Fmi3String,
+            token: $crate::fmi3::types::Fmi3String,
+            resource_path: $crate::fmi3::types::Fmi3String,
+            visible: $crate::fmi3::types::Fmi3Boolean,
+            logging_on: $crate::fmi3::types::Fmi3Boolean,
+            event_mode_used: $crate::fmi3::types::Fmi3Boolean,
+            early_return_allowed: $crate::fmi3::types::Fmi3Boolean,
+            required_intermediate: *const u32,
+            n_required_intermediate: usize,
+            env: *mut ::std::ffi::c_void,
+            log: $crate::fmi3::types::LogMessageCallback,
+            intermediate_update: *const ::std::ffi::c_void,
+        ) -> $crate::fmi3::types::Fmi3Instance {
+            // SAFETY: the host's arguments, passed on unchanged.
+            unsafe {
+                $crate::fmi3::exports::instantiate(
+                    models(),
+                    instance_name,
+                    token,
+                    resource_path,
+                    visible,
+                    logging_on,
+                    event_mode_used,
+                    early_return_allowed,
+                    required_intermediate,
+                    n_required_intermediate,
+                    env,
+                    log,
+                    intermediate_update,
                 )
             }
         }

@@ -1,5 +1,7 @@
 //! The one FMI 2.0 Co-Simulation layer shared by both FMUs: C exports, the state table and its
-//! guard, logging, the variable store, FMU state snapshots and the model description.
+//! guard, logging, the variable store, FMU state snapshots and the model description. The FMI
+//! 3.0 layer ([`crate::fmi3`]) shares everything here that is not FMI 2.0's own: the variables
+//! and their [`variables::Blocks`], [`params`], [`encoding`], the instance and [`ffi`].
 //!
 //! The layer names no model. A model plugs in behind [`Model`], describes itself with a
 //! [`ModelInfo`] (its [`variables`] table, parameters through [`params`]) and encodes its state
@@ -9,6 +11,7 @@
 //! body is [`exports::instantiate`]). The rest ([`exports`], `instance`, [`states`], [`xml`]) is the layer's own.
 pub mod encoding;
 pub mod exports;
+pub mod ffi;
 pub(crate) mod instance;
 pub mod params;
 pub mod states;
@@ -51,6 +54,8 @@ pub struct ModelInfo {
     pub description: &'static str,
     /// The variable table.
     pub variables: Vec<Variable>,
+    /// The table's arrays and scalars (FMI 3.0 shows each block as one variable).
+    pub blocks: variables::Blocks,
     /// A fresh model, before initialization.
     pub new: fn() -> Box<dyn Model>,
     /// `DefaultExperiment`: start, stop, step.
@@ -75,6 +80,7 @@ impl ModelInfo {
             name: identifier,
             guid: Box::leak(variables::guid(identifier, &variables).into_boxed_str()),
             description,
+            blocks: variables::Blocks::new(&variables),
             variables,
             new,
             default_experiment,

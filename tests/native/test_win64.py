@@ -117,7 +117,7 @@ def pe_exports(dump):
 
 
 @pytest.mark.parametrize("model", FMUS)
-def test_win64_dll_exports_exactly_the_34_fmi2_functions_and_imports_only_system_dlls(dist, model, tmp_path):
+def test_win64_dll_exports_the_fmi2_and_fmi3_functions_and_imports_only_system_dlls(dist, model, tmp_path):
     dll, so, _ = win64_dll(dist, model, tmp_path)
     dump = pe_dump(dll)
     assert (
@@ -132,8 +132,9 @@ def test_win64_dll_exports_exactly_the_34_fmi2_functions_and_imports_only_system
         ).stdout.splitlines()
         if line.strip()
     )
-    assert len(exports) == 34 and all(e.startswith("fmi2") for e in exports), exports[:40]
-    assert exports == linux, "the same 34 functions as linux64"
+    assert len(exports) == 34 + 75, exports[:40]
+    assert all(e.startswith(("fmi2", "fmi3")) for e in exports), exports[:40]
+    assert exports == linux, "the same 34 + 75 functions as linux64"
     imports = {
         line.split("DLL Name:")[1].strip().lower() for line in dump.splitlines() if "DLL Name:" in line
     }
@@ -147,6 +148,50 @@ def test_one_dll_serves_all_three_fmus(dist, tmp_path):
     """The guidance FMU's DLL is the very DLL the wine closed loop below runs."""
     dlls = [win64_dll(dist, m, tmp_path)[0].read_bytes() for m in FMUS]
     assert dlls[0] == dlls[1] == dlls[2]
+
+
+def wine_host(win, exe, *defines):
+    """host.c built with mingw as win/exe (with `defines`, e.g. -DFMI3), the bcryptprimitives.dll
+    stand-in beside it, and the environment of a private wine prefix to run it in."""
+    gcc = need(MINGW_GCC, "gcc-mingw-w64-x86-64")
+    # Mingw's own printf, not msvcrt's: %.17g then prints the shortest exact digits, as glibc does.
+    subprocess.run(
+        [
+            gcc,
+            *defines,
+            "-O1",
+            "-Wall",
+            "-Werror",
+            "-D__USE_MINGW_ANSI_STDIO=1",
+            "-o",
+            str(win / exe),
+            str(HERE / "host.c"),
+        ],
+        check=True,
+    )
+    # The stand-in for bcryptprimitives.dll that wine 8.0 lacks (tests/native/wine/): for this
+    # test host only, beside its .exe, never in a .fmu.
+    subprocess.run(
+        [
+            gcc,
+            "-O2",
+            "-Wall",
+            "-Werror",
+            "-shared",
+            "-o",
+            str(win / "bcryptprimitives.dll"),
+            str(HERE / "wine" / "bcryptprimitives.c"),
+            "-ladvapi32",
+        ],
+        check=True,
+    )
+    return dict(
+        os.environ,
+        WINEPREFIX=str(win / "wineprefix"),
+        WINEARCH="win64",
+        WINEDEBUG="-all",
+        WINEDLLOVERRIDES="mscoree,mshtml=",
+    )
 
 
 def read_csv(path):
@@ -163,29 +208,7 @@ def test_win64_closed_loop_under_wine_equals_linux64(dist, tmp_path):
         _, so, md = win64_dll(dist, m, tmp_path / "win")
         so.replace(tmp_path / "lin" / so.name)
         args[m] = md.get("guid")
-    gcc = need(MINGW_GCC, "gcc-mingw-w64-x86-64")
-    exe = tmp_path / "win" / "host.exe"
-    # Mingw's own printf, not msvcrt's: %.17g then prints the shortest exact digits, as glibc does.
-    subprocess.run(
-        [gcc, "-O1", "-Wall", "-Werror", "-D__USE_MINGW_ANSI_STDIO=1", "-o", str(exe), str(HERE / "host.c")],
-        check=True,
-    )
-    # The stand-in for bcryptprimitives.dll that wine 8.0 lacks (tests/native/wine/): for this
-    # test host only, beside its .exe, never in a .fmu.
-    subprocess.run(
-        [
-            gcc,
-            "-O2",
-            "-Wall",
-            "-Werror",
-            "-shared",
-            "-o",
-            str(tmp_path / "win" / "bcryptprimitives.dll"),
-            str(HERE / "wine" / "bcryptprimitives.c"),
-            "-ladvapi32",
-        ],
-        check=True,
-    )
+    env = wine_host(tmp_path / "win", "host.exe")
     lin_exe = tmp_path / "lin" / "host"
     subprocess.run(
         ["gcc", "-O1", "-Wall", "-Werror", "-o", str(lin_exe), str(HERE / "host.c"), "-ldl"], check=True
@@ -211,13 +234,6 @@ def test_win64_closed_loop_under_wine_equals_linux64(dist, tmp_path):
     )
     assert lin.returncode == 0, lin.stdout + lin.stderr
 
-    env = dict(
-        os.environ,
-        WINEPREFIX=str(tmp_path / "wineprefix"),
-        WINEARCH="win64",
-        WINEDEBUG="-all",
-        WINEDLLOVERRIDES="mscoree,mshtml=",
-    )
     win = subprocess.run(
         [wine(), "host.exe"] + host_args(".\\", "dll"),
         cwd=tmp_path / "win",
