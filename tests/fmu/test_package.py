@@ -11,7 +11,7 @@ import pytest
 from fmpy.validation import validate_fmu
 
 ROOT = Path(__file__).resolve().parents[2]
-FMUS = ["OdinAuv", "RegionTrackingController"]
+FMUS = ["OdinAuv", "RegionTrackingController", "OdinGuidance"]
 
 XSD = Path(fmpy.__file__).parent / "schema" / "fmi2" / "fmi2ModelDescription.xsd"
 FMI2_FUNCTIONS = sorted(
@@ -24,6 +24,15 @@ FMI2_FUNCTIONS = sorted(
     fmi2DoStep fmi2CancelStep fmi2GetStatus fmi2GetRealStatus fmi2GetIntegerStatus
     fmi2GetBooleanStatus fmi2GetStringStatus""".split()
 )
+# One library serves both standards (src/lib.rs): the FMI 3.0 functions are every function that
+# fmpy's copy of the standard's fmi3Functions.h declares.
+FMI3_FUNCTIONS = sorted(
+    set(__import__("re").findall(
+        r"^#define (fmi3\w+) +fmi3FullName",
+        (Path(fmpy.__file__).parent / "c-code" / "fmi3Functions.h").read_text(), __import__("re").M,
+    ))
+)
+FUNCTIONS = sorted(FMI2_FUNCTIONS + FMI3_FUNCTIONS)
 
 
 @pytest.mark.parametrize("model", FMUS)
@@ -43,7 +52,7 @@ def test_model_description_passes_the_fmi2_xsd(dist, model):
 
 
 @pytest.mark.parametrize("model", FMUS)
-def test_exactly_the_34_fmi2_functions_are_exported(dist, model, tmp_path):
+def test_exactly_the_34_fmi2_and_the_fmi3_functions_are_exported(dist, model, tmp_path):
     with zipfile.ZipFile(dist / f"{model}.fmu") as z:
         so = tmp_path / f"{model}.so"
         so.write_bytes(z.read(f"binaries/linux64/{model}.so"))
@@ -51,7 +60,8 @@ def test_exactly_the_34_fmi2_functions_are_exported(dist, model, tmp_path):
         ["nm", "-D", "--defined-only", str(so)], capture_output=True, text=True, check=True
     ).stdout
     symbols = sorted(line.split()[-1] for line in out.splitlines() if line.strip())
-    assert symbols == FMI2_FUNCTIONS
+    assert len(FMI3_FUNCTIONS) == 75
+    assert symbols == FUNCTIONS
 
 
 @pytest.mark.parametrize("model", FMUS)
@@ -75,6 +85,13 @@ def test_fmpy_simulate_runs_the_plant_for_100_s_with_its_defaults(dist):
         assert np.all(np.isfinite(res[name]))
     # Without thrust the current carries the neutrally buoyant vehicle away, at about its mean speed.
     assert 10.0 < abs(res["eta[1]"][-1] - 1.0) < 100.0
+
+
+def test_fmpy_simulate_runs_the_guidance_alone_to_the_paper_trajectory(dist):
+    res = fmpy.simulate_fmu(str(dist / "OdinGuidance.fmu"), output=["eta_d[1]", "eta_d[3]"])
+    assert res["time"][-1] == pytest.approx(100.0)
+    assert res["eta_d[1]"][-1] == pytest.approx(3.0 * (1.0 - np.cos(15.0)), abs=1e-14)
+    assert res["eta_d[3]"][-1] == pytest.approx(-20.0, abs=1e-12)
 
 
 def test_fmpy_simulate_runs_the_controller_alone_with_constant_inputs(dist):

@@ -20,7 +20,8 @@ from pathlib import Path
 import pytest
 
 HERE = Path(__file__).parent
-FMUS = ["OdinAuv", "RegionTrackingController"]
+FMUS = ["OdinAuv", "RegionTrackingController", "OdinGuidance"]
+LOOP = FMUS[:2]  # host.c's closed loop: plant and controller
 TARGET = "x86_64-pc-windows-gnu"
 MINGW_GCC = "x86_64-w64-mingw32-gcc"
 MINGW_OBJDUMP = "x86_64-w64-mingw32-objdump"
@@ -116,7 +117,7 @@ def pe_exports(dump):
 
 
 @pytest.mark.parametrize("model", FMUS)
-def test_win64_dll_exports_exactly_the_34_fmi2_functions_and_imports_only_system_dlls(dist, model, tmp_path):
+def test_win64_dll_exports_the_fmi2_and_fmi3_functions_and_imports_only_system_dlls(dist, model, tmp_path):
     dll, so, _ = win64_dll(dist, model, tmp_path)
     dump = pe_dump(dll)
     assert (
@@ -131,8 +132,9 @@ def test_win64_dll_exports_exactly_the_34_fmi2_functions_and_imports_only_system
         ).stdout.splitlines()
         if line.strip()
     )
-    assert len(exports) == 34 and all(e.startswith("fmi2") for e in exports), exports[:40]
-    assert exports == linux, "the same 34 functions as linux64"
+    assert len(exports) == 34 + 75, exports[:40]
+    assert all(e.startswith(("fmi2", "fmi3")) for e in exports), exports[:40]
+    assert exports == linux, "the same 34 + 75 functions as linux64"
     imports = {
         line.split("DLL Name:")[1].strip().lower() for line in dump.splitlines() if "DLL Name:" in line
     }
@@ -142,31 +144,29 @@ def test_win64_dll_exports_exactly_the_34_fmi2_functions_and_imports_only_system
     assert "1970" in header_time, header_time
 
 
-def test_one_dll_serves_both_fmus(dist, tmp_path):
-    a, _, _ = win64_dll(dist, FMUS[0], tmp_path)
-    b, _, _ = win64_dll(dist, FMUS[1], tmp_path)
-    assert a.read_bytes() == b.read_bytes()
+def test_one_dll_serves_all_three_fmus(dist, tmp_path):
+    """The guidance FMU's DLL is the very DLL the wine closed loop below runs."""
+    dlls = [win64_dll(dist, m, tmp_path)[0].read_bytes() for m in FMUS]
+    assert dlls[0] == dlls[1] == dlls[2]
 
 
-def read_csv(path):
-    return [[float(x) for x in row] for row in csv.reader(path.open())]
-
-
-def test_win64_closed_loop_under_wine_equals_linux64(dist, tmp_path):
-    """host.c built with mingw loads both DLLs under wine and runs the 100 s closed loop; the
-    trajectory (t, eta) equals that of host.c built with gcc on the linux64 libraries."""
-    (tmp_path / "win").mkdir()
-    (tmp_path / "lin").mkdir()
-    args = {}
-    for m in FMUS:
-        _, so, md = win64_dll(dist, m, tmp_path / "win")
-        so.replace(tmp_path / "lin" / so.name)
-        args[m] = md.get("guid")
+def wine_host(win, exe, *defines):
+    """host.c built with mingw as win/exe (with `defines`, e.g. -DFMI3), the bcryptprimitives.dll
+    stand-in beside it, and the environment of a private wine prefix to run it in."""
     gcc = need(MINGW_GCC, "gcc-mingw-w64-x86-64")
-    exe = tmp_path / "win" / "host.exe"
     # Mingw's own printf, not msvcrt's: %.17g then prints the shortest exact digits, as glibc does.
     subprocess.run(
-        [gcc, "-O1", "-Wall", "-Werror", "-D__USE_MINGW_ANSI_STDIO=1", "-o", str(exe), str(HERE / "host.c")],
+        [
+            gcc,
+            *defines,
+            "-O1",
+            "-Wall",
+            "-Werror",
+            "-D__USE_MINGW_ANSI_STDIO=1",
+            "-o",
+            str(win / exe),
+            str(HERE / "host.c"),
+        ],
         check=True,
     )
     # The stand-in for bcryptprimitives.dll that wine 8.0 lacks (tests/native/wine/): for this
@@ -179,12 +179,36 @@ def test_win64_closed_loop_under_wine_equals_linux64(dist, tmp_path):
             "-Werror",
             "-shared",
             "-o",
-            str(tmp_path / "win" / "bcryptprimitives.dll"),
+            str(win / "bcryptprimitives.dll"),
             str(HERE / "wine" / "bcryptprimitives.c"),
             "-ladvapi32",
         ],
         check=True,
     )
+    return dict(
+        os.environ,
+        WINEPREFIX=str(win / "wineprefix"),
+        WINEARCH="win64",
+        WINEDEBUG="-all",
+        WINEDLLOVERRIDES="mscoree,mshtml=",
+    )
+
+
+def read_csv(path):
+    return [[float(x) for x in row] for row in csv.reader(path.open())]
+
+
+def test_win64_closed_loop_under_wine_equals_linux64(dist, tmp_path):
+    """host.c built with mingw loads both DLLs under wine and runs the 100 s closed loop; the
+    trajectory (t, eta) equals that of host.c built with gcc on the linux64 libraries."""
+    (tmp_path / "win").mkdir()
+    (tmp_path / "lin").mkdir()
+    args = {}
+    for m in LOOP:
+        _, so, md = win64_dll(dist, m, tmp_path / "win")
+        so.replace(tmp_path / "lin" / so.name)
+        args[m] = md.get("guid")
+    env = wine_host(tmp_path / "win", "host.exe")
     lin_exe = tmp_path / "lin" / "host"
     subprocess.run(
         ["gcc", "-O1", "-Wall", "-Werror", "-o", str(lin_exe), str(HERE / "host.c"), "-ldl"], check=True
@@ -192,10 +216,10 @@ def test_win64_closed_loop_under_wine_equals_linux64(dist, tmp_path):
 
     def host_args(prefix, ext):
         return [
-            f"{prefix}{FMUS[0]}.{ext}",
-            args[FMUS[0]],
-            f"{prefix}{FMUS[1]}.{ext}",
-            args[FMUS[1]],
+            f"{prefix}{LOOP[0]}.{ext}",
+            args[LOOP[0]],
+            f"{prefix}{LOOP[1]}.{ext}",
+            args[LOOP[1]],
             "100",
             "eta.csv",
         ]
@@ -210,13 +234,6 @@ def test_win64_closed_loop_under_wine_equals_linux64(dist, tmp_path):
     )
     assert lin.returncode == 0, lin.stdout + lin.stderr
 
-    env = dict(
-        os.environ,
-        WINEPREFIX=str(tmp_path / "wineprefix"),
-        WINEARCH="win64",
-        WINEDEBUG="-all",
-        WINEDLLOVERRIDES="mscoree,mshtml=",
-    )
     win = subprocess.run(
         [wine(), "host.exe"] + host_args(".\\", "dll"),
         cwd=tmp_path / "win",
