@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="OdinAuv" instantiationToken="{7b88d922-0688-046d-0fb6-62e0000835d8}" description="ODIN AUV, 6 DOF (Fossen), eight thrusters with dead zone, saturation and a T2 fault, ocean current and measurement noise" author="odin-fmu" version="0.1.0" generationTool="odin-fmu fmu-build" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="OdinAuv" instantiationToken="{79d4760e-976c-37d8-fabb-fdd6d0f43c0b}" description="ODIN AUV, 6 DOF (Fossen), eight thrusters with dead zone, saturation and a T2 fault, ocean current and measurement noise" author="odin-fmu" version="0.1.0" generationTool="odin-fmu fmu-build" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="OdinAuv" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -186,6 +186,9 @@
     <Boolean name="noise_enabled" valueReference="109" description="Measurement noise on" causality="parameter" variability="fixed" initial="exact" start="true"/>
     <Boolean name="current_enabled" valueReference="110" description="Ocean current on" causality="parameter" variability="fixed" initial="exact" start="true"/>
     <Boolean name="fault_enabled" valueReference="111" description="T2 fault on" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Int32 name="noise_reading" valueReference="112" description="What the noise variances mean: 1 variance of each white sample, 2 spectral density, 3 variance of the filtered noise (interpretation)" causality="parameter" variability="fixed" start="1" initial="exact" min="1" max="3"/>
+    <Int32 name="noise_channels" valueReference="113" description="Signals that carry noise, bit i-1 for eta[i] (i &lt;= 6) and bit i+5 for nu[i] (4095: all)" causality="parameter" variability="fixed" start="4095" initial="exact" min="0" max="4095"/>
+    <Int32 name="noise_filter" valueReference="114" description="Low-pass discretisation: 1 exact for a held input, 2 explicit Euler (interpretation)" causality="parameter" variability="fixed" start="1" initial="exact" min="1" max="2"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="8" dependencies="" dependenciesKind=""/>
