@@ -157,7 +157,7 @@ def test_a_killed_study_resumes_and_loses_no_finished_trial(tmp_path, dist):
     from optuna.trial import TrialState
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     db = f"sqlite:///{tmp_path / 'study.db'}"
-    cmd = [sys.executable, "-m", "odin_fmu", "identify", "--stages", "search", "--no-build",
+    cmd = [sys.executable, "-m", "odin_fmu", "identify", "--stages", "refine", "--no-build",
            "--factors", "current_psi0", "observer_l", "--trials", "12", "--batch", "2",
            "--seeds", "1", "--stop", "10", "--scheduler", "inline", "--quiet",
            "--storage", db, "--study", "t", "--out", str(tmp_path)]
