@@ -45,16 +45,23 @@ pub use super::state::{ControllerState, Outputs};
 use super::thrust::ThrusterModel;
 use super::transform::{Transformation, offset};
 use super::zeta::Zeta;
+use crate::marine::kinematics::blockdiag;
 use crate::marine::odin::{OdinModel, OdinParams};
-use crate::marine::{Matrix6, Vector6, jacobian, jacobian_inverse};
+use crate::marine::{Attitude, Matrix3, Matrix6, Vector3, Vector6, jacobian_inverse};
 use serde::{Deserialize, Serialize};
 
 /// The inputs held over a communication step and what depends only on them.
+#[derive(Clone, Debug)]
 pub(super) struct Held {
     pub(super) eta: Vector6,
     pub(super) nu: Vector6,
+    /// `J(eta) = blockdiag(R_zyx, T_zyx)` (Fossen Eq. 2.53).
     pub(super) j: Matrix6,
-    pub(super) j_inv: Matrix6,
+    /// The blocks `R_zyx`, `T_zyx` and `T_zyx^-1` (`J^-1 = blockdiag(R_zyx^T, T_zyx^-1)`), from
+    /// one set of the attitude's sines and cosines, for the products with `J`.
+    r: Matrix3,
+    t: Matrix3,
+    t_inv: Matrix3,
     /// The nominal model's `F(eta, nu)` and `M^-1 F`.
     pub(super) f: Vector6,
     pub(super) m_inv_f: Vector6,
@@ -65,7 +72,30 @@ pub(super) struct Held {
     pub(super) reference: Reference,
 }
 
+impl Held {
+    /// `J^-1 v = [R_zyx^T v1; T_zyx^-1 v2]`: the 6x6 product's sums without its zero blocks.
+    #[inline]
+    pub(super) fn j_inv_mul(&self, v: &Vector6) -> Vector6 {
+        let (v1, v2) = (v.fixed_rows::<3>(0), v.fixed_rows::<3>(3));
+        join(&self.r.tr_mul(&v1), &(self.t_inv * v2))
+    }
+
+    /// `J^T v = [R_zyx^T v1; T_zyx^T v2]`, likewise.
+    #[inline]
+    pub(super) fn j_tr_mul(&self, v: &Vector6) -> Vector6 {
+        let (v1, v2) = (v.fixed_rows::<3>(0), v.fixed_rows::<3>(3));
+        join(&self.r.tr_mul(&v1), &self.t.tr_mul(&v2))
+    }
+}
+
+/// `[a; b]`.
+#[inline]
+fn join(a: &Vector3, b: &Vector3) -> Vector6 {
+    Vector6::new(a.x, a.y, a.z, b.x, b.y, b.z)
+}
+
 /// One evaluation of the law at one instant, with the states' rates over a step `h`.
+#[derive(Clone, Debug)]
 pub(super) struct Eval {
     pub(super) eta_d: Vector6,
     pub(super) e: Vector6,
@@ -116,7 +146,26 @@ pub struct Controller {
     /// [`Self::set_reference`] (used with `reference` 2). Inputs, not state: not in the
     /// snapshot (the FMU sets them from its inputs before every call).
     pub(super) external: [Vector6; 3],
+    /// The law as [`Self::outputs`] last evaluated it (a cache, not in the snapshot; boxed
+    /// and reused, so that keeping it moves no more than the evaluation's own values).
+    evaluated: Option<Box<Evaluated>>,
 }
+
+/// One evaluation of the law by [`Controller::outputs`]. A host reads the outputs at `t_k`
+/// (`fmi2GetReal`) and then steps from `t_k` with the same inputs (`fmi2DoStep`): the first
+/// inner step is this same evaluation, so [`Controller::do_step`] takes it instead of
+/// evaluating the law a second time (identical, bit for bit).
+#[derive(Clone, Debug)]
+struct Evaluated {
+    /// What the evaluation depends on besides the state ([`Controller::key`]); `None` once the
+    /// state has changed.
+    key: Option<Key>,
+    held: Held,
+    ev: Eval,
+}
+
+/// The bits of the time, the step of the rates, the measurements and the reference inputs.
+type Key = [u64; 32];
 
 /// The serialised form of a [`Controller`]: parameters and state; the rest is rebuilt.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -178,6 +227,7 @@ impl Controller {
             obs: ObserverGains::new(p.observer_l),
             state: ControllerState::initial(p),
             external: [Vector6::zeros(); 3],
+            evaluated: None,
         })
     }
 
@@ -226,6 +276,29 @@ impl Controller {
     /// Back to the unseeded start (FMI reset).
     pub fn reset(&mut self) {
         self.state = ControllerState::initial(&self.params);
+        self.forget_evaluation();
+    }
+
+    /// The state changed: the evaluation [`Self::outputs`] kept no longer holds.
+    fn forget_evaluation(&mut self) {
+        if let Some(e) = &mut self.evaluated {
+            e.key = None;
+        }
+    }
+
+    /// The bit patterns of everything but the state that an evaluation of the law depends on:
+    /// the instant `t`, the step `h` of its rates, the inputs and the reference inputs.
+    fn key(&self, t: f64, h: f64, eta: &Vector6, nu: &Vector6) -> Key {
+        let mut key = [0; 32];
+        (key[0], key[1]) = (t.to_bits(), h.to_bits());
+        for i in 0..6 {
+            key[2 + i] = eta[i].to_bits();
+            key[8 + i] = nu[i].to_bits();
+            for (j, x) in self.external.iter().enumerate() {
+                key[14 + 6 * j + i] = x[i].to_bits();
+            }
+        }
+        key
     }
 
     /// The outputs at `t` for the inputs at `t`. Before the first [`Self::do_step`] the states
@@ -235,7 +308,8 @@ impl Controller {
         if !self.state.seeded {
             self.state = self.seed(t, &held);
         }
-        let ev = self.eval(&self.state, t, &held, self.params.inner_step);
+        let h = self.params.inner_step;
+        let ev = self.eval(&self.state, t, &held, h);
         let d_hat = if self.method == Method::R28 {
             self.model.m * Vector6::from(self.state.adapt)
         } else if self.observer_active() {
@@ -243,7 +317,7 @@ impl Controller {
         } else {
             Vector6::zeros()
         };
-        Outputs {
+        let outputs = Outputs {
             u: self.model.e_pinv * ev.tau_ac,
             eta_d: ev.eta_d,
             e: ev.e,
@@ -253,7 +327,17 @@ impl Controller {
             tau_ac: ev.tau_ac,
             d_hat,
             constraint_violated: self.state.constraint_violated || ev.outside.is_some(),
+        };
+        let e = Evaluated {
+            key: Some(self.key(t, h, eta_meas, nu_meas)),
+            held,
+            ev,
+        };
+        match &mut self.evaluated {
+            Some(b) => **b = e,
+            None => self.evaluated = Some(Box::new(e)),
         }
+        outputs
     }
 
     /// Integrates the states from `t` to `t + h` with the inputs held (inner step
@@ -282,27 +366,43 @@ impl Controller {
                 self.external
             ));
         }
-        let held = self.held(t, eta_meas, nu_meas);
-        let mut st = if self.state.seeded {
-            self.state
-        } else {
-            self.seed(t, &held)
-        };
         let hi = self.params.inner_step;
         let n = ((h / hi) - 1e-9).ceil().max(1.0) as usize;
+        // The first inner step's instant and step, as the loop below forms them.
+        let (t0, dt0) = (t + 0.0 * hi, if n == 1 { t + h - t } else { hi });
+        let key = self.key(t0, dt0, eta_meas, nu_meas);
+        // What `outputs` evaluated at this instant for these inputs and the current state
+        // (which it seeded, if it was not yet), or the same evaluated here.
+        let evaluated = self.evaluated.as_deref().filter(|e| e.key == Some(key));
+        let fresh;
+        let (held, mut st) = match evaluated {
+            Some(e) => (&e.held, self.state),
+            None => {
+                fresh = self.held(t, eta_meas, nu_meas);
+                let st = if self.state.seeded {
+                    self.state
+                } else {
+                    self.seed(t, &fresh)
+                };
+                (&fresh, st)
+            }
+        };
         let mut first = None;
         let mut alpha_t = Vector6::zeros();
         for k in 0..n {
             let tk = t + k as f64 * hi;
             let dt = if k + 1 == n { t + h - tk } else { hi };
-            let ev = self.eval(&st, tk, &held, dt);
+            let ev = match (evaluated, k) {
+                (Some(e), 0) => e.ev.clone(),
+                _ => self.eval(&st, tk, held, dt),
+            };
             if k == 0 {
                 alpha_t = ev.alpha;
             }
             if let (Some(i), None, false) = (ev.outside, first, st.constraint_violated) {
                 first = Some((tk, i, ev.e[i], ev.rho));
             }
-            self.advance(&mut st, &ev, &held, dt);
+            self.advance(&mut st, &ev, held, dt);
         }
         (st.alpha_prev, st.t_prev) = (alpha_t.into(), t);
         st.seeded = true;
@@ -316,6 +416,7 @@ impl Controller {
             format!("the tracking error left the funnel at t = {tk:.4} s: axis {} e = {e:.4}, rho = {rho:.4}", i + 1)
         });
         self.state = st;
+        self.forget_evaluation();
         Ok(warning)
     }
 
@@ -334,9 +435,12 @@ impl Controller {
         }
     }
 
-    fn held(&self, t: f64, eta: &Vector6, nu: &Vector6) -> Held {
-        let f = self.model.forces(eta, nu, nu);
-        let j = jacobian(eta);
+    pub(super) fn held(&self, t: f64, eta: &Vector6, nu: &Vector6) -> Held {
+        // One set of sines and cosines serves R_zyx, T_zyx, T_zyx^-1 and g(eta) in F.
+        let att = Attitude::of(eta);
+        let f = self.model.forces_at(&att, nu, nu);
+        let (r, t_zyx, t_inv) = (att.rzyx(), att.tzyx(), att.tzyx_inverse());
+        let j = blockdiag(&r, &t_zyx);
         let (mut eta_dot, mut j_inv_dot) = (Vector6::zeros(), Matrix6::zeros());
         if self.method == Method::R31 {
             // The exact J^-1 differentiated along eta_dot by a central difference over 1e-4 s.
@@ -350,7 +454,9 @@ impl Controller {
             eta: *eta,
             nu: *nu,
             j,
-            j_inv: jacobian_inverse(eta),
+            r,
+            t: t_zyx,
+            t_inv,
             f,
             m_inv_f: self.model.m_inv * f,
             eta_dot,

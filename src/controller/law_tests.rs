@@ -1,6 +1,7 @@
 //! Tests of [`super::Controller`]: seeding, consistency, the funnel flag, snapshots, switches.
 use super::super::reference::eta_d;
 use super::*;
+use crate::marine::jacobian;
 use approx::assert_relative_eq;
 
 /// The paper's initial state (`docs/model.md`): `eta(0)`, `nu(0) = J^-1 eta_dot(0)`.
@@ -159,6 +160,43 @@ fn shortened_last_inner_step() {
             epsilon = 1e-9,
             max_relative = 1e-9
         );
+    }
+}
+
+/// `do_step` takes its first inner step from the evaluation `outputs` made at the same instant
+/// for the same inputs and state: every method's states are bit for bit those of `do_step`
+/// alone, also when `outputs` saw other inputs, another instant, or the step is shorter than
+/// the inner step (then the rates' step differs and nothing is taken).
+#[test]
+fn do_step_after_outputs_is_bitwise_do_step_alone() {
+    let bits = |c: &Controller| bincode::serialize(&c.state).unwrap();
+    let (eta0, nu) = initial();
+    for method in 1..=4 {
+        let p = ControllerParams {
+            method,
+            ..ControllerParams::case1()
+        };
+        let (mut a, mut b) = (Controller::new(&p).unwrap(), Controller::new(&p).unwrap());
+        let mut t = 0.0;
+        for k in 0..40 {
+            let eta = eta0 + Vector6::repeat(2e-3 * k as f64);
+            let seen = if k % 4 == 3 { eta * 1.001 } else { eta };
+            let t_seen = if k % 5 == 4 { t + 0.001 } else { t };
+            let h = if k % 7 == 6 { 0.0005 } else { 0.01 };
+            a.outputs(t_seen, &seen, &nu);
+            a.do_step(t, h, &eta, &nu).unwrap();
+            b.do_step(t, h, &eta, &nu).unwrap();
+            assert_eq!(bits(&a), bits(&b), "method {method}, step {k}");
+            t += h;
+        }
+        assert_eq!(a.outputs(t, &eta0, &nu), b.outputs(t, &eta0, &nu));
+        // A reset forgets the evaluation.
+        a.outputs(t, &eta0, &nu);
+        a.reset();
+        b.reset();
+        a.do_step(t, 0.01, &eta0, &nu).unwrap();
+        b.do_step(t, 0.01, &eta0, &nu).unwrap();
+        assert_eq!(bits(&a), bits(&b), "method {method} after reset");
     }
 }
 

@@ -42,7 +42,7 @@ impl Law for Proposed {
         let z1 = sigma_r - a;
         // v = eta_d_dot - k1 sigma_r/r2 - k_v zeta(z1)/r2 - r1/r2 (Eq. 14 before J^-1).
         let v = k_terms - p.k_v * c.zeta.eval6(&z1).component_mul(&recip);
-        let alpha = held.j_inv * v;
+        let alpha = held.j_inv_mul(&v);
         let (alpha_f, f1) = if c.filter1_active() {
             (st.filter1.output(), st.filter1.rates(&alpha, h))
         } else {
@@ -56,7 +56,7 @@ impl Law for Proposed {
             )
         };
         let sigma2 = held.nu - alpha_f;
-        let mut inner = -(held.j.tr_mul(&r2.component_mul(&z1))) - p.k2 * sigma2 + f1.x_dot
+        let mut inner = -(held.j_tr_mul(&r2.component_mul(&z1))) - p.k2 * sigma2 + f1.x_dot
             - p.k_tau * c.zeta.eval6(&(sigma2 - b));
         if p.observer_enabled {
             inner -= Vector6::from(st.observer.s1);

@@ -115,12 +115,12 @@ impl Law for DeadBand {
             // (R28.5) before J^-1.
             v[i] = eta_d_dot[i] + e[i] * rho_dot / rho - p.k1 * x.s_over_g;
         }
-        let alpha = held.j_inv * v;
+        let alpha = held.j_inv_mul(&v);
         let alpha_dot = c.secant(st, t, &alpha);
         let theta = Vector6::from(st.adapt);
         let z2 = held.nu - alpha;
         // (R28.7), (R28.8).
-        let tau_c = c.model.m * (-(held.j.tr_mul(&gs)) - p.k2 * z2 + alpha_dot - theta) + held.f;
+        let tau_c = c.model.m * (-(held.j_tr_mul(&gs)) - p.k2 * z2 + alpha_dot - theta) + held.f;
         let adapt_rate = (p.adapt_omega * p.adapt_omega) * (z2 - p.adapt_sigma * theta);
         c.comparison_eval(t, held, e, rho, s, outside, alpha, tau_c, adapt_rate)
     }

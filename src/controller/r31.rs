@@ -148,13 +148,14 @@ impl Law for Shrink {
         }
         // (R31.5), (R31.7).
         let v = eta_d_dot + w;
-        let alpha = held.j_inv * v;
+        let alpha = held.j_inv_mul(&v);
         let e_dot = held.eta_dot - eta_d_dot;
-        let alpha_dot = held.j_inv * (held.reference.ddot_at(t) + w_e.component_mul(&e_dot) + w_t)
+        let alpha_dot = held
+            .j_inv_mul(&(held.reference.ddot_at(t) + w_e.component_mul(&e_dot) + w_t))
             + held.j_inv_dot * v;
         let z2 = held.nu - alpha;
         // (R31.8).
-        let mut inner = -(held.j.tr_mul(&beta)) - p.k2 * z2 + alpha_dot;
+        let mut inner = -(held.j_tr_mul(&beta)) - p.k2 * z2 + alpha_dot;
         if c.observer_active() {
             inner -= Vector6::from(st.observer.s1);
         }

@@ -338,7 +338,11 @@ pub unsafe extern "C" fn fmi2GetReal(
     n: usize,
     value: *mut f64,
 ) -> c_int {
-    unsafe { get_scalars(c, "fmi2GetReal", "Real", (vr, n, value), |v| v.as_real()) }
+    guarded(c, Call::Get, "fmi2GetReal", |inst| {
+        let vrs = unsafe { slice(vr, n, "vr") }?;
+        let out = unsafe { slice_mut(value, n, "value") }?;
+        inst.get_reals(vrs, out)
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -395,7 +399,11 @@ pub unsafe extern "C" fn fmi2SetReal(
     n: usize,
     value: *const f64,
 ) -> c_int {
-    unsafe { set(c, "fmi2SetReal", vr, n, value, |x| Ok(Value::Real(x))) }
+    guarded(c, Call::Set, "fmi2SetReal", |inst| {
+        let vrs = unsafe { slice(vr, n, "vr") }?;
+        let vals = unsafe { slice(value, n, "value") }?;
+        inst.set_reals(vrs, vals)
+    })
 }
 
 #[unsafe(no_mangle)]

@@ -100,28 +100,43 @@ pub fn tzyx(phi: f64, theta: f64) -> Matrix3 {
 
 /// Inverse of `T_zyx` in closed form (Fossen Eq. 2.30), regular everywhere.
 pub fn tzyx_inverse(phi: f64, theta: f64) -> Matrix3 {
-    let (sphi, cphi) = phi.sin_cos();
-    let (sth, cth) = theta.sin_cos();
-    Matrix3::new(
-        1.0,
-        0.0,
-        -sth,
-        0.0,
-        cphi,
-        cth * sphi,
-        0.0,
-        -sphi,
-        cth * cphi,
-    )
+    Attitude::new(phi, theta, 0.0).tzyx_inverse()
+}
+
+impl Attitude {
+    /// `T_zyx^-1` (Fossen Eq. 2.30).
+    pub fn tzyx_inverse(&self) -> Matrix3 {
+        let Attitude {
+            sphi,
+            cphi,
+            sth,
+            cth,
+            ..
+        } = *self;
+        Matrix3::new(
+            1.0,
+            0.0,
+            -sth,
+            0.0,
+            cphi,
+            cth * sphi,
+            0.0,
+            -sphi,
+            cth * cphi,
+        )
+    }
 }
 
 /// `J(eta) = blockdiag(R_zyx, T_zyx)`, `eta_dot = J(eta) nu` (Fossen Eq. 2.53; paper Eq. 1).
 pub fn jacobian(eta: &Vector6) -> Matrix6 {
+    blockdiag(&rzyx(eta[3], eta[4], eta[5]), &tzyx(eta[3], eta[4]))
+}
+
+/// `blockdiag(a, b)`.
+pub fn blockdiag(a: &Matrix3, b: &Matrix3) -> Matrix6 {
     let mut j = Matrix6::zeros();
-    j.fixed_view_mut::<3, 3>(0, 0)
-        .copy_from(&rzyx(eta[3], eta[4], eta[5]));
-    j.fixed_view_mut::<3, 3>(3, 3)
-        .copy_from(&tzyx(eta[3], eta[4]));
+    j.fixed_view_mut::<3, 3>(0, 0).copy_from(a);
+    j.fixed_view_mut::<3, 3>(3, 3).copy_from(b);
     j
 }
 
@@ -134,18 +149,23 @@ pub fn eta_dot(att: &Attitude, nu: &Vector6) -> Vector6 {
 
 /// `J(eta)^-1 = blockdiag(R_zyx^T, T_zyx^-1)`.
 pub fn jacobian_inverse(eta: &Vector6) -> Matrix6 {
-    let mut j = Matrix6::zeros();
-    j.fixed_view_mut::<3, 3>(0, 0)
-        .copy_from(&rzyx(eta[3], eta[4], eta[5]).transpose());
-    j.fixed_view_mut::<3, 3>(3, 3)
-        .copy_from(&tzyx_inverse(eta[3], eta[4]));
-    j
+    blockdiag(
+        &rzyx(eta[3], eta[4], eta[5]).transpose(),
+        &tzyx_inverse(eta[3], eta[4]),
+    )
 }
 
 /// Smallest signed angle: maps `x` to `[-pi, pi)` (Fossen's `ssa`).
 pub fn ssa(x: f64) -> f64 {
     use std::f64::consts::PI;
-    (x + PI).rem_euclid(2.0 * PI) - PI
+    let a = x + PI;
+    // On [0, 2 pi) the remainder is `a` itself (what `rem_euclid` returns there, bit for bit),
+    // and that is where a tracking error's angle almost always is: no division.
+    if (0.0..2.0 * PI).contains(&a) {
+        a - PI
+    } else {
+        a.rem_euclid(2.0 * PI) - PI
+    }
 }
 
 #[cfg(test)]

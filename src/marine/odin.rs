@@ -238,7 +238,12 @@ impl OdinModel {
 
     /// `F = C_RB(nu) nu + C_A(nu_r) nu_r + D(nu_r) nu_r + g(eta)`: everything but `tau` in Eq. 1.
     pub fn forces(&self, eta: &Vector6, nu: &Vector6, nu_r: &Vector6) -> Vector6 {
-        self.coriolis_rb(nu) + self.coriolis_a(nu_r) + self.damping(nu_r) + self.restoring(eta)
+        self.forces_at(&super::Attitude::of(eta), nu, nu_r)
+    }
+
+    /// [`Self::forces`] with the attitude's sines and cosines given.
+    pub fn forces_at(&self, att: &super::Attitude, nu: &Vector6, nu_r: &Vector6) -> Vector6 {
+        self.coriolis_rb(nu) + self.coriolis_a(nu_r) + self.damping(nu_r) + self.restoring_at(att)
     }
 
     /// `nu_dot = M^-1 (tau - F)` (paper Eq. 1).

@@ -2,7 +2,7 @@
 //! calling sequence by the one guard in [`super::exports`]; statuses only worsen.
 use super::states::State;
 use super::types::{CallbackFunctions, Status};
-use super::variables::{Causality, Store, Value, Variability};
+use super::variables::{Causality, Store, Value, Variability, Variable};
 use super::{LOG_CATEGORIES, Model, ModelInfo};
 use serde::{Deserialize, Serialize};
 use std::collections::HashSet;
@@ -280,7 +280,7 @@ impl Instance {
     }
 
     /// Checks that `vr` is a variable of type `ty`.
-    fn variable(&self, vr: u32, ty: &str) -> Result<&'static super::variables::Variable, Failure> {
+    fn variable(&self, vr: u32, ty: &str) -> Result<&'static Variable, Failure> {
         let v = self
             .info
             .variables
@@ -327,44 +327,101 @@ impl Instance {
         &self.strings
     }
 
-    /// Writes values (`fmi2SetReal` and friends). All are checked before any is written, so a
-    /// rejected call changes nothing.
+    /// The variable at `vr` if it is a Real (the checks of [`Self::variable`] without comparing
+    /// type names: the exchange's hot path).
+    fn real_variable(&self, vr: u32) -> Result<&'static Variable, Failure> {
+        match self.info.variables.get(vr as usize) {
+            Some(v) if matches!(v.start, Value::Real(_)) => Ok(v),
+            _ => self.variable(vr, "Real"),
+        }
+    }
+
+    /// `fmi2GetReal`: [`Self::get`] for Reals, written straight into the host's array.
+    pub fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> CallResult {
+        for &vr in vrs {
+            self.real_variable(vr)?;
+        }
+        let status = self.refresh_outputs()?;
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            *o = self.core.store.real(vr);
+        }
+        Ok(status)
+    }
+
+    /// Whether `v` can be set in `state` (inputs always, tunable parameters always, fixed
+    /// parameters before initialization ends).
+    fn settable(v: &Variable, vr: u32, state: State) -> Result<(), Failure> {
+        let settable = match (v.causality, v.variability) {
+            (Causality::Input, _) => true,
+            (Causality::Parameter, Variability::Tunable) => true,
+            (Causality::Parameter, Variability::Fixed) => {
+                matches!(state, State::Instantiated | State::InitializationMode)
+            }
+            _ => false,
+        };
+        if settable {
+            Ok(())
+        } else {
+            Err(Failure::error(format!(
+                "{} (value reference {vr}) cannot be set in state {}",
+                v.name,
+                state.name()
+            )))
+        }
+    }
+
+    /// A Real to be set must be finite.
+    fn finite(v: &Variable, x: f64) -> Result<(), Failure> {
+        if x.is_finite() {
+            Ok(())
+        } else {
+            Err(Failure::error(format!(
+                "{} = {x} is not finite; nothing was set",
+                v.name
+            )))
+        }
+    }
+
+    /// Writes values (`fmi2SetInteger` and friends). All are checked before any is written, so
+    /// a rejected call changes nothing.
     pub fn set(&mut self, vrs: &[u32], values: Vec<Value>) -> CallResult {
         let state = self.core.state;
         for (&vr, val) in vrs.iter().zip(&values) {
             let v = self.variable(vr, val.type_name())?;
-            let settable = match (v.causality, v.variability) {
-                (Causality::Input, _) => true,
-                (Causality::Parameter, Variability::Tunable) => true,
-                (Causality::Parameter, Variability::Fixed) => {
-                    matches!(state, State::Instantiated | State::InitializationMode)
-                }
-                _ => false,
-            };
-            if !settable {
-                return Err(Failure::error(format!(
-                    "{} (value reference {vr}) cannot be set in state {}",
-                    v.name,
-                    state.name()
-                )));
-            }
+            Self::settable(v, vr, state)?;
             if let Value::Real(x) = val {
-                if !x.is_finite() {
-                    return Err(Failure::error(format!(
-                        "{} = {x} is not finite; nothing was set",
-                        v.name
-                    )));
-                }
+                Self::finite(v, *x)?;
             }
         }
         for (&vr, val) in vrs.iter().zip(values) {
-            if self.info.variables[vr as usize].causality == Causality::Parameter {
-                self.core.params_dirty = true;
-            }
+            self.mark_set(vr);
             self.core.store.set_value(vr, val);
         }
         self.core.outputs_dirty = true;
         Ok(Status::Ok)
+    }
+
+    /// `fmi2SetReal`: [`Self::set`] for Reals, read straight from the host's array.
+    pub fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
+        let state = self.core.state;
+        for (&vr, &x) in vrs.iter().zip(values) {
+            let v = self.real_variable(vr)?;
+            Self::settable(v, vr, state)?;
+            Self::finite(v, x)?;
+        }
+        for (&vr, &x) in vrs.iter().zip(values) {
+            self.mark_set(vr);
+            self.core.store.set_real(vr, x);
+        }
+        self.core.outputs_dirty = true;
+        Ok(Status::Ok)
+    }
+
+    /// A parameter at `vr` is about to change: the model is rebuilt before its next use.
+    fn mark_set(&mut self, vr: u32) {
+        if self.info.variables[vr as usize].causality == Causality::Parameter {
+            self.core.params_dirty = true;
+        }
     }
 
     /// `fmi2DoStep`.

@@ -1,0 +1,55 @@
+//! The closed loop as a host drives it, for profilers: both FMUs through their exported `fmi2*`
+//! functions (the wiring of `benches/c_abi.rs`), Case 1 or Case 2, 100 s at 10 ms, `runs` times.
+//!
+//! ```sh
+//! cargo build --profile profiling --example c_abi_loop
+//! valgrind --tool=callgrind target/profiling/examples/c_abi_loop 1 1
+//! target/profiling/examples/c_abi_loop 1 1 trace.bin   # every exchanged value, for comparisons
+//! ```
+//!
+//! Arguments: case (1 or 2, or `case:method` for another law, e.g. `2:3`), runs (1), and
+//! optionally a file to which the exchanged values of the first run are written (12
+//! measurements and 8 commands per step, little-endian f64).
+use odin_fmu::controller::ControllerParams;
+use std::io::Write;
+
+#[path = "../benches/host/mod.rs"]
+mod host;
+use host::{Loop, STEPS, parameter_edits};
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let which = args.get(1).map_or("1", String::as_str);
+    let (case, method) = which.split_once(':').unwrap_or((which, "1"));
+    let runs: usize = args.get(2).map_or(1, |a| a.parse().expect("runs"));
+    let params = match case {
+        "1" => ControllerParams::case1(),
+        "2" => ControllerParams::case2(),
+        _ => panic!("case 1 or 2"),
+    };
+    let params = ControllerParams {
+        method: method.parse().expect("method 1..4"),
+        ..params
+    };
+    let edits = parameter_edits(&params);
+    let mut trace = Vec::new();
+    let mut last = [0.0; 8];
+    for run in 0..runs {
+        let mut l = Loop::new(&edits);
+        for k in 0..STEPS {
+            l.step(k);
+            if run == 0 && args.len() > 3 {
+                for x in l.meas.iter().chain(&l.u) {
+                    trace.extend_from_slice(&x.to_le_bytes());
+                }
+            }
+        }
+        last = l.u;
+    }
+    if let Some(path) = args.get(3) {
+        std::fs::File::create(path)
+            .and_then(|mut f| f.write_all(&trace))
+            .expect("write the trace");
+    }
+    println!("case {case}, {runs} run(s): u(100 s) = {last:?}");
+}
