@@ -2,7 +2,9 @@
 //!
 //! The paper writes `(x)^P tanh^(P+1)(x/omega)`, which for fractional `P` is only real for
 //! `x >= 0`; the odd extension above is the one its proof uses (`z^T zeta(z) >= 0`,
-//! Eq. 25). Computed as `sign(x) |x tanh(x/omega)|^P |tanh(x/omega)|`: one power, one `expm1`.
+//! Eq. 25). Computed as `sign(x) |x tanh(x/omega)|^P |tanh(x/omega)|`: one power, and
+//! `|tanh(x/omega)|` from a polynomial where `|x/omega| <= 1/2` (almost every call in a closed
+//! loop), from one `expm1` beyond.
 
 use crate::marine::Vector6;
 
@@ -30,10 +32,8 @@ impl Zeta {
     /// `zeta^P(x)`.
     #[inline]
     pub fn eval(&self, x: f64) -> f64 {
-        // |tanh(y)| = -m/(2 + m), m = expm1(-2|y|) in (-1, 0]: no overflow, accurate near 0, and
-        // a third cheaper than `tanh` (this function is most of the controller's cost).
-        let m = (-2.0 * (x * self.inv_omega).abs()).exp_m1();
-        let t = -m / (2.0 + m); // |tanh(x/omega)|
+        let y = (x * self.inv_omega).abs();
+        let t = if y <= SMALL { tanh_small(y) } else { tanh_large(y) }; // |tanh(x/omega)|
         let xt = x.abs() * t;
         let pow = if self.cube_root {
             cbrt(xt)
@@ -43,15 +43,26 @@ impl Zeta {
         (pow * t).copysign(x)
     }
 
-    /// `zeta^P` of each component, equal to [`Self::eval`] bit for bit. The exponentials go
-    /// first and the roots after, so that the six root iterations (chains of divisions) overlap
-    /// instead of waiting on each other: a third of the cost of six calls of `eval`.
+    /// `zeta^P` of each component, equal to [`Self::eval`] bit for bit. The six `tanh` go
+    /// first (the polynomial on all six, `expm1` only where one is large) and the roots after,
+    /// so that the six root iterations (chains of divisions) overlap instead of waiting on each
+    /// other.
     #[inline]
     pub fn eval6(&self, x: &Vector6) -> Vector6 {
         let mut t = [0.0; 6];
+        let mut large = false;
         for i in 0..6 {
-            let m = (-2.0 * (x[i] * self.inv_omega).abs()).exp_m1();
-            t[i] = -m / (2.0 + m);
+            let y = (x[i] * self.inv_omega).abs();
+            t[i] = tanh_small(y);
+            large |= !(y <= SMALL);
+        }
+        if large {
+            for i in 0..6 {
+                let y = (x[i] * self.inv_omega).abs();
+                if !(y <= SMALL) {
+                    t[i] = tanh_large(y);
+                }
+            }
         }
         Vector6::from_fn(|i, _| {
             let xt = x[i].abs() * t[i];
@@ -63,6 +74,42 @@ impl Zeta {
             (pow * t[i]).copysign(x[i])
         })
     }
+}
+
+/// Where [`tanh_small`] holds.
+const SMALL: f64 = 0.5;
+
+/// `tanh(y)` for `0 <= y <= 1/2` within 0.71 ulp, without a division: `y + y s Q(s)`, `s = y^2`,
+/// with `Q` of degree 10 the Chebyshev interpolant of `(tanh(y)/y - 1)/s` on `s` in `[0, 1/4]`
+/// (its Taylor series `-1/3 + 2 s/15 - 17 s^2/315 + ..`, tuned to the interval).
+#[inline]
+fn tanh_small(y: f64) -> f64 {
+    const Q: [f64; 11] = [
+        -0.3333333333333333,
+        0.1333333333333323,
+        -0.053968253968089755,
+        0.0218694885258676,
+        -0.008863235198659135,
+        0.0035921217969498704,
+        -0.0014557608138655873,
+        0.0005894667419101905,
+        -0.00023635364294136244,
+        8.819580305745065e-05,
+        -2.295330465333733e-05,
+    ];
+    let s = y * y;
+    let mut q = Q[10];
+    for &c in Q[..10].iter().rev() {
+        q = q * s + c;
+    }
+    y + y * (s * q)
+}
+
+/// `tanh(y)` for `y > 1/2` (and NaN): `-m/(2 + m)`, `m = expm1(-2 y)` in `(-1, 0]`, no overflow.
+#[inline]
+fn tanh_large(y: f64) -> f64 {
+    let m = (-2.0 * y).exp_m1();
+    -m / (2.0 + m)
 }
 
 /// Cube root of `x >= 0` to within 1e-14 relative: an exponent-halving guess and two Halley
@@ -107,6 +154,26 @@ mod tests {
                 assert_relative_eq!(z.eval(x), def, epsilon = 1e-15, max_relative = 1e-13);
             }
         }
+    }
+
+    #[test]
+    fn tanh_within_an_ulp() {
+        // Against std's tanh (itself within an ulp or so): both pieces, at the switch too.
+        for k in 0..=200_000 {
+            let y = k as f64 * 2.0e-5;
+            let (got, want) = if y <= SMALL {
+                (tanh_small(y), y.tanh())
+            } else {
+                (tanh_large(y), y.tanh())
+            };
+            assert!((got - want).abs() <= 2.0 * want.abs() * f64::EPSILON, "tanh({y}): {got} against {want}");
+        }
+        for y in [1e-300, 1e-20, 1e-8, 3e-3] {
+            assert_relative_eq!(tanh_small(y), y.tanh(), max_relative = f64::EPSILON);
+        }
+        assert_eq!(tanh_small(0.0), 0.0);
+        assert_eq!(tanh_large(40.0), 1.0);
+        assert!(tanh_large(f64::NAN).is_nan());
     }
 
     #[test]
