@@ -1,6 +1,7 @@
 //! The desired trajectory of paper Section 4.1 (6): `eta_d(t) = [3(1 - cos 0.15t), 3 sin 0.15t,
 //! -0.2t, 0, 0, 0]` and its derivative, and the tracking error `e = eta - eta_d` (angles as
 //! smallest signed differences).
+use crate::marine::trig::sin_cos;
 use crate::marine::{Vector6, ssa};
 
 /// Angular rate of the helix, rad/s.
@@ -12,7 +13,7 @@ const HEAVE_D: f64 = -0.2;
 
 /// `(eta_d(t), eta_d_dot(t))`.
 pub fn eta_d(t: f64) -> (Vector6, Vector6) {
-    let (s, c) = (OMEGA_D * t).sin_cos();
+    let (s, c) = sin_cos(OMEGA_D * t);
     let pos = Vector6::new(
         RADIUS_D * (1.0 - c),
         RADIUS_D * s,
@@ -34,7 +35,7 @@ pub fn eta_d(t: f64) -> (Vector6, Vector6) {
 
 /// `eta_d_ddot(t)`, the second derivative (for the analytic `alpha_dot` of R31).
 pub fn eta_d_ddot(t: f64) -> Vector6 {
-    let (s, c) = (OMEGA_D * t).sin_cos();
+    let (s, c) = sin_cos(OMEGA_D * t);
     let w2 = RADIUS_D * OMEGA_D * OMEGA_D;
     Vector6::new(w2 * c, -w2 * s, 0.0, 0.0, 0.0, 0.0)
 }

@@ -1,4 +1,5 @@
 //! Kinematics: Fossen's `S(a)`, `R_zyx`, `T_zyx` and `J(eta)` (Fossen 2021, Eqs. 2.18, 2.29, 2.41, 2.53).
+use super::trig::sin_cos;
 use super::{Matrix3, Matrix6, Vector3, Vector6};
 
 /// Skew-symmetric matrix with `S(a) b = a x b` (Fossen Eq. 2.10, `Smtrx`).
@@ -25,9 +26,9 @@ impl Attitude {
 
     /// The attitude of the angles.
     pub fn new(phi: f64, theta: f64, psi: f64) -> Self {
-        let (sphi, cphi) = phi.sin_cos();
-        let (sth, cth) = theta.sin_cos();
-        let (spsi, cpsi) = psi.sin_cos();
+        let (sphi, cphi) = sin_cos(phi);
+        let (sth, cth) = sin_cos(theta);
+        let (spsi, cpsi) = sin_cos(psi);
         Self {
             sphi,
             cphi,

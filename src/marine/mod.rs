@@ -3,6 +3,7 @@
 pub mod kinematics;
 pub mod odin;
 pub mod thrusters;
+pub mod trig;
 
 pub use kinematics::{Attitude, eta_dot, jacobian, jacobian_inverse, rzyx, smtrx, ssa, tzyx};
 pub use odin::OdinModel;

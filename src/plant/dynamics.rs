@@ -1,4 +1,5 @@
 //! The plant as a pure derivative: `x = [eta; nu]`, `x_dot = f(x, tau, nu_c)` (paper Eq. 1).
+use crate::marine::trig::sin_cos;
 use crate::marine::{Attitude, OdinModel, Vector3, Vector6};
 use nalgebra::SVector;
 
@@ -22,7 +23,8 @@ pub fn current_body(eta: &Vector6, speed: f64, direction: f64) -> Vector6 {
 
 /// [`current_body`] with the attitude's sines and cosines given.
 pub fn current_body_at(att: &Attitude, speed: f64, direction: f64) -> Vector6 {
-    let ned = Vector3::new(speed * direction.cos(), speed * direction.sin(), 0.0);
+    let (s, c) = sin_cos(direction);
+    let ned = Vector3::new(speed * c, speed * s, 0.0);
     let body = att.rzyx().transpose() * ned;
     Vector6::new(body.x, body.y, body.z, 0.0, 0.0, 0.0)
 }

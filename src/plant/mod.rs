@@ -9,6 +9,7 @@ pub use fmu::OdinAuv;
 
 use crate::integrator::{inner_steps, rk4_step_from};
 use crate::marine::odin::OdinParams;
+use crate::marine::trig::sin_cos;
 use crate::marine::{Attitude, OdinModel, Vector3, Vector6, Vector8, jacobian_inverse};
 use dynamics::State;
 use environment::{Current, CurrentParams, Noise, NoiseParams};
@@ -261,7 +262,8 @@ impl Plant {
         let ned = match *ned {
             Some((key, n)) if key == (v, psi) => n,
             _ => {
-                let n = Vector3::new(v * psi.cos(), v * psi.sin(), 0.0);
+                let (s, c) = sin_cos(psi);
+                let n = Vector3::new(v * c, v * s, 0.0);
                 *ned = Some(((v, psi), n));
                 n
             }

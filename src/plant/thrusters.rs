@@ -1,5 +1,6 @@
 //! ODIN's thruster fault (paper Section 4.1 (5)); the dead zone and saturation, which the
 //! controller's thrust model shares, live in [`crate::marine::thrusters`].
+use crate::marine::trig::sin;
 use serde::{Deserialize, Serialize};
 
 pub use crate::marine::thrusters::ThrusterLimits;
@@ -44,9 +45,9 @@ impl Fault {
         } else if t < self.t_full {
             let s = t - self.t_start;
             self.k_final / (self.t_full - self.t_start) * s
-                + self.ripple * (self.ripple_omega * s).sin()
+                + self.ripple * sin(self.ripple_omega * s)
         } else {
-            self.k_final + self.ripple * (self.ripple_omega * (t - self.t_full)).sin()
+            self.k_final + self.ripple * sin(self.ripple_omega * (t - self.t_full))
         }
     }
 }
