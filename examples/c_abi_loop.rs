@@ -9,7 +9,8 @@
 //!
 //! Arguments: case (1 or 2, or `case:method` for another law, e.g. `2:3`), runs (1), and
 //! optionally a file to which the exchanged values of the first run are written (12
-//! measurements and 8 commands per step, little-endian f64).
+//! measurements and 8 commands per step, little-endian f64). It prints the thread's CPU time
+//! per run (least and median), which on a shared machine varies far less than wall time.
 use odin_fmu::controller::ControllerParams;
 use std::io::Write;
 
@@ -34,7 +35,9 @@ fn main() {
     let edits = parameter_edits(&params);
     let mut trace = Vec::new();
     let mut last = [0.0; 8];
+    let mut times = Vec::new();
     for run in 0..runs {
+        let start = cpu_time();
         let mut l = Loop::new(&edits);
         for k in 0..STEPS {
             l.step(k);
@@ -45,11 +48,35 @@ fn main() {
             }
         }
         last = l.u;
+        drop(l);
+        times.push(cpu_time() - start);
     }
     if let Some(path) = args.get(3) {
         std::fs::File::create(path)
             .and_then(|mut f| f.write_all(&trace))
             .expect("write the trace");
     }
-    println!("case {case}, {runs} run(s): u(100 s) = {last:?}");
+    times.sort_by(f64::total_cmp);
+    println!(
+        "case {which}, {runs} run(s): CPU time per run {:.2} ms least, {:.2} ms median; u(100 s) = {last:?}",
+        1e3 * times[0],
+        1e3 * times[times.len() / 2]
+    );
+}
+
+/// The calling thread's CPU time, s (`clock_gettime(CLOCK_THREAD_CPUTIME_ID)`; Linux).
+fn cpu_time() -> f64 {
+    #[repr(C)]
+    struct Timespec {
+        sec: i64,
+        nsec: i64,
+    }
+    unsafe extern "C" {
+        fn clock_gettime(clock: i32, ts: *mut Timespec) -> i32;
+    }
+    const CLOCK_THREAD_CPUTIME_ID: i32 = 3;
+    let mut ts = Timespec { sec: 0, nsec: 0 };
+    // SAFETY: a valid pointer to a timespec.
+    assert_eq!(unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut ts) }, 0);
+    ts.sec as f64 + 1e-9 * ts.nsec as f64
 }

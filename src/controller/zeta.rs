@@ -64,22 +64,41 @@ impl Zeta {
                 }
             }
         }
-        Vector6::from_fn(|i, _| {
-            let xt = x[i].abs() * t[i];
-            let pow = if self.cube_root {
-                cbrt(xt)
-            } else {
-                xt.powf(self.p)
-            };
-            (pow * t[i]).copysign(x[i])
-        })
+        let xt: [f64; 6] = std::array::from_fn(|i| x[i].abs() * t[i]);
+        let pow = if self.cube_root {
+            cbrt6(&xt)
+        } else {
+            xt.map(|v| v.powf(self.p))
+        };
+        Vector6::from_fn(|i, _| (pow[i] * t[i]).copysign(x[i]))
     }
+}
+
+/// [`cbrt`] of six values, bit for bit, in lockstep: the six guesses, then each Halley step on
+/// all six, so that their divisions follow one another in the pipeline instead of each waiting
+/// for the last. Values outside the normal range take [`cbrt`]'s way (`f64::cbrt`) after.
+#[inline]
+fn cbrt6(x: &[f64; 6]) -> [f64; 6] {
+    let normal = |v: f64| (f64::MIN_POSITIVE..f64::INFINITY).contains(&v);
+    let v: [f64; 6] = x.map(|v| if normal(v) { v } else { 1.0 });
+    let mut y = v.map(cbrt_guess);
+    for _ in 0..2 {
+        for i in 0..6 {
+            y[i] = halley(y[i], v[i]);
+        }
+    }
+    for i in 0..6 {
+        if !normal(x[i]) {
+            y[i] = x[i].cbrt();
+        }
+    }
+    y
 }
 
 /// Where [`tanh_small`] holds.
 const SMALL: f64 = 0.5;
 
-/// `tanh(y)` for `0 <= y <= 1/2` within 0.71 ulp, without a division: `y + y s Q(s)`, `s = y^2`,
+/// `tanh(y)` for `0 <= y <= 1/2` within 0.73 ulp, without a division: `y + y s Q(s)`, `s = y^2`,
 /// with `Q` of degree 10 the Chebyshev interpolant of `(tanh(y)/y - 1)/s` on `s` in `[0, 1/4]`
 /// (its Taylor series `-1/3 + 2 s/15 - 17 s^2/315 + ..`, tuned to the interval).
 #[inline]
@@ -97,11 +116,13 @@ fn tanh_small(y: f64) -> f64 {
         8.819580305745065e-05,
         -2.295330465333733e-05,
     ];
+    // Estrin's scheme: four levels of products instead of Horner's chain of ten.
     let s = y * y;
-    let mut q = Q[10];
-    for &c in Q[..10].iter().rev() {
-        q = q * s + c;
-    }
+    let (s2, s4) = (s * s, (s * s) * (s * s));
+    let q03 = (Q[0] + Q[1] * s) + s2 * (Q[2] + Q[3] * s);
+    let q47 = (Q[4] + Q[5] * s) + s2 * (Q[6] + Q[7] * s);
+    let q8a = (Q[8] + Q[9] * s) + s2 * Q[10];
+    let q = (q03 + s4 * q47) + (s4 * s4) * q8a;
     y + y * (s * q)
 }
 
@@ -121,13 +142,24 @@ pub fn cbrt(x: f64) -> f64 {
     if !(f64::MIN_POSITIVE..f64::INFINITY).contains(&x) {
         return x.cbrt();
     }
-    // bits(x)/3 + (2/3) bits(1.0), tuned (about 3 % off): the classic cube-root guess.
-    let mut y = f64::from_bits(x.to_bits() / 3 + 0x2A9F_7893_782D_A1CE);
+    let mut y = cbrt_guess(x);
     for _ in 0..2 {
-        let y3 = y * y * y;
-        y *= (y3 + 2.0 * x) / (2.0 * y3 + x);
+        y = halley(y, x);
     }
     y
+}
+
+/// bits(x)/3 + (2/3) bits(1.0), tuned (about 3 % off): the classic cube-root guess.
+#[inline]
+fn cbrt_guess(x: f64) -> f64 {
+    f64::from_bits(x.to_bits() / 3 + 0x2A9F_7893_782D_A1CE)
+}
+
+/// One Halley step towards `x^(1/3)` from `y`: `y (y^3 + 2x) / (2 y^3 + x)` (cubic convergence).
+#[inline]
+fn halley(y: f64, x: f64) -> f64 {
+    let y3 = y * y * y;
+    y * ((y3 + 2.0 * x) / (2.0 * y3 + x))
 }
 
 #[cfg(test)]
