@@ -75,24 +75,23 @@ impl Zeta {
 }
 
 /// [`cbrt`] of six values, bit for bit, in lockstep: the six guesses, then each Halley step on
-/// all six, so that their divisions follow one another in the pipeline instead of each waiting
-/// for the last. Values outside the normal range take [`cbrt`]'s way (`f64::cbrt`) after.
+/// all six, with no branch inside (so that the compiler can pair the lanes). Zeros take the
+/// same steps on a stand-in and are put back after; subnormal and non-finite values (never, in
+/// a closed loop) take [`cbrt`] one by one.
 #[inline]
 fn cbrt6(x: &[f64; 6]) -> [f64; 6] {
     let normal = |v: f64| (f64::MIN_POSITIVE..f64::INFINITY).contains(&v);
-    let v: [f64; 6] = x.map(|v| if normal(v) { v } else { 1.0 });
+    if !x.iter().all(|&v| v == 0.0 || normal(v)) {
+        return x.map(cbrt);
+    }
+    let v = x.map(|v| if v == 0.0 { 1.0 } else { v });
     let mut y = v.map(cbrt_guess);
     for _ in 0..2 {
         for i in 0..6 {
             y[i] = halley(y[i], v[i]);
         }
     }
-    for i in 0..6 {
-        if !normal(x[i]) {
-            y[i] = x[i].cbrt();
-        }
-    }
-    y
+    std::array::from_fn(|i| if x[i] == 0.0 { 0.0 } else { y[i] })
 }
 
 /// Where [`tanh_small`] holds.

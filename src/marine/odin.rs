@@ -147,6 +147,26 @@ pub struct OdinModel {
     r_b: Vector3,
     d_lin: Vector6,
     d_quad: Vector6,
+    /// The same numbers as plain arrays for [`Self::nu_dot_at`], the plant's hot path.
+    flat: Flat,
+}
+
+/// `M_RB`'s `m`, `I_O` and `r_G`, `M_A`'s diagonal, the damping, the restoring constants and
+/// `M^-1`, as plain arrays (matrices by columns): what [`OdinModel::nu_dot_at`] reads.
+#[derive(Clone, Debug)]
+struct Flat {
+    m: f64,
+    i_o: [[f64; 3]; 3],
+    r_g: [f64; 3],
+    m_a: [f64; 6],
+    d_lin: [f64; 6],
+    d_quad: [f64; 6],
+    /// `W - B`, `x_G W - x_B B`, `y_G W - y_B B`, `z_G W - z_B B` (Fossen Eq. 4.6).
+    w_b: f64,
+    wb_x: f64,
+    wb_y: f64,
+    wb_z: f64,
+    m_inv: [[f64; 6]; 6],
 }
 
 impl OdinModel {
@@ -167,6 +187,20 @@ impl OdinModel {
         let m = m_rb + m_a;
         let m_inv = m.try_inverse().unwrap_or_else(Matrix6::zeros);
         let e = thrust_matrix(p.r_thruster, p.rz_thruster);
+        let (weight, buoyancy, r_b) = (p.m * p.g, p.buoyancy, Vector3::from(p.r_b));
+        let flat = Flat {
+            m: m_rb[(0, 0)],
+            i_o: std::array::from_fn(|j| std::array::from_fn(|i| m_rb[(3 + i, 3 + j)])),
+            r_g: p.r_g,
+            m_a: std::array::from_fn(|i| m_a[(i, i)]),
+            d_lin: p.linear_damping.map(|d| -d),
+            d_quad: p.quadratic_damping.map(|d| -d),
+            w_b: weight - buoyancy,
+            wb_x: r_g.x * weight - r_b.x * buoyancy,
+            wb_y: r_g.y * weight - r_b.y * buoyancy,
+            wb_z: r_g.z * weight - r_b.z * buoyancy,
+            m_inv: std::array::from_fn(|j| std::array::from_fn(|i| m_inv[(i, j)])),
+        };
         Self {
             m_rb,
             m_a,
@@ -174,12 +208,13 @@ impl OdinModel {
             m_inv,
             e,
             e_pinv: pseudo_inverse(&e),
-            weight: p.m * p.g,
-            buoyancy: p.buoyancy,
+            weight,
+            buoyancy,
             r_g,
-            r_b: Vector3::from(p.r_b),
+            r_b,
             d_lin: -Vector6::from(p.linear_damping),
             d_quad: -Vector6::from(p.quadratic_damping),
+            flat,
         }
     }
 
@@ -251,7 +286,13 @@ impl OdinModel {
         self.nu_dot_at(&super::Attitude::of(eta), nu, nu_r, tau)
     }
 
-    /// `nu_dot` with the attitude's sines and cosines given.
+    /// `nu_dot` with the attitude's sines and cosines given: [`Self::nu_dot`] bit for bit (the
+    /// same operations in the same order, checked by a test), written on plain numbers for
+    /// the plant's hot path.
+    ///
+    /// `F = C_RB(nu) nu + C_A(nu_r) nu_r + D(nu_r) nu_r + g(eta)` (Fossen Eqs. 3.46, 6.43, 4.6
+    /// as in [`Self::coriolis_rb`], [`Self::coriolis_a`], [`Self::damping`],
+    /// [`Self::restoring_at`]), then `nu_dot = M^-1 (tau - F)` (paper Eq. 1).
     pub fn nu_dot_at(
         &self,
         att: &super::Attitude,
@@ -259,11 +300,46 @@ impl OdinModel {
         nu_r: &Vector6,
         tau: &Vector6,
     ) -> Vector6 {
-        let f = self.coriolis_rb(nu)
-            + self.coriolis_a(nu_r)
-            + self.damping(nu_r)
-            + self.restoring_at(att);
-        self.m_inv * (tau - f)
+        let k = &self.flat;
+        let (nu1, nu2) = ([nu[0], nu[1], nu[2]], [nu[3], nu[4], nu[5]]);
+        let (nr1, nr2) = ([nu_r[0], nu_r[1], nu_r[2]], [nu_r[3], nu_r[4], nu_r[5]]);
+        // C_RB(nu) nu = [nu2 x a; nu1 x a + nu2 x b], a = m (nu1 + nu2 x r_G),
+        // b = m r_G x nu1 + I_O nu2.
+        let a = scale(k.m, add(nu1, cross(nu2, k.r_g)));
+        let b = add(scale(k.m, cross(k.r_g, nu1)), mat3(&k.i_o, nu2));
+        let (crb1, crb2) = (cross(nu2, a), add(cross(nu1, a), cross(nu2, b)));
+        // C_A(nu_r) nu_r = [nu2 x a; nu1 x a + nu2 x b] with a = M_A1 nu1, b = M_A2 nu2.
+        let a = [k.m_a[0] * nr1[0], k.m_a[1] * nr1[1], k.m_a[2] * nr1[2]];
+        let b = [k.m_a[3] * nr2[0], k.m_a[4] * nr2[1], k.m_a[5] * nr2[2]];
+        let (ca1, ca2) = (cross(nr2, a), add(cross(nr1, a), cross(nr2, b)));
+        let crb = [crb1[0], crb1[1], crb1[2], crb2[0], crb2[1], crb2[2]];
+        let ca = [ca1[0], ca1[1], ca1[2], ca2[0], ca2[1], ca2[2]];
+        // g(eta) (Fossen Eq. 4.6).
+        let (sphi, cphi, sth, cth) = (att.sphi, att.cphi, att.sth, att.cth);
+        let g = [
+            k.w_b * sth,
+            -k.w_b * cth * sphi,
+            -k.w_b * cth * cphi,
+            -k.wb_y * cth * cphi + k.wb_z * cth * sphi,
+            k.wb_z * sth + k.wb_x * cth * cphi,
+            -k.wb_x * cth * sphi - k.wb_y * sth,
+        ];
+        // tau - F, F summed as in Self::forces, then M^-1 (tau - F) by columns (as nalgebra).
+        let mut v = [0.0; 6];
+        for i in 0..6 {
+            let d = (k.d_lin[i] + k.d_quad[i] * nu_r[i].abs()) * nu_r[i];
+            v[i] = tau[i] - (((crb[i] + ca[i]) + d) + g[i]);
+        }
+        let mut out = [0.0; 6];
+        for i in 0..6 {
+            out[i] = k.m_inv[0][i] * v[0];
+        }
+        for (j, col) in k.m_inv.iter().enumerate().skip(1) {
+            for i in 0..6 {
+                out[i] += col[i] * v[j];
+            }
+        }
+        Vector6::from(out)
     }
 
     /// Potential energy of weight and buoyancy relative to the upright attitude, J
@@ -275,6 +351,40 @@ impl OdinModel {
         let zb = (r * self.r_b)[2] - self.r_b.z;
         -self.weight * zg + self.buoyancy * zb - (self.weight - self.buoyancy) * eta[2]
     }
+}
+
+/// `a x b` (nalgebra's order of operations).
+#[inline]
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// `a + b`.
+#[inline]
+fn add(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+
+/// `s a`.
+#[inline]
+fn scale(s: f64, a: [f64; 3]) -> [f64; 3] {
+    [s * a[0], s * a[1], s * a[2]]
+}
+
+/// `A v` for `A` by columns, summed by columns (as nalgebra).
+#[inline]
+fn mat3(a: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
+    let mut y = [a[0][0] * v[0], a[0][1] * v[0], a[0][2] * v[0]];
+    for j in 1..3 {
+        for i in 0..3 {
+            y[i] += a[j][i] * v[j];
+        }
+    }
+    y
 }
 
 /// `nu = [nu1; nu2]`, linear and angular parts.
