@@ -40,8 +40,18 @@ impl Law for Proposed {
             k_terms[i] = eta_d_dot[i] - p.k1 * x.sigma_r_over_r2 - x.r1_over_r2;
         }
         let z1 = sigma_r - a;
+        let zeta_a = comp.then(|| c.zeta.eval6(&a));
+        let zeta_z1 = match zeta_a {
+            // Inside the band on every axis (sigma_r = 0, where region tracking spends most of
+            // its time) z1 = 0 - A, and zeta is odd bit for bit: zeta(z1) = -zeta(A), and
+            // zeta(+0) = +0 where A = 0.
+            Some(za) if sigma_r.iter().all(|&x| x == 0.0) => {
+                Vector6::from_fn(|i, _| if a[i] == 0.0 { 0.0 } else { -za[i] })
+            }
+            _ => c.zeta.eval6(&z1),
+        };
         // v = eta_d_dot - k1 sigma_r/r2 - k_v zeta(z1)/r2 - r1/r2 (Eq. 14 before J^-1).
-        let v = k_terms - p.k_v * c.zeta.eval6(&z1).component_mul(&recip);
+        let v = k_terms - p.k_v * zeta_z1.component_mul(&recip);
         let alpha = held.j_inv_mul(&v);
         let (alpha_f, f1) = if c.filter1_active() {
             (st.filter1.output(), st.filter1.rates(&alpha, h))
@@ -77,10 +87,10 @@ impl Law for Proposed {
         };
         let m_inv_tau_ac = c.model.m_inv * tau_s;
         let (mut a_dot, mut b_dot) = (Vector6::zeros(), Vector6::zeros());
-        if comp {
+        if let Some(zeta_a) = zeta_a {
             // M^-1 q_tau = M^-1 tau_ac - inner - M^-1 F.
             let m_inv_q_tau = m_inv_tau_ac - inner - held.m_inv_f;
-            let f_a = -p.k1 * a - p.a1 * c.zeta.eval6(&a);
+            let f_a = -p.k1 * a - p.a1 * zeta_a;
             let f_b = -p.k2 * b - p.b1 * c.zeta.eval6(&b) + m_inv_q_tau;
             let q_ac = alpha_f - alpha;
             (a_dot, b_dot) =

@@ -28,6 +28,9 @@ pub struct Transformation {
     pub sigma_max: f64,
     /// `eps` of Eq. 8.
     pub epsilon: f64,
+    /// `theta_t (1 - 1e-12)`: below it `|sigma| < sigma_max` without a doubt (artanh grows at
+    /// least as fast as its argument, by far more than rounding), so the band needs no test.
+    theta_inside: f64,
 }
 
 /// One axis transformed at one instant.
@@ -71,6 +74,7 @@ impl Transformation {
             delta,
             sigma_max: theta_t.atanh(),
             epsilon,
+            theta_inside: theta_t * (1.0 - 1e-12),
         }
     }
 
@@ -84,10 +88,9 @@ impl Transformation {
         // artanh(theta) = sign(theta) 0.5 ln(1 + 2|theta|/(1 - |theta|)): exactly odd, accurate
         // near 0, and finite because |theta| <= THETA_MAX.
         let a = theta.abs();
-        // Inside the band (|sigma| <= sigma_max) the result needs no logarithm. The series
-        // artanh(a) = a + a^3/3 + a^5/5 + .. is at most a + a^3 / (3 (1 - a^2)); below
-        // sigma_max with a margin far above rounding, the excess of Eq. 8 is <= 0, as below.
-        if a + a * a * a / (3.0 * (1.0 - a * a)) < self.sigma_max * (1.0 - 1e-12) {
+        // Inside the band (|sigma| <= sigma_max) the result needs no logarithm: below
+        // theta_t with a margin far above rounding, the excess of Eq. 8 is <= 0, as below.
+        if a < self.theta_inside {
             return Transformed {
                 theta,
                 r1_over_r2,

@@ -80,8 +80,12 @@ impl Zeta {
 /// a closed loop) take [`cbrt`] one by one.
 #[inline]
 fn cbrt6(x: &[f64; 6]) -> [f64; 6] {
-    let normal = |v: f64| (f64::MIN_POSITIVE..f64::INFINITY).contains(&v);
-    if !x.iter().all(|&v| v == 0.0 || normal(v)) {
+    // Zero or normal, on all six at once (no early exit: six comparisons the compiler pairs).
+    let mut regular = true;
+    for &v in x {
+        regular &= (v == 0.0) | ((v >= f64::MIN_POSITIVE) & (v < f64::INFINITY));
+    }
+    if !regular {
         return x.map(cbrt);
     }
     let v = x.map(|v| if v == 0.0 { 1.0 } else { v });
