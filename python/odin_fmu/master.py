@@ -33,12 +33,14 @@ Initialisation (FMI 2.0 state machine, as fmpy's own `simulate_fmu` does it): in
 `setupExperiment(start, stop)`, set the parameters whose `initial` is exact/approx (all
 parameters), `enterInitializationMode`, set those only settable there, `exitInitializationMode`.
 
-Speed: each step makes 7-9 foreign calls through ctypes prototypes taking plain addresses
-(`odin_fmu.slave.Slave` holds them, with each FMU's extraction, model description and life
-cycle); value-reference arrays are built once, and the FMUs write straight into the rows of
-the preallocated record arrays, so a step creates no Python objects beyond a few ints. The
-loop is one function for timed and untimed runs: timing swaps the ctypes prototypes for
-wrappers that add their call time to a group, so the untimed loop is the plain one.
+Speed: each step makes 7-9 foreign calls (`odin_fmu.slave.Calls`, held by each FMU's
+`odin_fmu.slave.Slave` with its extraction, model description and life cycle) whose arguments
+are ctypes objects made once per run: the components, the value-reference arrays and counts,
+one `c_void_p` per record set to the row's address and one `c_double` set to `t_k` at each
+step. The FMUs write straight into the rows of the preallocated record arrays, so a step
+creates no Python objects beyond a few ints and floats. The loop is one function for timed
+and untimed runs: timing swaps the entry points for wrappers that add their call time to a
+group, so the untimed loop is the plain one.
 """
 from __future__ import annotations
 
@@ -260,61 +262,72 @@ class CoSim:
         `tm` (a dict of seconds), each FMU call is timed into its group: fmi_get_set,
         doStep_plant, doStep_ctrl."""
         p, c = self.plant, self.ctrl
-        pc, cc = p.c, c.c
-        p_get, p_set, p_step, p_getb = p.get_real, p.set_real, p.do_step, p.get_bool
-        c_get, c_set, c_step, c_getb = c.get_real, c.set_real, c.do_step, c.get_bool
+        pf, cf = p.calls, c.calls  # the entry points taking ctypes objects (odin_fmu.slave.Calls)
+        pc, cc = pf.c, cf.c
+        p_get, p_set, p_step, p_getb = pf.get_real, pf.set_real, pf.do_step, pf.get_bool
+        c_get, c_set, c_step, c_getb = cf.get_real, cf.set_real, cf.do_step, cf.get_bool
         if tm is not None:
             p_get, p_set, p_getb, c_get, c_set, c_getb = (
                 _timed(f, tm, "fmi_get_set") for f in (p_get, p_set, p_getb, c_get, c_set, c_getb))
             p_step, c_step = _timed(p_step, tm, "doStep_plant"), _timed(c_step, tm, "doStep_ctrl")
-        pm_vr, pm_n, pr_vr, pr_n = self.p_meas.addr, self.p_meas.n, self.p_rest.addr, self.p_rest.n
-        cr_vr, cr_n = self.c_real.addr, self.c_real.n
-        cin_vr, pu_vr = ctypes.addressof(self.c_meas_vr), ctypes.addressof(self.p_u_vr)
-        pi_vr, pi_n, ci_vr, ci_n = self.p_bool.addr, self.p_bool.n, self.c_bool.addr, self.c_bool.n
-        n_meas, n_u = self.n_meas, self.n_u
+        ptr, size = ctypes.c_void_p, ctypes.c_size_t
+        pm_vr, pm_n = ptr(self.p_meas.addr), size(self.p_meas.n)
+        pr_vr, pr_n = ptr(self.p_rest.addr), size(self.p_rest.n)
+        cr_vr, cr_n = ptr(self.c_real.addr), size(self.c_real.n)
+        cin_vr, pu_vr = ptr(ctypes.addressof(self.c_meas_vr)), ptr(ctypes.addressof(self.p_u_vr))
+        pi_vr, pi_n = ptr(self.p_bool.addr), size(self.p_bool.n)
+        ci_vr, ci_n = ptr(self.c_bool.addr), size(self.c_bool.n)
+        n_meas, n_u = size(self.n_meas), size(self.n_u)
         rpm, rpr, rcr, rpi, rci = (recs[k] for k in ("pm", "pr", "cr", "pi", "ci"))
         spm, spr, scr, spi, sci = (r.strides[0] for r in (rpm, rpr, rcr, rpi, rci))
+        # Row k of each record: its address (an int, advanced by the row stride) and the
+        # c_void_p handed to the FMU, set to it at each step.
         apm, apr, acr, api, aci = (r.ctypes.data + k0 * s for r, s in
                                    ((rpm, spm), (rpr, spr), (rcr, scr), (rpi, spi), (rci, sci)))
+        xpm, xpr, xcr, xpi, xci = ptr(), ptr(), ptr(), ptr(), ptr()
+        tk, hh = ctypes.c_double(), ctypes.c_double(h)
+        has_pi, has_ci = self.p_bool.n > 0, self.c_bool.n > 0
         fail = self._fail
         for k in range(k0, k1):
-            s = p_get(pc, pm_vr, pm_n, apm)
+            xpm.value, xpr.value, xcr.value = apm, apr, acr
+            s = p_get(pc, pm_vr, pm_n, xpm)
             if s > 1:
                 fail(p, "fmi2GetReal(eta_meas, nu_meas)", s, k, t0 + k * h)
-            s = c_set(cc, cin_vr, n_meas, apm)
+            s = c_set(cc, cin_vr, n_meas, xpm)
             if s > 1:
                 fail(c, "fmi2SetReal(eta_meas, nu_meas)", s, k, t0 + k * h)
-            s = c_get(cc, cr_vr, cr_n, acr)
+            s = c_get(cc, cr_vr, cr_n, xcr)
             if s > 1:
                 fail(c, "fmi2GetReal(outputs)", s, k, t0 + k * h)
-            s = p_set(pc, pu_vr, n_u, acr)
+            s = p_set(pc, pu_vr, n_u, xcr)
             if s > 1:
                 fail(p, "fmi2SetReal(u)", s, k, t0 + k * h)
-            s = p_get(pc, pr_vr, pr_n, apr)
+            s = p_get(pc, pr_vr, pr_n, xpr)
             if s > 1:
                 fail(p, "fmi2GetReal(outputs)", s, k, t0 + k * h)
-            if ci_n:
-                s = c_getb(cc, ci_vr, ci_n, aci)
+            if has_ci:
+                xci.value = aci
+                s = c_getb(cc, ci_vr, ci_n, xci)
                 if s > 1:
                     fail(c, "fmi2GetBoolean(outputs)", s, k, t0 + k * h)
-            if pi_n:
-                s = p_getb(pc, pi_vr, pi_n, api)
+            if has_pi:
+                xpi.value = api
+                s = p_getb(pc, pi_vr, pi_n, xpi)
                 if s > 1:
                     fail(p, "fmi2GetBoolean(outputs)", s, k, t0 + k * h)
             if k < n:
-                tk = t0 + k * h
-                s = p_step(pc, tk, h, 1)
+                tk.value = t0 + k * h
+                s = p_step(pc, tk, hh, 1)
                 if s > 1:
-                    fail(p, "fmi2DoStep", s, k + 1, tk)
-                s = c_step(cc, tk, h, 1)
+                    fail(p, "fmi2DoStep", s, k + 1, tk.value)
+                s = c_step(cc, tk, hh, 1)
                 if s > 1:
-                    fail(c, "fmi2DoStep", s, k + 1, tk)
+                    fail(c, "fmi2DoStep", s, k + 1, tk.value)
             apm += spm
             apr += spr
             acr += scr
             api += spi
             aci += sci
-
 
 
 def _timed(f, tm: dict, key: str):

@@ -11,7 +11,11 @@ reset between runs, with raw ctypes entry points for the stepping loop.
 parameters, initialisation, reset, terminate, free) and collects the FMU's log messages in
 `Slave.log` instead of printing them. The raw prototypes `get_real`, `set_real`, `get_bool`,
 `do_step` skip fmpy's per-call argument conversion and status check (the caller checks the
-returned status); `odin_fmu.master.CoSim` uses them in its hot loop.
+returned status). `Slave.calls` holds the same four functions once more, declared without
+argument types: they take ctypes objects (`c_void_p`, `c_size_t`, `c_double`), which ctypes
+hands to libffi as they are, instead of converting every Python int through the declared
+type's `from_param` (a quarter of a call's cost, measured); `odin_fmu.master.CoSim` uses them
+in its hot loop.
 
 The logger. Each Slave passes the FMU its own `fmi2CallbackFunctions` whose `logger` is a
 ctypes callback bound to that Slave (kept alive as long as the Slave), so every message lands
@@ -79,6 +83,21 @@ _GET = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_void_p, ctypes.c
                         ctypes.c_void_p)
 _STEP = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_double, ctypes.c_double,
                          ctypes.c_int)
+_UNTYPED = ctypes.CFUNCTYPE(ctypes.c_int)
+"""An fmi2 function returning fmi2Status whose arguments are passed as the ctypes objects given."""
+
+
+class Calls:
+    """One FMU's `fmi2GetReal`, `fmi2SetReal`, `fmi2GetBoolean` and `fmi2DoStep` for the
+    stepping loop, with undeclared arguments: each must be a ctypes object of the C type
+    (`c_void_p` for the component and the arrays, `c_size_t` for counts, `c_double` for
+    times; the `noSetFMUStatePriorToCurrentPoint` flag may be a plain int, a C int)."""
+
+    def __init__(self, dll, component: int):
+        self.c = ctypes.c_void_p(component)
+        self.get_real, self.set_real = _UNTYPED(("fmi2GetReal", dll)), _UNTYPED(("fmi2SetReal", dll))
+        self.get_bool = _UNTYPED(("fmi2GetBoolean", dll))
+        self.do_step = _UNTYPED(("fmi2DoStep", dll))
 
 
 def split_name(name: str) -> tuple[str, int]:
@@ -124,6 +143,7 @@ class Slave:
         self.vars = {v.name: v for v in self.md.modelVariables}
         self.instance_name, self.logging_on = instance_name, logging_on
         self.log: list[tuple[str, str, str]] = []  # (status, category, message)
+        self._start_values: dict[str, dict] = {}
         cb = fmi2CallbackFunctions()
         # fmi2CallbackFunctions.logger is typed as fmpy's 5-argument prototype; the field holds
         # a plain function pointer, so ours (the "%s" argument as well) is cast into it.
@@ -151,6 +171,7 @@ class Slave:
         self.get_real, self.set_real = _GET(("fmi2GetReal", dll)), _GET(("fmi2SetReal", dll))
         self.get_int, self.get_bool = _GET(("fmi2GetInteger", dll)), _GET(("fmi2GetBoolean", dll))
         self.do_step = _STEP(("fmi2DoStep", dll))
+        self.calls = Calls(dll, self.c)
         self.state = "instantiated"
 
     # -- variables
@@ -171,7 +192,14 @@ class Slave:
         return [v for v in self.md.modelVariables if v.causality == "output" and v.type in types]
 
     def start_values(self, causality: str = "parameter") -> dict:
-        """Start values of the variables of this causality, typed, arrays joined by base name."""
+        """Start values of the variables of this causality, typed, arrays joined by base name
+        (a new dict each call; the model description's values are read once)."""
+        if causality not in self._start_values:
+            self._start_values[causality] = self._read_start_values(causality)
+        return {k: (list(v) if isinstance(v, list) else v)
+                for k, v in self._start_values[causality].items()}
+
+    def _read_start_values(self, causality: str) -> dict:
         out: dict = {}
         for v in self.md.modelVariables:
             if v.causality != causality or v.start is None:
