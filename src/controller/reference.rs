@@ -73,6 +73,7 @@ pub enum Reference {
 
 impl Reference {
     /// `(eta_d(t), eta_d_dot(t))`.
+    #[inline(always)]
     pub fn at(&self, t: f64) -> (Vector6, Vector6) {
         match self {
             Self::Paper => eta_d(t),

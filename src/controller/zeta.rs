@@ -46,8 +46,9 @@ impl Zeta {
     /// `zeta^P` of each component, equal to [`Self::eval`] bit for bit. The six `tanh` go
     /// first (the polynomial on all six, `expm1` only where one is large) and the roots after,
     /// so that the six root iterations (chains of divisions) overlap instead of waiting on each
-    /// other.
-    #[inline]
+    /// other. Inlined: its result returned through memory and read back in other pieces
+    /// than it was written stalls the loads (store forwarding fails).
+    #[inline(always)]
     pub fn eval6(&self, x: &Vector6) -> Vector6 {
         let mut t = [0.0; 6];
         let mut large = false;
