@@ -12,6 +12,7 @@ const RADIUS_D: f64 = 3.0;
 const HEAVE_D: f64 = -0.2;
 
 /// `(eta_d(t), eta_d_dot(t))`.
+#[inline(always)]
 pub fn eta_d(t: f64) -> (Vector6, Vector6) {
     let (s, c) = sin_cos(OMEGA_D * t);
     let pos = Vector6::new(

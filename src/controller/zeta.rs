@@ -79,7 +79,7 @@ impl Zeta {
 /// all six, with no branch inside (so that the compiler can pair the lanes). Zeros take the
 /// same steps on a stand-in and are put back after; subnormal and non-finite values (never, in
 /// a closed loop) take [`cbrt`] one by one.
-#[inline]
+#[inline(always)]
 fn cbrt6(x: &[f64; 6]) -> [f64; 6] {
     // Zero or normal, on all six at once (no early exit: six comparisons the compiler pairs).
     let mut regular = true;

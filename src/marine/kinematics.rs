@@ -20,11 +20,13 @@ pub struct Attitude {
 
 impl Attitude {
     /// The attitude of `eta = [x, y, z, phi, theta, psi]`.
+    #[inline(always)]
     pub fn of(eta: &Vector6) -> Self {
         Self::new(eta[3], eta[4], eta[5])
     }
 
     /// The attitude of the angles.
+    #[inline(always)]
     pub fn new(phi: f64, theta: f64, psi: f64) -> Self {
         let (sphi, cphi) = sin_cos(phi);
         let (sth, cth) = sin_cos(theta);
@@ -40,6 +42,7 @@ impl Attitude {
     }
 
     /// `R_zyx` (Fossen Eq. 2.18).
+    #[inline(always)]
     pub fn rzyx(&self) -> Matrix3 {
         let Attitude {
             sphi,
@@ -63,6 +66,7 @@ impl Attitude {
     }
 
     /// `T_zyx` (Fossen Eq. 2.29).
+    #[inline(always)]
     pub fn tzyx(&self) -> Matrix3 {
         let Attitude {
             sphi,
@@ -142,6 +146,7 @@ pub fn blockdiag(a: &Matrix3, b: &Matrix3) -> Matrix6 {
 }
 
 /// `eta_dot = J(eta) nu` without forming the 6x6 `J` (the plant's hot path).
+#[inline(always)]
 pub fn eta_dot(att: &Attitude, nu: &Vector6) -> Vector6 {
     let v = att.rzyx() * nu.fixed_rows::<3>(0);
     let w = att.tzyx() * nu.fixed_rows::<3>(3);

@@ -293,6 +293,7 @@ impl OdinModel {
     /// `F = C_RB(nu) nu + C_A(nu_r) nu_r + D(nu_r) nu_r + g(eta)` (Fossen Eqs. 3.46, 6.43, 4.6
     /// as in [`Self::coriolis_rb`], [`Self::coriolis_a`], [`Self::damping`],
     /// [`Self::restoring_at`]), then `nu_dot = M^-1 (tau - F)` (paper Eq. 1).
+    #[inline(always)]
     pub fn nu_dot_at(
         &self,
         att: &super::Attitude,

@@ -7,11 +7,13 @@ use nalgebra::SVector;
 pub type State = SVector<f64, 12>;
 
 /// `eta` of a state.
+#[inline(always)]
 pub fn eta(x: &State) -> Vector6 {
     x.fixed_rows::<6>(0).into_owned()
 }
 
 /// `nu` of a state.
+#[inline(always)]
 pub fn nu(x: &State) -> Vector6 {
     x.fixed_rows::<6>(6).into_owned()
 }
@@ -31,11 +33,13 @@ pub fn current_body_at(att: &Attitude, speed: f64, direction: f64) -> Vector6 {
 
 /// `eta_dot = J(eta) nu`, `nu_dot = M^-1 (tau - C_RB(nu) nu - C_A(nu_r) nu_r - D(nu_r) nu_r - g(eta))`,
 /// `nu_r = nu - nu_c` (paper Eq. 1, in the `M nu_dot` form the paper writes).
+#[inline(always)]
 pub fn derivative(model: &OdinModel, x: &State, tau: &Vector6, nu_c: &Vector6) -> State {
     derivative_at(model, &Attitude::of(&eta(x)), x, tau, nu_c)
 }
 
 /// [`derivative`] with the attitude of `x` given (shared with the current's transform).
+#[inline(always)]
 pub fn derivative_at(
     model: &OdinModel,
     att: &Attitude,
