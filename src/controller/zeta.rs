@@ -33,7 +33,11 @@ impl Zeta {
     #[inline]
     pub fn eval(&self, x: f64) -> f64 {
         let y = (x * self.inv_omega).abs();
-        let t = if y <= SMALL { tanh_small(y) } else { tanh_large(y) }; // |tanh(x/omega)|
+        let t = if y <= SMALL {
+            tanh_small(y)
+        } else {
+            tanh_large(y)
+        }; // |tanh(x/omega)|
         let xt = x.abs() * t;
         let pow = if self.cube_root {
             cbrt(xt)
@@ -49,13 +53,14 @@ impl Zeta {
     /// other. Inlined: its result returned through memory and read back in other pieces
     /// than it was written stalls the loads (store forwarding fails).
     #[inline(always)]
+    #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN goes the large way, as in `eval`
     pub fn eval6(&self, x: &Vector6) -> Vector6 {
         let mut t = [0.0; 6];
         let mut large = false;
         for i in 0..6 {
             let y = (x[i] * self.inv_omega).abs();
             t[i] = tanh_small(y);
-            large |= !(y <= SMALL);
+            large |= !(y <= SMALL); // y > 1/2 or NaN
         }
         if large {
             for i in 0..6 {
@@ -81,15 +86,16 @@ impl Zeta {
 /// a closed loop) take [`cbrt`] one by one.
 #[inline(always)]
 fn cbrt6(x: &[f64; 6]) -> [f64; 6] {
-    // Zero or normal, on all six at once (no early exit: six comparisons the compiler pairs).
-    let mut regular = true;
-    for &v in x {
-        regular &= (v == 0.0) | ((v >= f64::MIN_POSITIVE) & (v < f64::INFINITY));
+    let v = x.map(|v| if v == 0.0 { 1.0 } else { v });
+    // Zero (now 1) or normal, on all six at once: no early exit, and NaN fails.
+    let (mut lo, mut hi) = (true, true);
+    for w in v {
+        lo &= w >= f64::MIN_POSITIVE;
+        hi &= w < f64::INFINITY;
     }
-    if !regular {
+    if !(lo & hi) {
         return x.map(cbrt);
     }
-    let v = x.map(|v| if v == 0.0 { 1.0 } else { v });
     let mut y = v.map(cbrt_guess);
     for _ in 0..2 {
         for i in 0..6 {
@@ -202,7 +208,10 @@ mod tests {
             } else {
                 (tanh_large(y), y.tanh())
             };
-            assert!((got - want).abs() <= 2.0 * want.abs() * f64::EPSILON, "tanh({y}): {got} against {want}");
+            assert!(
+                (got - want).abs() <= 2.0 * want.abs() * f64::EPSILON,
+                "tanh({y}): {got} against {want}"
+            );
         }
         for y in [1e-300, 1e-20, 1e-8, 3e-3] {
             assert_relative_eq!(tanh_small(y), y.tanh(), max_relative = f64::EPSILON);

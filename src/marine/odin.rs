@@ -331,10 +331,7 @@ impl OdinModel {
             let d = (k.d_lin[i] + k.d_quad[i] * nu_r[i].abs()) * nu_r[i];
             v[i] = tau[i] - (((crb[i] + ca[i]) + d) + g[i]);
         }
-        let mut out = [0.0; 6];
-        for i in 0..6 {
-            out[i] = k.m_inv[0][i] * v[0];
-        }
+        let mut out = k.m_inv[0].map(|m| m * v[0]);
         for (j, col) in k.m_inv.iter().enumerate().skip(1) {
             for i in 0..6 {
                 out[i] += col[i] * v[j];

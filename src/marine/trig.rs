@@ -32,6 +32,7 @@ pub fn sin(x: f64) -> f64 {
 /// msun's `__kernel_sin(x, 0, 0)` on `[-pi/4, pi/4]`: `x + S1 x^3 + .. + S6 x^13`, error
 /// below `2^-58` relative to `sin x`.
 #[inline]
+#[allow(clippy::excessive_precision)] // msun's constants as printed (the same doubles)
 fn k_sin(x: f64) -> f64 {
     const S1: f64 = -1.66666666666666324348e-01;
     const S2: f64 = 8.33333333332248946124e-03;
@@ -49,6 +50,7 @@ fn k_sin(x: f64) -> f64 {
 /// msun's `__kernel_cos(x, 0)` on `[-pi/4, pi/4]`: `1 - x^2/2 + C1 x^4 + .. + C6 x^14`,
 /// summed so that `1 - x^2/2` loses nothing.
 #[inline]
+#[allow(clippy::excessive_precision)] // msun's constants as printed (the same doubles)
 fn k_cos(x: f64) -> f64 {
     const C1: f64 = 4.16666666666666019037e-02;
     const C2: f64 = -1.38888888888741095749e-03;
@@ -78,19 +80,37 @@ mod tests {
             for v in [x, -x, x * 1.000_123_4, -x * 0.999_87] {
                 let (s, c) = sin_cos(v);
                 let (ls, lc) = libm::sincos(v);
-                assert_eq!((s.to_bits(), c.to_bits()), (ls.to_bits(), lc.to_bits()), "x = {v}");
+                assert_eq!(
+                    (s.to_bits(), c.to_bits()),
+                    (ls.to_bits(), lc.to_bits()),
+                    "x = {v}"
+                );
                 let (ss, sc) = v.sin_cos();
-                assert!((s - ss).abs() <= ss.abs() * f64::EPSILON, "sin {v}: {s} {ss}");
+                assert!(
+                    (s - ss).abs() <= ss.abs() * f64::EPSILON,
+                    "sin {v}: {s} {ss}"
+                );
                 assert!((c - sc).abs() <= f64::EPSILON, "cos {v}: {c} {sc}");
                 n += 1;
             }
             x *= 1.001;
         }
         assert!(n > 10_000);
-        for v in [0.0, -0.0, std::f64::consts::FRAC_PI_4, 0.785_398_163_5, 1e-30, f64::MIN_POSITIVE] {
+        for v in [
+            0.0,
+            -0.0,
+            std::f64::consts::FRAC_PI_4,
+            0.785_398_163_5,
+            1e-30,
+            f64::MIN_POSITIVE,
+        ] {
             let (s, c) = sin_cos(v);
             let (ls, lc) = libm::sincos(v);
-            assert_eq!((s.to_bits(), c.to_bits()), (ls.to_bits(), lc.to_bits()), "x = {v}");
+            assert_eq!(
+                (s.to_bits(), c.to_bits()),
+                (ls.to_bits(), lc.to_bits()),
+                "x = {v}"
+            );
         }
         assert!(sin_cos(f64::NAN).0.is_nan() && sin_cos(f64::INFINITY).1.is_nan());
     }
