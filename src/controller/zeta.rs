@@ -48,33 +48,45 @@ impl Zeta {
     }
 
     /// `zeta^P` of each component, equal to [`Self::eval`] bit for bit. The six `tanh` go
-    /// first (the polynomial on all six, `expm1` only where one is large) and the roots after,
-    /// so that the six root iterations (chains of divisions) overlap instead of waiting on each
-    /// other. Inlined: its result returned through memory and read back in other pieces
-    /// than it was written stalls the loads (store forwarding fails).
+    /// first (the polynomial on all six when all are small, `expm1` on all six when all are
+    /// large, each its own way when mixed) and the roots after, so that the six root
+    /// iterations (chains of divisions) overlap instead of waiting on each other. Inlined: its
+    /// result returned through memory and read back in other pieces than it was written
+    /// stalls the loads (store forwarding fails).
     #[inline(always)]
     #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN goes the large way, as in `eval`
     pub fn eval6(&self, x: &Vector6) -> Vector6 {
-        let mut t = [0.0; 6];
-        let mut large = false;
-        for i in 0..6 {
-            let y = (x[i] * self.inv_omega).abs();
-            t[i] = tanh_small(y);
-            large |= !(y <= SMALL); // y > 1/2 or NaN
+        let y: [f64; 6] = std::array::from_fn(|i| (x[i] * self.inv_omega).abs());
+        let (mut any_large, mut all_large) = (false, true);
+        for v in y {
+            let large = !(v <= SMALL); // y > 1/2 or NaN
+            any_large |= large;
+            all_large &= large;
         }
-        if large {
+        // (Loops, not `array::map`: that one is not inlined.)
+        let mut t = [0.0; 6];
+        if !any_large {
             for i in 0..6 {
-                let y = (x[i] * self.inv_omega).abs();
-                if !(y <= SMALL) {
-                    t[i] = tanh_large(y);
-                }
+                t[i] = tanh_small(y[i]);
+            }
+        } else if all_large {
+            for i in 0..6 {
+                t[i] = tanh_large(y[i]);
+            }
+        } else {
+            for i in 0..6 {
+                t[i] = if y[i] <= SMALL {
+                    tanh_small(y[i])
+                } else {
+                    tanh_large(y[i])
+                };
             }
         }
         let xt: [f64; 6] = std::array::from_fn(|i| x[i].abs() * t[i]);
         let pow = if self.cube_root {
             cbrt6(&xt)
         } else {
-            xt.map(|v| v.powf(self.p))
+            std::array::from_fn(|i| xt[i].powf(self.p))
         };
         Vector6::from_fn(|i, _| (pow[i] * t[i]).copysign(x[i]))
     }
@@ -86,7 +98,7 @@ impl Zeta {
 /// a closed loop) take [`cbrt`] one by one.
 #[inline(always)]
 fn cbrt6(x: &[f64; 6]) -> [f64; 6] {
-    let v = x.map(|v| if v == 0.0 { 1.0 } else { v });
+    let v: [f64; 6] = std::array::from_fn(|i| if x[i] == 0.0 { 1.0 } else { x[i] });
     // Zero (now 1) or normal, on all six at once: no early exit, and NaN fails.
     let (mut lo, mut hi) = (true, true);
     for w in v {
@@ -94,9 +106,9 @@ fn cbrt6(x: &[f64; 6]) -> [f64; 6] {
         hi &= w < f64::INFINITY;
     }
     if !(lo & hi) {
-        return x.map(cbrt);
+        return std::array::from_fn(|i| cbrt(x[i]));
     }
-    let mut y = v.map(cbrt_guess);
+    let mut y: [f64; 6] = std::array::from_fn(|i| cbrt_guess(v[i]));
     for _ in 0..2 {
         for i in 0..6 {
             y[i] = halley(y[i], v[i]);
