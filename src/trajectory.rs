@@ -8,6 +8,7 @@
 //! Both evaluate the same function with the same operations, so the guidance FMU's outputs at
 //! `t` are the internal reference at `t` bit for bit.
 use crate::marine::Vector6;
+use crate::marine::trig::sin_cos;
 
 /// The helix's three numbers.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -29,8 +30,9 @@ impl Helix {
     };
 
     /// `(eta_d(t), eta_d_dot(t))`.
+    #[inline(always)]
     pub fn at(&self, t: f64) -> (Vector6, Vector6) {
-        let (s, c) = (self.omega * t).sin_cos();
+        let (s, c) = sin_cos(self.omega * t);
         let pos = Vector6::new(
             self.radius * (1.0 - c),
             self.radius * s,
@@ -52,7 +54,7 @@ impl Helix {
 
     /// `eta_d_ddot(t)`.
     pub fn ddot_at(&self, t: f64) -> Vector6 {
-        let (s, c) = (self.omega * t).sin_cos();
+        let (s, c) = sin_cos(self.omega * t);
         let w2 = self.radius * self.omega * self.omega;
         Vector6::new(w2 * c, -w2 * s, 0.0, 0.0, 0.0, 0.0)
     }
@@ -79,6 +81,7 @@ impl Default for Helix {
 }
 
 /// The paper's `(eta_d(t), eta_d_dot(t))`.
+#[inline(always)]
 pub fn eta_d(t: f64) -> (Vector6, Vector6) {
     Helix::PAPER.at(t)
 }
