@@ -150,6 +150,21 @@ def _complete(db: str) -> list[tuple]:
         deepcopy=False, states=(TrialState.COMPLETE,))]
 
 
+def _count_complete(path) -> int:
+    """COMPLETE trials in an Optuna SQLite file, read-only (0 while it has no schema yet)."""
+    import sqlite3
+    if not path.exists():
+        return 0
+    try:
+        con = sqlite3.connect(f"file:{path}?mode=ro", uri=True, timeout=1.0)
+        try:
+            return con.execute("select count(*) from trials where state = 'COMPLETE'").fetchone()[0]
+        finally:
+            con.close()
+    except sqlite3.Error:
+        return 0
+
+
 def test_a_killed_study_resumes_and_loses_no_finished_trial(tmp_path, dist):
     """kill -9 in the middle of a study: every trial told before the kill is kept as it was,
     trials left RUNNING are evaluated again, and the study ends with exactly --trials complete."""
@@ -163,14 +178,11 @@ def test_a_killed_study_resumes_and_loses_no_finished_trial(tmp_path, dist):
            "--storage", db, "--study", "t", "--out", str(tmp_path)]
     proc = subprocess.Popen(cmd, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
     deadline = time.time() + 120
-    before: list = []
+    # Poll with read-only SQL, not Optuna: Optuna would create the schema itself, racing the
+    # study's own creation of it.
     while time.time() < deadline and proc.poll() is None:
         time.sleep(0.2)
-        try:
-            before = _complete(db)
-        except Exception:  # noqa: BLE001 - the study may not exist yet
-            continue
-        if len(before) >= 3:
+        if _count_complete(tmp_path / "study.db") >= 3:
             break
     assert proc.poll() is None, "the study finished before it could be killed; " + proc.stdout.read().decode()
     proc.send_signal(signal.SIGKILL)
@@ -183,11 +195,13 @@ def test_a_killed_study_resumes_and_loses_no_finished_trial(tmp_path, dist):
     assert len(after) == 12
     assert set(before) <= set(after), "a finished trial changed or was lost"
     st = optuna.load_study(study_name="t", storage=db)
-    failed = st.get_trials(deepcopy=False, states=(TrialState.FAIL,))
+    # Left RUNNING by the kill: marked FAIL, and those that had drawn parameters enqueued again
+    # and evaluated, as many as the budget of 12 had room for.
+    drawn = [t for t in st.get_trials(deepcopy=False, states=(TrialState.FAIL,)) if t.params]
     complete_params = {p for _, p, _ in after}
-    for t in failed:  # left RUNNING by the kill: enqueued again and evaluated
-        assert tuple(sorted(t.params.items())) in complete_params
-    assert not st.get_trials(deepcopy=False, states=(TrialState.RUNNING,))
+    redone = [t for t in drawn if tuple(sorted(t.params.items())) in complete_params]
+    assert len(redone) == min(len(drawn), 12 - len(before))
+    assert not st.get_trials(deepcopy=False, states=(TrialState.RUNNING, TrialState.WAITING))
     best = json.loads((tmp_path / "best.json").read_text())
     assert best["trials"] == 12 and set(best["params"]) == {"current_psi0", "observer_l"}
 

@@ -7,8 +7,8 @@ seed) is its constraint (`Trial.set_constraint`). Each batch asks `batch` trials
 seeds at once on the sweep, and tells each trial as soon as its batch is back; the storage
 commits every tell, so a killed study (even `kill -9`) keeps every finished trial. On start,
 `run` loads the study of the same name if the storage has one, marks trials left RUNNING by a
-killed process as FAIL, enqueues their parameters again (so none is lost), and runs until
-`n_trials` trials are COMPLETE. The sampler's seed makes a fresh study repeatable.
+killed process as FAIL, enqueues their parameters again (as many as the budget has room for),
+and runs until `n_trials` trials are COMPLETE. The sampler's seed makes a fresh study repeatable.
 """
 from __future__ import annotations
 
@@ -43,15 +43,18 @@ def open_study(storage: str, name: str, factors: list[str], seed: int = 1):
     return study
 
 
-def recover(study) -> int:
-    """Trials a killed process left RUNNING: mark them FAIL and enqueue their parameters again.
-    Returns how many."""
+def recover(study, budget: int | None = None) -> int:
+    """Trials a killed process left RUNNING: mark them FAIL and enqueue their parameters again
+    (the first `budget` of those that had drawn parameters; all if None). Returns how many
+    were marked."""
     from optuna.trial import TrialState
     stale = study.get_trials(deepcopy=False, states=(TrialState.RUNNING,))
+    left = len(stale) if budget is None else max(budget, 0)
     for t in stale:
         study.tell(t.number, state=TrialState.FAIL)
-        if t.params:
+        if t.params and left > 0:
             study.enqueue_trial(dict(t.params), user_attrs={"requeued_from": t.number})
+            left -= 1
     return len(stale)
 
 
@@ -66,7 +69,7 @@ def run(study, evaluator, factors: list[str], n_trials: int, batch: int = 8,
     number of trials told in this call."""
     from tqdm import tqdm
     fs = [space.FACTORS[n] for n in factors]
-    recover(study)
+    recover(study, n_trials - n_complete(study))
     done = n_complete(study)
     told = 0
     bar = tqdm(total=n_trials, initial=min(done, n_trials), desc="identify", unit="trial",
