@@ -198,8 +198,9 @@ def test_a_killed_study_resumes_and_loses_no_finished_trial(tmp_path, dist):
     # Left RUNNING by the kill: marked FAIL, and those that had drawn parameters enqueued again
     # and evaluated, as many as the budget of 12 had room for.
     drawn = [t for t in st.get_trials(deepcopy=False, states=(TrialState.FAIL,)) if t.params]
-    complete_params = {p for _, p, _ in after}
-    redone = [t for t in drawn if tuple(sorted(t.params.items())) in complete_params]
+    # a trial killed between its two draws is enqueued with the one it drew: match on that
+    complete_params = [dict(p) for _, p, _ in after]
+    redone = [t for t in drawn if any(t.params.items() <= c.items() for c in complete_params)]
     assert len(redone) == min(len(drawn), 12 - len(before))
     assert not st.get_trials(deepcopy=False, states=(TrialState.RUNNING, TrialState.WAITING))
     best = json.loads((tmp_path / "best.json").read_text())
