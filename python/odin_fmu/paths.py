@@ -20,6 +20,7 @@ says where they were looked for.
 """
 from __future__ import annotations
 
+import fcntl
 import os
 import subprocess
 from pathlib import Path
@@ -130,6 +131,13 @@ def build_fmus(force: bool = False, quiet: bool = False, dist=None) -> tuple[Pat
         return plant, ctrl
     if not _is_repo_dist(plant.parent):
         return require_fmus(dist)
-    cmd = ["cargo", "run", "--locked", "-p", "fmu-build", "--release"] + (["-q"] if quiet else [])
-    subprocess.run(cmd, cwd=repo_root(), check=True, stdout=subprocess.DEVNULL if quiet else None)
+    # One build at a time (pytest-xdist workers, two commands at once): the others wait on the
+    # lock, then find the FMUs fresh.
+    lock = repo_root() / "target" / "build-fmus.lock"
+    lock.parent.mkdir(exist_ok=True)
+    with open(lock, "w") as f:
+        fcntl.flock(f, fcntl.LOCK_EX)
+        if force or fmus_stale(dist):
+            cmd = ["cargo", "run", "--locked", "-p", "fmu-build", "--release"] + (["-q"] if quiet else [])
+            subprocess.run(cmd, cwd=repo_root(), check=True, stdout=subprocess.DEVNULL if quiet else None)
     return require_fmus(dist)
