@@ -4,7 +4,7 @@
     python examples/run_case.py --case 1 --method 3 --stop 20 --plot errors.png
 
 The FMUs come from dist/ of the checkout (or ODIN_DIST); build them first with
-`cargo run -p fmu-build --release`.
+`cargo run -p fmu-build`.
 """
 import argparse
 

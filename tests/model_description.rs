@@ -23,7 +23,7 @@ fn committed_xml_matches_the_variable_tables() {
         let generated = xml::model_description(info);
         assert!(
             committed == generated,
-            "{} is stale: run `cargo run -p fmu-build --release -- --write-xml` and commit it",
+            "{} is stale: run `cargo run -p fmu-build -- --write-xml` and commit it",
             path.display()
         );
         assert!(committed.contains(&format!("guid=\"{}\"", info.guid)));
@@ -92,7 +92,7 @@ fn committed_fmi3_xml_matches_the_variable_tables() {
         let (committed, path) = committed("fmi3", info);
         assert!(
             committed == xml3::model_description(info),
-            "{} is stale: run `cargo run -p fmu-build --release -- --write-xml` and commit it",
+            "{} is stale: run `cargo run -p fmu-build -- --write-xml` and commit it",
             path.display()
         );
         let md = xml3::parse(&committed).expect("fmi-schema reads it back");

@@ -133,7 +133,7 @@ fn check_xml(path: &Path, generated: String, write: bool) -> Result<String> {
     if committed != generated {
         if !write {
             return Err(format!(
-                "{} differs from the XML generated from the Rust variable table; run `cargo run -p fmu-build --release -- --write-xml` and commit it",
+                "{} differs from the XML generated from the Rust variable table; run `cargo run -p fmu-build -- --write-xml` and commit it",
                 path.display()
             ));
         }

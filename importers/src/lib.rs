@@ -57,7 +57,7 @@ pub fn dist_fmu(file: &str) -> Option<PathBuf> {
 pub fn plant_fmu() -> PathBuf {
     dist_fmu(PLANT_FMU).unwrap_or_else(|| {
         panic!(
-            "{} not found: build the FMUs first with `cargo run -p fmu-build --release` \
+            "{} not found: build the FMUs first with `cargo run -p fmu-build` \
              in the workspace root {}",
             dist_dir().join(PLANT_FMU).display(),
             workspace_root().display()
@@ -72,7 +72,7 @@ pub fn controller_fmu_or_note(test: &str) -> Option<PathBuf> {
         return Some(p);
     }
     let msg = format!(
-        "{} not found; build it with `cargo run -p fmu-build --release`",
+        "{} not found; build it with `cargo run -p fmu-build`",
         dist_dir().join(CONTROLLER_FMU).display()
     );
     if std::env::var(REQUIRE_CONTROLLER_VAR).as_deref() == Ok("1") {

@@ -12,7 +12,7 @@ The FMU directory is, first match wins:
     paths.dist_dir()                 # Path of the FMU directory (see above)
     paths.fmu_paths()                # (OdinAuv.fmu, RegionTrackingController.fmu) there
     paths.guidance_path()            # OdinGuidance.fmu there (the third FMU: the reference)
-    paths.build_fmus()               # cargo run -p fmu-build --release, if stale (checkout only)
+    paths.build_fmus()               # cargo run -p fmu-build, if stale (checkout only)
 
 `build_fmus` only ever builds into the repository's own `dist/`; FMUs named by `ODIN_DIST` or an
 explicit directory are never rebuilt, and outside a checkout missing FMUs are an error that
@@ -67,7 +67,7 @@ def guidance_path(dist=None) -> Path:
     """The guidance FMU in `dist_dir(dist)`, raising FileNotFoundError if it is not there."""
     g = dist_dir(dist) / GUIDANCE_NAME
     if not g.is_file():
-        how = ("build it with `cargo run -p fmu-build --release`" if _is_repo_dist(g.parent)
+        how = ("build it with `cargo run -p fmu-build`" if _is_repo_dist(g.parent)
                else "point ODIN_DIST or --dist at a directory holding it")
         raise FileNotFoundError(f"no {GUIDANCE_NAME} in {g.parent} ({_source(dist)}); {how}")
     return g
@@ -78,7 +78,7 @@ def require_fmus(dist=None) -> tuple[Path, Path]:
     plant, ctrl = fmu_paths(dist)
     missing = [p for p in (plant, ctrl) if not p.is_file()]
     if missing:
-        how = ("build them with `cargo run -p fmu-build --release`" if _is_repo_dist(plant.parent)
+        how = ("build them with `cargo run -p fmu-build`" if _is_repo_dist(plant.parent)
                else "point ODIN_DIST or --dist at a directory holding both")
         raise FileNotFoundError(f"no {', '.join(p.name for p in missing)} in {plant.parent} "
                                 f"({_source(dist)}); {how}")
@@ -124,7 +124,7 @@ def fmus_stale(dist=None) -> bool:
 
 
 def build_fmus(force: bool = False, quiet: bool = False, dist=None) -> tuple[Path, Path]:
-    """Run `cargo run -p fmu-build --release` in the checkout when its dist/ is missing or
+    """Run `cargo run -p fmu-build` in the checkout when its dist/ is missing or
     stale (or `force`); returns the FMU paths. FMUs elsewhere are checked, never built."""
     plant, ctrl = fmu_paths(dist)
     if not (force or fmus_stale(dist)):
@@ -138,6 +138,6 @@ def build_fmus(force: bool = False, quiet: bool = False, dist=None) -> tuple[Pat
     with open(lock, "w") as f:
         fcntl.flock(f, fcntl.LOCK_EX)
         if force or fmus_stale(dist):
-            cmd = ["cargo", "run", "--locked", "-p", "fmu-build", "--release"] + (["-q"] if quiet else [])
+            cmd = ["cargo", "run", "--locked", "-p", "fmu-build"] + (["-q"] if quiet else [])
             subprocess.run(cmd, cwd=repo_root(), check=True, stdout=subprocess.DEVNULL if quiet else None)
     return require_fmus(dist)

@@ -8,7 +8,7 @@ The paper is doi 10.3390/jmse11112119: Section 4.1 gives the two cases, Section 
 and 2 (SCIS per thruster, total, SSCS) and Figs. 3-8.
 
 It builds the FMUs first if `dist/` is missing or older than the Rust sources
-(`cargo run -p fmu-build --release`; `--no-build` skips that), runs Case 1 and Case 2 for every
+(`cargo run -p fmu-build`; `--no-build` skips that), runs Case 1 and Case 2 for every
 controller method the FMU implements (probed, see `odin_fmu.master.CoSim.methods`) and seeds
 1..N (the seed sets the plant's measurement noise and current), and writes to `--out`
 (default `results/` of the checkout, else of the current directory):

@@ -20,7 +20,7 @@ def test_a_second_build_in_another_directory_is_byte_identical(dist, tmp_path):
     subprocess.run(["git", "clone", "-q", str(ROOT), str(clone)], check=True)
     env = dict(os.environ, CARGO_TARGET_DIR=str(tmp_path / "target"))
     subprocess.run(
-        ["cargo", "run", "-q", "--locked", "-p", "fmu-build", "--release"], cwd=clone, env=env, check=True
+        ["cargo", "run", "-q", "--locked", "-p", "fmu-build"], cwd=clone, env=env, check=True
     )
     for m in FILES:
         a = (dist / m).read_bytes()
@@ -32,7 +32,7 @@ def test_a_second_build_in_another_directory_is_byte_identical(dist, tmp_path):
     # Always: two packagings in the clone are identical (fixed order, times, permissions).
     first = {m: (clone / "dist" / m).read_bytes() for m in FILES}
     subprocess.run(
-        ["cargo", "run", "-q", "--locked", "-p", "fmu-build", "--release"], cwd=clone, env=env, check=True
+        ["cargo", "run", "-q", "--locked", "-p", "fmu-build"], cwd=clone, env=env, check=True
     )
     for m in FILES:
         assert (clone / "dist" / m).read_bytes() == first[m]
