@@ -20,7 +20,9 @@ def rust_runs(fmus, tmp_path_factory):
     env = dict(os.environ, ODIN_TRAJECTORY_DIR=str(out), ODIN_REQUIRE_CONTROLLER="1")
     env["ODIN_DIST"] = str(Path(fmus[0]).parent)
     r = subprocess.run(
-        ["cargo", "test", "-q", "--locked", "-p", "importers", "--test", "closed_loop"],
+        # --workspace, as in scripts/test's nextest run: the same features, so its build is
+        # reused (`-p importers` alone resolves other features and rebuilt for 92 s in CI).
+        ["cargo", "test", "-q", "--locked", "--workspace", "--test", "closed_loop"],
         cwd=ROOT,
         env=env,
         capture_output=True,
