@@ -25,6 +25,9 @@ import os
 import subprocess
 from pathlib import Path
 
+# The command that builds and packages the FMUs into the checkout's dist/ (run in its root).
+BUILD_COMMAND = ["cargo", "run", "--locked", "-p", "fmu-build"]
+
 PLANT_NAME = "OdinAuv.fmu"
 CTRL_NAME = "RegionTrackingController.fmu"
 GUIDANCE_NAME = "OdinGuidance.fmu"
@@ -67,7 +70,7 @@ def guidance_path(dist=None) -> Path:
     """The guidance FMU in `dist_dir(dist)`, raising FileNotFoundError if it is not there."""
     g = dist_dir(dist) / GUIDANCE_NAME
     if not g.is_file():
-        how = ("build it with `cargo run -p fmu-build`" if _is_repo_dist(g.parent)
+        how = (f"build it with `{' '.join(BUILD_COMMAND)}`" if _is_repo_dist(g.parent)
                else "point ODIN_DIST or --dist at a directory holding it")
         raise FileNotFoundError(f"no {GUIDANCE_NAME} in {g.parent} ({_source(dist)}); {how}")
     return g
@@ -78,7 +81,7 @@ def require_fmus(dist=None) -> tuple[Path, Path]:
     plant, ctrl = fmu_paths(dist)
     missing = [p for p in (plant, ctrl) if not p.is_file()]
     if missing:
-        how = ("build them with `cargo run -p fmu-build`" if _is_repo_dist(plant.parent)
+        how = (f"build them with `{' '.join(BUILD_COMMAND)}`" if _is_repo_dist(plant.parent)
                else "point ODIN_DIST or --dist at a directory holding both")
         raise FileNotFoundError(f"no {', '.join(p.name for p in missing)} in {plant.parent} "
                                 f"({_source(dist)}); {how}")
@@ -138,6 +141,6 @@ def build_fmus(force: bool = False, quiet: bool = False, dist=None) -> tuple[Pat
     with open(lock, "w") as f:
         fcntl.flock(f, fcntl.LOCK_EX)
         if force or fmus_stale(dist):
-            cmd = ["cargo", "run", "--locked", "-p", "fmu-build"] + (["-q"] if quiet else [])
+            cmd = BUILD_COMMAND + (["-q"] if quiet else [])
             subprocess.run(cmd, cwd=repo_root(), check=True, stdout=subprocess.DEVNULL if quiet else None)
     return require_fmus(dist)

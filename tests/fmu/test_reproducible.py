@@ -6,6 +6,8 @@ import os
 import subprocess
 from pathlib import Path
 
+from odin_fmu import paths
+
 ROOT = Path(__file__).resolve().parents[2]
 FMUS = ["OdinAuv", "RegionTrackingController", "OdinGuidance"]
 # Both standards: dist/<id>.fmu (FMI 2.0) and dist/fmi3/<id>.fmu (FMI 3.0, aarch64 binary included).
@@ -20,7 +22,7 @@ def test_a_second_build_in_another_directory_is_byte_identical(dist, tmp_path):
     subprocess.run(["git", "clone", "-q", str(ROOT), str(clone)], check=True)
     env = dict(os.environ, CARGO_TARGET_DIR=str(tmp_path / "target"))
     subprocess.run(
-        ["cargo", "run", "-q", "--locked", "-p", "fmu-build"], cwd=clone, env=env, check=True
+        [*paths.BUILD_COMMAND, "-q"], cwd=clone, env=env, check=True
     )
     for m in FILES:
         a = (dist / m).read_bytes()
@@ -32,7 +34,7 @@ def test_a_second_build_in_another_directory_is_byte_identical(dist, tmp_path):
     # Always: two packagings in the clone are identical (fixed order, times, permissions).
     first = {m: (clone / "dist" / m).read_bytes() for m in FILES}
     subprocess.run(
-        ["cargo", "run", "-q", "--locked", "-p", "fmu-build"], cwd=clone, env=env, check=True
+        [*paths.BUILD_COMMAND, "-q"], cwd=clone, env=env, check=True
     )
     for m in FILES:
         assert (clone / "dist" / m).read_bytes() == first[m]
