@@ -1,7 +1,7 @@
 """Build the closed loop as an SSP package, validate it, and run it.
 
     python examples/ssp_package.py                         # dist/OdinClosedLoop.ssp, Case 2, 10 s
-    python examples/ssp_package.py --out /tmp/loop.ssp --case 1 --stop 100
+    python examples/ssp_package.py --out results/loop.ssp --case 1 --stop 100
     python examples/ssp_package.py --fmi 3                 # dist/fmi3/OdinClosedLoop.ssp (SSP 2.0)
 
 The package holds the three FMUs, the wiring and the parameters of Cases 1 and 2 (and a

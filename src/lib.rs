@@ -6,9 +6,9 @@
 //! **One cdylib serves all three FMUs and both standards**: `fmi2Instantiate` and
 //! `fmi3InstantiateCoSimulation` pick the model by the GUID (instantiation token) the host
 //! passes, and each `.fmu` carries the same library under its own `modelIdentifier`. The FMI 3.0
-//! layer ([`fmi3`]) is a sibling of the FMI 2.0 one ([`fmi`]) over the same instance. The
-//! anchors choose otherwise: the Modelica Reference FMUs build one library per model from shared
-//! sources, and rust-fmi has one crate per model (`export_fmu!` once in each). Ours: one binary,
+//! layer ([`fmi3`]) is a sibling of the FMI 2.0 one ([`fmi`]) over the same instance. Other
+//! exporters choose otherwise: the Modelica Reference FMUs build one library per model from
+//! shared sources, and rust-fmi has one crate per model (`export_fmu!` once in each). Ours: one binary,
 //! one FMI layer compiled once, the physics ([`marine`]) shared by plant and controller, and one
 //! artefact to audit and test; the per-model split would buy only smaller files. The cost is a
 //! few hundred kilobytes of the other models' code in each `.fmu`.

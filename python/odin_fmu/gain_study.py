@@ -2,7 +2,7 @@
 
     odin-fmu gain-study                     # 8 x 8 grid + ratio panel, cases 1 2, 3 seeds
     odin-fmu gain-study --seeds 10 --scheduler tcp://10.0.0.5:8786
-    odin-fmu gain-study --r5 1 58.09 --r6 10 1500 --ratios --seeds 1 --stop 10 --out /tmp/g
+    odin-fmu gain-study --r5 1 58.09 --r6 10 1500 --ratios --seeds 1 --stop 10 --out results/gain-small
 
 Why: the paper (doi 10.3390/jmse11112119, Section 4) prints r5 = 1, r6 = 10 for the second
 command filter, with which the error leaves the funnel within 2 s; this repository's default

@@ -2,7 +2,7 @@
 
     odin-fmu reproduce                # both cases, every method the FMU has, 20 seeds
     odin-fmu reproduce --quick        # 3 seeds (for tests and a first look)
-    odin-fmu reproduce --seeds 5 --cases 2 --methods 1 3 --out /tmp/r --jobs 1
+    odin-fmu reproduce --seeds 5 --cases 2 --methods 1 3 --out results/small --jobs 1
 
 The paper is doi 10.3390/jmse11112119: Section 4.1 gives the two cases, Section 4.2 Tables 1
 and 2 (SCIS per thruster, total, SSCS) and Figs. 3-8.

@@ -35,7 +35,9 @@ def add_arguments(ap: argparse.ArgumentParser) -> argparse.ArgumentParser:
     for name, hlp in (("run", "run a variant on odin_fmu's master"),
                       ("fmpy", "run through fmpy.ssp.simulate_ssp and compare with the master")):
         r = sub.add_parser(name, help=hlp)
-        r.add_argument("ssp", nargs="?", type=Path, default=None, help="default: see --fmi")
+        r.add_argument("ssp", nargs="?", type=Path, default=None,
+                       help="default: see --fmi" if name == "run" else
+                       "default: dist/OdinClosedLoop.ssp (the SSP 1.0 package)")
         if name == "run":  # fmpy's SSP master reads the SSP 1.0 package only
             r.add_argument("--fmi", **fmi)
         r.add_argument("--case", type=int, default=1, choices=sorted(CASES))
