@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OdinGuidance" guid="{8629c7ce-5e06-b4df-1e8a-9e2088575c4a}" description="Guidance block for the ODIN AUV: the desired trajectory of J. Mar. Sci. Eng. 2023 Section 4.1 (6), for a RegionTrackingController with reference = 2" author="odin-fmu" version="0.1.0" generationTool="odin-fmu fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="OdinGuidance" guid="{9681cb53-c429-55ac-347a-12894fff7cbd}" description="Guidance block for the ODIN AUV: the desired trajectory of J. Mar. Sci. Eng. 2023 Section 4.1 (6), for a RegionTrackingController with reference = 2" author="odin-fmu" version="0.1.0" generationTool="odin-fmu fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="OdinGuidance" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -25,7 +25,7 @@
     <Category name="logStatusWarning" description="Warnings (logged unless switched off)"/>
     <Category name="logStatusError" description="Errors (always logged)"/>
     <Category name="logStatusFatal" description="Fatal errors (always logged)"/>
-    <Category name="logEvents" description="Model events: funnel exit, fault onset"/>
+    <Category name="logEvents" description="Model events: fault onset (plant), funnel exit (controller)"/>
     <Category name="logCalls" description="Every FMI call with its arguments"/>
     <Category name="logAll" description="Everything"/>
   </LogCategories>

@@ -120,7 +120,12 @@ fn committed_fmi3_xml_matches_the_variable_tables() {
         for f in md.model_variables.float64() {
             if f.name != "time" {
                 let unit = info.variables[f.value_reference as usize].unit;
-                assert_eq!(f.declared_type.as_deref(), unit, "{}: the unit", f.name);
+                assert_eq!(
+                    f.declared_type,
+                    unit.map(odin_fmu::fmi3::xml::type_name),
+                    "{}: the unit",
+                    f.name
+                );
             }
         }
     }
@@ -207,4 +212,88 @@ fn every_fmi3_declared_type_and_unit_is_defined() {
             }
         }
     }
+}
+
+/// `name` follows the structured naming convention's identifier form (FMI 3.0 section
+/// 2.4.7.5): a letter or `_`, then letters, digits and `_` (array indices and quoted names
+/// aside, which the type names do not use).
+fn structured_identifier(name: &str) -> bool {
+    let mut chars = name.chars();
+    chars
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+}
+
+/// The FMI 3.0 type names obey the structured convention the description declares, which covers
+/// `TypeDefinitions` (FMI 3.0 section 2.4.1), and differ from every variable's name (section
+/// 2.4.4). Named after their units as such (`m/s`, `1`), they broke both: the plant's mass `m`
+/// and the type of metres shared a name. The XSD, fmpy and `fmutool -check` pass either way.
+#[test]
+fn fmi3_type_names_are_structured_and_not_variable_names() {
+    use fmi_schema::fmi3::TypeDefinition;
+    use odin_fmu::fmi3::xml as xml3;
+    for info in models() {
+        let md = xml3::description(info);
+        let names: Vec<String> = md
+            .model_variables
+            .iter_abstract()
+            .map(|v| v.name().to_string())
+            .collect();
+        for t in md.type_definitions.iter().flat_map(|t| &t.type_definitions) {
+            let TypeDefinition::Float64(f) = t else {
+                panic!("{}: a type other than Float64", info.identifier)
+            };
+            assert!(
+                structured_identifier(&f.name),
+                "{}: type name {}",
+                info.identifier,
+                f.name
+            );
+            assert!(
+                !names.contains(&f.name),
+                "{}: type {} is also a variable's name",
+                info.identifier,
+                f.name
+            );
+        }
+    }
+    assert!(!structured_identifier("m/s") && !structured_identifier("1"));
+}
+
+/// An FMI 3.0 output that is a function of the time lists `time` among its dependencies (FMI 3.0
+/// section 2.4.8 counts the independent variable among the knowns): the guidance's trajectory
+/// did not, so its `dependencies=""` claimed outputs constant in time. Outputs that list their
+/// dependencies and are not functions of the time (the plant's `u_s`) do not list it.
+#[test]
+fn fmi3_outputs_of_the_time_list_it() {
+    use odin_fmu::fmi3::exports::TIME_VR;
+    use odin_fmu::fmi3::xml as xml3;
+    for info in models() {
+        let md = xml3::description(info);
+        for o in md.model_structure.outputs() {
+            let v = &info.variables[o.value_reference as usize];
+            let Some(deps) = &o.dependencies else {
+                continue; // every known, time included
+            };
+            assert_eq!(
+                deps.0.contains(&TIME_VR),
+                v.time_dependent,
+                "{}: output {}",
+                info.identifier,
+                v.name
+            );
+        }
+    }
+    let guidance = models()
+        .iter()
+        .find(|i| i.identifier == "OdinGuidance")
+        .expect("the guidance");
+    assert!(
+        guidance
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+            .all(|v| v.time_dependent)
+    );
 }

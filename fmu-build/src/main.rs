@@ -159,6 +159,7 @@ fn package(
     info: &ModelInfo,
     model_description: &str,
     binaries: &[Binary],
+    fmi3: bool,
 ) -> Result<PathBuf> {
     use zip::write::SimpleFileOptions;
     let path = out.join(format!("{}.fmu", info.identifier));
@@ -182,7 +183,7 @@ fn package(
         }
         entries.push((
             "documentation/index.html".into(),
-            docs::index_html(info).into_bytes(),
+            docs::index_html(info, fmi3).into_bytes(),
         ));
         for (name, data) in entries {
             zip.start_file(name.as_str(), options)
@@ -300,7 +301,7 @@ fn run() -> Result<()> {
         for (info, xml) in models().iter().zip(&xmls2) {
             println!(
                 "fmu-build: {}",
-                package(&out, info, xml, &binaries)?.display()
+                package(&out, info, xml, &binaries, false)?.display()
             );
         }
     }
@@ -318,7 +319,7 @@ fn run() -> Result<()> {
         for (info, xml) in models().iter().zip(&xmls3) {
             println!(
                 "fmu-build: {}",
-                package(&out, info, xml, &binaries)?.display()
+                package(&out, info, xml, &binaries, true)?.display()
             );
         }
     }

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="OdinGuidance" instantiationToken="{8629c7ce-5e06-b4df-1e8a-9e2088575c4a}" description="Guidance block for the ODIN AUV: the desired trajectory of J. Mar. Sci. Eng. 2023 Section 4.1 (6), for a RegionTrackingController with reference = 2" author="odin-fmu" version="0.1.0" generationTool="odin-fmu fmu-build" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="OdinGuidance" instantiationToken="{9681cb53-c429-55ac-347a-12894fff7cbd}" description="Guidance block for the ODIN AUV: the desired trajectory of J. Mar. Sci. Eng. 2023 Section 4.1 (6), for a RegionTrackingController with reference = 2" author="odin-fmu" version="0.1.0" generationTool="odin-fmu fmu-build" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="OdinGuidance" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -25,66 +25,66 @@
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
-    <Float64Type name="s" unit="s"/>
-    <Float64Type name="m" unit="m"/>
-    <Float64Type name="rad" unit="rad"/>
-    <Float64Type name="m/s" unit="m/s"/>
-    <Float64Type name="m/s2" unit="m/s2"/>
-    <Float64Type name="rad/s" unit="rad/s"/>
-    <Float64Type name="rad/s2" unit="rad/s2"/>
+    <Float64Type name="Float64_s" unit="s"/>
+    <Float64Type name="Float64_m" unit="m"/>
+    <Float64Type name="Float64_rad" unit="rad"/>
+    <Float64Type name="Float64_m_per_s" unit="m/s"/>
+    <Float64Type name="Float64_m_per_s2" unit="m/s2"/>
+    <Float64Type name="Float64_rad_per_s" unit="rad/s"/>
+    <Float64Type name="Float64_rad_per_s2" unit="rad/s2"/>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Warnings (logged unless switched off)"/>
     <Category name="logStatusError" description="Errors (always logged)"/>
     <Category name="logStatusFatal" description="Fatal errors (always logged)"/>
-    <Category name="logEvents" description="Model events: funnel exit, fault onset"/>
+    <Category name="logEvents" description="Model events: fault onset (plant), funnel exit (controller)"/>
     <Category name="logCalls" description="Every FMI call with its arguments"/>
     <Category name="logAll" description="Everything"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="100" stepSize="0.01"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="1000000" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
-    <Float64 name="eta_d[1]" valueReference="0" description="Desired pose [x, y, z, phi, theta, psi] (m, rad), paper Section 4.1 (6)" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="eta_d[2]" valueReference="1" description="Desired pose [x, y, z, phi, theta, psi] (m, rad), paper Section 4.1 (6)" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="eta_d[3]" valueReference="2" description="Desired pose [x, y, z, phi, theta, psi] (m, rad), paper Section 4.1 (6)" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="eta_d[4]" valueReference="3" description="Desired pose [x, y, z, phi, theta, psi] (m, rad), paper Section 4.1 (6)" causality="output" variability="continuous" declaredType="rad"/>
-    <Float64 name="eta_d[5]" valueReference="4" description="Desired pose [x, y, z, phi, theta, psi] (m, rad), paper Section 4.1 (6)" causality="output" variability="continuous" declaredType="rad"/>
-    <Float64 name="eta_d[6]" valueReference="5" description="Desired pose [x, y, z, phi, theta, psi] (m, rad), paper Section 4.1 (6)" causality="output" variability="continuous" declaredType="rad"/>
-    <Float64 name="eta_d_dot[1]" valueReference="6" description="Its time derivative (m/s, rad/s)" causality="output" variability="continuous" declaredType="m/s"/>
-    <Float64 name="eta_d_dot[2]" valueReference="7" description="Its time derivative (m/s, rad/s)" causality="output" variability="continuous" declaredType="m/s"/>
-    <Float64 name="eta_d_dot[3]" valueReference="8" description="Its time derivative (m/s, rad/s)" causality="output" variability="continuous" declaredType="m/s"/>
-    <Float64 name="eta_d_dot[4]" valueReference="9" description="Its time derivative (m/s, rad/s)" causality="output" variability="continuous" declaredType="rad/s"/>
-    <Float64 name="eta_d_dot[5]" valueReference="10" description="Its time derivative (m/s, rad/s)" causality="output" variability="continuous" declaredType="rad/s"/>
-    <Float64 name="eta_d_dot[6]" valueReference="11" description="Its time derivative (m/s, rad/s)" causality="output" variability="continuous" declaredType="rad/s"/>
-    <Float64 name="eta_d_ddot[1]" valueReference="12" description="Its second time derivative (m/s2, rad/s2)" causality="output" variability="continuous" declaredType="m/s2"/>
-    <Float64 name="eta_d_ddot[2]" valueReference="13" description="Its second time derivative (m/s2, rad/s2)" causality="output" variability="continuous" declaredType="m/s2"/>
-    <Float64 name="eta_d_ddot[3]" valueReference="14" description="Its second time derivative (m/s2, rad/s2)" causality="output" variability="continuous" declaredType="m/s2"/>
-    <Float64 name="eta_d_ddot[4]" valueReference="15" description="Its second time derivative (m/s2, rad/s2)" causality="output" variability="continuous" declaredType="rad/s2"/>
-    <Float64 name="eta_d_ddot[5]" valueReference="16" description="Its second time derivative (m/s2, rad/s2)" causality="output" variability="continuous" declaredType="rad/s2"/>
-    <Float64 name="eta_d_ddot[6]" valueReference="17" description="Its second time derivative (m/s2, rad/s2)" causality="output" variability="continuous" declaredType="rad/s2"/>
-    <Float64 name="radius" valueReference="18" description="Radius r of the helix (paper Section 4.1 (6): 3)" causality="parameter" variability="fixed" declaredType="m" start="3" initial="exact"/>
-    <Float64 name="omega" valueReference="19" description="Angular rate w of the helix (paper: 0.15)" causality="parameter" variability="fixed" declaredType="rad/s" start="0.15" initial="exact"/>
-    <Float64 name="heave_rate" valueReference="20" description="Heave rate v_z, z down (paper: -0.2: the reference rises)" causality="parameter" variability="fixed" declaredType="m/s" start="-0.2" initial="exact"/>
+    <Float64 name="time" valueReference="1000000" description="Simulation time" causality="independent" variability="continuous" declaredType="Float64_s"/>
+    <Float64 name="eta_d[1]" valueReference="0" description="Desired pose [x, y, z, phi, theta, psi] (m, rad), paper Section 4.1 (6)" causality="output" variability="continuous" declaredType="Float64_m"/>
+    <Float64 name="eta_d[2]" valueReference="1" description="Desired pose [x, y, z, phi, theta, psi] (m, rad), paper Section 4.1 (6)" causality="output" variability="continuous" declaredType="Float64_m"/>
+    <Float64 name="eta_d[3]" valueReference="2" description="Desired pose [x, y, z, phi, theta, psi] (m, rad), paper Section 4.1 (6)" causality="output" variability="continuous" declaredType="Float64_m"/>
+    <Float64 name="eta_d[4]" valueReference="3" description="Desired pose [x, y, z, phi, theta, psi] (m, rad), paper Section 4.1 (6)" causality="output" variability="continuous" declaredType="Float64_rad"/>
+    <Float64 name="eta_d[5]" valueReference="4" description="Desired pose [x, y, z, phi, theta, psi] (m, rad), paper Section 4.1 (6)" causality="output" variability="continuous" declaredType="Float64_rad"/>
+    <Float64 name="eta_d[6]" valueReference="5" description="Desired pose [x, y, z, phi, theta, psi] (m, rad), paper Section 4.1 (6)" causality="output" variability="continuous" declaredType="Float64_rad"/>
+    <Float64 name="eta_d_dot[1]" valueReference="6" description="Its time derivative (m/s, rad/s)" causality="output" variability="continuous" declaredType="Float64_m_per_s"/>
+    <Float64 name="eta_d_dot[2]" valueReference="7" description="Its time derivative (m/s, rad/s)" causality="output" variability="continuous" declaredType="Float64_m_per_s"/>
+    <Float64 name="eta_d_dot[3]" valueReference="8" description="Its time derivative (m/s, rad/s)" causality="output" variability="continuous" declaredType="Float64_m_per_s"/>
+    <Float64 name="eta_d_dot[4]" valueReference="9" description="Its time derivative (m/s, rad/s)" causality="output" variability="continuous" declaredType="Float64_rad_per_s"/>
+    <Float64 name="eta_d_dot[5]" valueReference="10" description="Its time derivative (m/s, rad/s)" causality="output" variability="continuous" declaredType="Float64_rad_per_s"/>
+    <Float64 name="eta_d_dot[6]" valueReference="11" description="Its time derivative (m/s, rad/s)" causality="output" variability="continuous" declaredType="Float64_rad_per_s"/>
+    <Float64 name="eta_d_ddot[1]" valueReference="12" description="Its second time derivative (m/s2, rad/s2)" causality="output" variability="continuous" declaredType="Float64_m_per_s2"/>
+    <Float64 name="eta_d_ddot[2]" valueReference="13" description="Its second time derivative (m/s2, rad/s2)" causality="output" variability="continuous" declaredType="Float64_m_per_s2"/>
+    <Float64 name="eta_d_ddot[3]" valueReference="14" description="Its second time derivative (m/s2, rad/s2)" causality="output" variability="continuous" declaredType="Float64_m_per_s2"/>
+    <Float64 name="eta_d_ddot[4]" valueReference="15" description="Its second time derivative (m/s2, rad/s2)" causality="output" variability="continuous" declaredType="Float64_rad_per_s2"/>
+    <Float64 name="eta_d_ddot[5]" valueReference="16" description="Its second time derivative (m/s2, rad/s2)" causality="output" variability="continuous" declaredType="Float64_rad_per_s2"/>
+    <Float64 name="eta_d_ddot[6]" valueReference="17" description="Its second time derivative (m/s2, rad/s2)" causality="output" variability="continuous" declaredType="Float64_rad_per_s2"/>
+    <Float64 name="radius" valueReference="18" description="Radius r of the helix (paper Section 4.1 (6): 3)" causality="parameter" variability="fixed" declaredType="Float64_m" start="3" initial="exact"/>
+    <Float64 name="omega" valueReference="19" description="Angular rate w of the helix (paper: 0.15)" causality="parameter" variability="fixed" declaredType="Float64_rad_per_s" start="0.15" initial="exact"/>
+    <Float64 name="heave_rate" valueReference="20" description="Heave rate v_z, z down (paper: -0.2: the reference rises)" causality="parameter" variability="fixed" declaredType="Float64_m_per_s" start="-0.2" initial="exact"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="0" dependencies="" dependenciesKind=""/>
-    <Output valueReference="1" dependencies="" dependenciesKind=""/>
-    <Output valueReference="2" dependencies="" dependenciesKind=""/>
-    <Output valueReference="3" dependencies="" dependenciesKind=""/>
-    <Output valueReference="4" dependencies="" dependenciesKind=""/>
-    <Output valueReference="5" dependencies="" dependenciesKind=""/>
-    <Output valueReference="6" dependencies="" dependenciesKind=""/>
-    <Output valueReference="7" dependencies="" dependenciesKind=""/>
-    <Output valueReference="8" dependencies="" dependenciesKind=""/>
-    <Output valueReference="9" dependencies="" dependenciesKind=""/>
-    <Output valueReference="10" dependencies="" dependenciesKind=""/>
-    <Output valueReference="11" dependencies="" dependenciesKind=""/>
-    <Output valueReference="12" dependencies="" dependenciesKind=""/>
-    <Output valueReference="13" dependencies="" dependenciesKind=""/>
-    <Output valueReference="14" dependencies="" dependenciesKind=""/>
-    <Output valueReference="15" dependencies="" dependenciesKind=""/>
-    <Output valueReference="16" dependencies="" dependenciesKind=""/>
-    <Output valueReference="17" dependencies="" dependenciesKind=""/>
+    <Output valueReference="0" dependencies="1000000" dependenciesKind="dependent"/>
+    <Output valueReference="1" dependencies="1000000" dependenciesKind="dependent"/>
+    <Output valueReference="2" dependencies="1000000" dependenciesKind="dependent"/>
+    <Output valueReference="3" dependencies="1000000" dependenciesKind="dependent"/>
+    <Output valueReference="4" dependencies="1000000" dependenciesKind="dependent"/>
+    <Output valueReference="5" dependencies="1000000" dependenciesKind="dependent"/>
+    <Output valueReference="6" dependencies="1000000" dependenciesKind="dependent"/>
+    <Output valueReference="7" dependencies="1000000" dependenciesKind="dependent"/>
+    <Output valueReference="8" dependencies="1000000" dependenciesKind="dependent"/>
+    <Output valueReference="9" dependencies="1000000" dependenciesKind="dependent"/>
+    <Output valueReference="10" dependencies="1000000" dependenciesKind="dependent"/>
+    <Output valueReference="11" dependencies="1000000" dependenciesKind="dependent"/>
+    <Output valueReference="12" dependencies="1000000" dependenciesKind="dependent"/>
+    <Output valueReference="13" dependencies="1000000" dependenciesKind="dependent"/>
+    <Output valueReference="14" dependencies="1000000" dependenciesKind="dependent"/>
+    <Output valueReference="15" dependencies="1000000" dependenciesKind="dependent"/>
+    <Output valueReference="16" dependencies="1000000" dependenciesKind="dependent"/>
+    <Output valueReference="17" dependencies="1000000" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="0"/>
     <InitialUnknown valueReference="1"/>
     <InitialUnknown valueReference="2"/>

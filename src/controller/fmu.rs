@@ -103,6 +103,8 @@ fn table() -> (Vec<Variable>, Layout) {
         "Latched: an error has left the funnel",
         None,
     );
+    // The funnel rho(t) and the paper's reference eta_d(t) are functions of the time.
+    t.outputs_depend_on_time();
     let params = params::declare(&mut t, PARAMETERS);
     t.range("method", 1.0, 4.0);
     t.range("reference", 1.0, 2.0);

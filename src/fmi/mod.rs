@@ -138,7 +138,10 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logStatusWarning", "Warnings (logged unless switched off)"),
     ("logStatusError", "Errors (always logged)"),
     ("logStatusFatal", "Fatal errors (always logged)"),
-    ("logEvents", "Model events: funnel exit, fault onset"),
+    (
+        "logEvents",
+        "Model events: fault onset (plant), funnel exit (controller)",
+    ),
     ("logCalls", "Every FMI call with its arguments"),
     ("logAll", "Everything"),
 ];

@@ -97,6 +97,10 @@ pub struct Variable {
     pub max: Option<f64>,
     /// Value references of the inputs an output depends on directly; `None`: all inputs.
     pub dependencies: Option<Vec<u32>>,
+    /// An output that is a function of the time itself, not only through the state (the
+    /// controller's funnel and reference, the guidance's trajectory): FMI 3.0, which declares
+    /// `time`, lists it among the output's dependencies.
+    pub time_dependent: bool,
 }
 
 /// The SI units used, with their `BaseUnit` exponents (kg, m, s, rad) and factor.
@@ -157,6 +161,7 @@ impl VarTable {
             min: None,
             max: None,
             dependencies: None,
+            time_dependent: false,
         });
         vr
     }
@@ -224,6 +229,18 @@ impl VarTable {
         );
         self.vars[vr as usize].dependencies = dependencies;
         vr
+    }
+
+    /// Marks every output declared so far as a function of the time itself
+    /// ([`Variable::time_dependent`]).
+    pub fn outputs_depend_on_time(&mut self) {
+        for v in self
+            .vars
+            .iter_mut()
+            .filter(|v| v.causality == Causality::Output)
+        {
+            v.time_dependent = true;
+        }
     }
 
     /// A fixed parameter.
@@ -460,8 +477,17 @@ pub fn guid(identifier: &str, vars: &[Variable]) -> String {
     let mut text = identifier.to_string();
     for v in vars {
         text.push_str(&format!(
-            "|{}:{}:{:?}:{:?}:{:?}:{:?}:{:?}:{:?}:{:?}",
-            v.name, v.vr, v.causality, v.variability, v.unit, v.start, v.dependencies, v.min, v.max
+            "|{}:{}:{:?}:{:?}:{:?}:{:?}:{:?}:{:?}:{:?}:{}",
+            v.name,
+            v.vr,
+            v.causality,
+            v.variability,
+            v.unit,
+            v.start,
+            v.dependencies,
+            v.min,
+            v.max,
+            v.time_dependent
         ));
     }
     let h = |seed: u64| {

@@ -5,7 +5,8 @@
 //! Each [`Block`] of the table is one variable: an array (`u`, with `<Dimension start="8"/>`)
 //! or a scalar; its value reference is its first element's. `time` is the independent
 //! variable ([`TIME_VR`]). `fmi-schema` 0.8 has no `unit` attribute on `Float64` variables, so
-//! the unit comes through a declared type: one `Float64Type` per unit, named after it.
+//! the unit comes through a declared type: one `Float64Type` per unit, named after it
+//! ([`type_name`]).
 use super::exports::TIME_VR;
 use crate::fmi::variables::{Block, Causality as C, UNITS, Value, Variability as V, Variable};
 use crate::fmi::{LOG_CATEGORIES, ModelInfo};
@@ -69,7 +70,7 @@ fn variable(info: &ModelInfo, b: &Block) -> Var {
         Value::Real(_) => var!(
             Float64,
             FmiFloat64 {
-                declared_type: v.unit.map(str::to_string),
+                declared_type: v.unit.map(type_name),
                 start: starts(vars, with_start, Value::as_real).map(AttrList),
                 min: v.min,
                 max: v.max,
@@ -102,10 +103,15 @@ fn variable(info: &ModelInfo, b: &Block) -> Var {
     }
 }
 
-/// The `Output` of a block: the inputs its elements depend on, as FMI 3.0 variables (`None`:
-/// every input).
+/// The `Output` of a block: the inputs its elements depend on, as FMI 3.0 variables, and
+/// `time` where they depend on it (`None`: every known). FMI 3.0 section 2.4.8 counts the
+/// independent variable among an output's knowns, so an output of the time that listed only
+/// inputs would claim a zero partial derivative in the time.
 fn output(info: &ModelInfo, b: &Block) -> Fmi3Unknown {
     let mut deps: Option<Vec<u32>> = Some(Vec::new());
+    let on_time = b
+        .elements()
+        .any(|vr| info.variables[vr as usize].time_dependent);
     for vr in b.elements() {
         match (&info.variables[vr as usize].dependencies, &mut deps) {
             (Some(d), Some(all)) => {
@@ -119,6 +125,9 @@ fn output(info: &ModelInfo, b: &Block) -> Fmi3Unknown {
             _ => deps = None,
         }
     }
+    if let (true, Some(all)) = (on_time, &mut deps) {
+        all.push(TIME_VR);
+    }
     Fmi3Unknown {
         value_reference: b.first,
         dependencies_kind: deps
@@ -127,6 +136,16 @@ fn output(info: &ModelInfo, b: &Block) -> Fmi3Unknown {
         dependencies: deps.map(AttrList),
         ..Default::default()
     }
+}
+
+/// The name of the `Float64Type` of `unit`: `Float64_` and the unit with `.` as `_` and `/` as
+/// `_per_` (`m/s2` is `Float64_m_per_s2`). The description declares the structured naming
+/// convention, which covers the names of `TypeDefinitions` too (FMI 3.0 section 2.4.1) and
+/// allows neither a leading digit nor a `/` there (section 2.4.7.5); and a type's name must
+/// differ from every variable's (section 2.4.4), which a bare `m` (metres against the mass `m`)
+/// would not.
+pub fn type_name(unit: &str) -> String {
+    format!("Float64_{}", unit.replace('.', "_").replace('/', "_per_"))
 }
 
 /// The unit of `time`, the independent variable: its declared type is this unit's.
@@ -165,7 +184,7 @@ pub fn description(info: &ModelInfo) -> Fmi3ModelDescription {
         .into_iter()
         .map(|(name, _, _)| {
             TypeDefinition::Float64(Float64Type {
-                name: name.to_string(),
+                name: type_name(name),
                 unit: Some(name.to_string()),
                 ..Default::default()
             })
@@ -177,7 +196,7 @@ pub fn description(info: &ModelInfo) -> Fmi3ModelDescription {
         description: Some("Simulation time".into()),
         causality: Some(Causality::Independent),
         variability: Some(Variability::Continuous),
-        declared_type: Some(TIME_UNIT.into()),
+        declared_type: Some(type_name(TIME_UNIT)),
         ..Default::default()
     });
     let mut variables = vec![time];

@@ -48,6 +48,7 @@ fn table() -> (Vec<Variable>, Layout) {
         "Its second time derivative (m/s2, rad/s2)",
         none,
     );
+    t.outputs_depend_on_time();
     let params = params::declare(&mut t, PARAMETERS);
     let mut vars = t.finish();
     for i in 3..6 {

@@ -48,6 +48,12 @@ def test_archive_has_the_three_platforms_and_shares_fmi2s_binaries(dist, dist3, 
             f"binaries/x86_64-windows/{model}.dll",
             "documentation/index.html",
         ]
+        # The page describes the FMI 3.0 variables: arrays whole, `time`, the token.
+        doc = z3.read("documentation/index.html").decode()
+        assert "FMI 3.0 Co-Simulation, instantiation token" in doc and "FMI 2.0" not in doc
+        assert "<td><code>time</code></td><td>1000000</td><td>independent</td>" in doc
+        if model != "OdinGuidance":
+            assert "<td><code>u[8]</code></td>" in doc and "<code>u[2]</code>" not in doc
         # One library serves both standards: the FMI 2.0 archive's binaries, byte for byte.
         assert z3.read(f"binaries/x86_64-linux/{model}.so") == z2.read(f"binaries/linux64/{model}.so")
         assert z3.read(f"binaries/x86_64-windows/{model}.dll") == z2.read(f"binaries/win64/{model}.dll")
