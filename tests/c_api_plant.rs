@@ -409,4 +409,17 @@ fn null_arrays_are_errors_not_crashes() {
     let mut x = 0.0;
     assert_eq!(unsafe { fmi2GetReal(h.c, vr.as_ptr(), 1, &mut x) }, ERROR);
     assert!(h.logged("unknown value reference 100000"));
+    // The status getters: a NULL `value` is the host's error, said so, not a silent Discard.
+    for real in [true, false] {
+        let h = ready();
+        let status = unsafe {
+            if real {
+                fmi2GetRealStatus(h.c, 2, std::ptr::null_mut())
+            } else {
+                fmi2GetBooleanStatus(h.c, 3, std::ptr::null_mut())
+            }
+        };
+        assert_eq!(status, ERROR);
+        assert!(h.logged("value is NULL"), "{}", h.last_message());
+    }
 }

@@ -474,7 +474,10 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     value: *mut f64,
 ) -> c_int {
     guarded(c, Call::GetStatus, "fmi2GetRealStatus", |inst| {
-        if kind != FMI2_LAST_SUCCESSFUL_TIME || value.is_null() {
+        if value.is_null() {
+            return Err(Failure::error("value is NULL"));
+        }
+        if kind != FMI2_LAST_SUCCESSFUL_TIME {
             return Ok(Status::Discard);
         }
         unsafe { *value = inst.time() };
@@ -500,7 +503,10 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     value: *mut Fmi2Boolean,
 ) -> c_int {
     guarded(c, Call::GetStatus, "fmi2GetBooleanStatus", |_| {
-        if kind != FMI2_TERMINATED || value.is_null() {
+        if value.is_null() {
+            return Err(Failure::error("value is NULL"));
+        }
+        if kind != FMI2_TERMINATED {
             return Ok(Status::Discard);
         }
         unsafe { *value = FMI2_FALSE };

@@ -10,7 +10,8 @@ use std::ffi::{CStr, c_char, c_int, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 /// The guard: a live instance of the layer (`magic`), a legal state for the call (`legal`, the
-/// layer's table), no panic escaping. Returns the status as the C enum.
+/// layer's table), no panic escaping, not even one from the logging around the call. Returns
+/// the status as the C enum.
 pub fn guarded(
     c: *mut c_void,
     magic: u64,
@@ -21,32 +22,39 @@ pub fn guarded(
     if c.is_null() {
         return Status::Error as c_int;
     }
-    // SAFETY: the host passes an instance from its layer's instantiate; the magic rejects
-    // most misuse (a freed instance, the other standard's instance, garbage).
+    // SAFETY: the host passes an instance from its layer's instantiate. The magic is read
+    // through the raw pointer, before any reference to the instance exists, and rejects most
+    // misuse (a freed instance, the other standard's instance, garbage).
+    let found = unsafe { std::ptr::addr_of!((*(c as *const Instance)).magic).read() };
+    if found != magic {
+        return Status::Error as c_int;
+    }
+    // SAFETY: a live instance of this layer (the magic), used by one call at a time.
     let inst = unsafe { &mut *(c as *mut Instance) };
-    if inst.magic != magic {
-        return Status::Error as c_int;
-    }
-    if !legal(inst.state()) {
-        let f = Failure::error(format!(
-            "illegal call sequence in state {}",
-            inst.state_name()
-        ));
-        inst.log_failure(function, &f);
-        inst.fail_to(Status::Error);
-        return Status::Error as c_int;
-    }
-    if inst.tracing() {
-        inst.log(Status::Ok, "logCalls", function);
-    }
-    let outcome = catch_unwind(AssertUnwindSafe(|| f(&mut *inst)));
-    match outcome {
-        Ok(Ok(status)) => status as c_int,
-        Ok(Err(failure)) => {
-            inst.log_failure(function, &failure);
-            inst.fail_to(failure.status);
-            failure.status as c_int
+    let call = catch_unwind(AssertUnwindSafe(|| {
+        if !legal(inst.state()) {
+            let f = Failure::error(format!(
+                "illegal call sequence in state {}",
+                inst.state_name()
+            ));
+            inst.log_failure(function, &f);
+            inst.fail_to(Status::Error);
+            return Status::Error as c_int;
         }
+        if inst.tracing() {
+            inst.log(Status::Ok, "logCalls", function);
+        }
+        match f(&mut *inst) {
+            Ok(status) => status as c_int,
+            Err(failure) => {
+                inst.log_failure(function, &failure);
+                inst.fail_to(failure.status);
+                failure.status as c_int
+            }
+        }
+    }));
+    match call {
+        Ok(status) => status,
         Err(panic) => {
             let why = panic
                 .downcast_ref::<String>()
@@ -57,7 +65,8 @@ pub fn guarded(
                 status: Status::Fatal,
                 message: format!("internal error: {why}"),
             };
-            inst.log_failure(function, &failure);
+            // Should the logging itself panic again, the instance is still Fatal.
+            let _ = catch_unwind(AssertUnwindSafe(|| inst.log_failure(function, &failure)));
             inst.fail_to(Status::Fatal);
             Status::Fatal as c_int
         }

@@ -81,9 +81,6 @@ pub struct Instance {
     snapshots: HashSet<usize>,
 }
 
-// The host's callbacks and environment pointer are only ever used from the calling thread.
-unsafe impl Send for Instance {}
-
 impl Instance {
     /// A new instance in state `instantiated`.
     pub fn new(
