@@ -25,8 +25,8 @@ pub const CONTROLLER_FMU: &str = "RegionTrackingController.fmu";
 pub const REQUIRE_CONTROLLER_VAR: &str = "ODIN_REQUIRE_CONTROLLER";
 /// When set, the closed-loop tests write their trajectories as CSV files into this folder.
 pub const TRAJECTORY_DIR_VAR: &str = "ODIN_TRAJECTORY_DIR";
-/// When set, the FMUs are taken from this folder instead of `<workspace>/dist` (as in
-/// `examples/odin_cosim.py`).
+/// When set, the FMUs are taken from this folder instead of `<workspace>/dist` (as the Python
+/// side does, `odin_fmu.paths`).
 pub const DIST_VAR: &str = "ODIN_DIST";
 
 /// Default experiment of `docs/interface.md`: communication step, s.

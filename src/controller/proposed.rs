@@ -22,7 +22,7 @@ impl Law for Proposed {
         let (eta_d, eta_d_dot) = held.reference.at(t);
         let e = tracking_error(&held.eta, &eta_d);
         let (rho, rho_dot) = c.ppf.eval(t);
-        let comp = p.compensators_enabled;
+        let comp = c.compensators_active();
         let a = Vector6::from(st.comp_a);
         let b = Vector6::from(st.comp_b);
         let (mut sigma_r, mut r2, mut k_terms) =
