@@ -330,3 +330,26 @@ fn invalid_nominal_model_fails_at_exit_initialization_naming_it() {
         refused_at_exit_initialization(name, value, needle);
     }
 }
+
+/// A communication step of more than a million inner steps is an error naming `inner_step`,
+/// the states kept: before, `fmi2DoStep(0, 1e6)` ran for most of an hour and
+/// `inner_step = 1e-300` never returned.
+#[test]
+fn no_step_makes_a_call_hang() {
+    for (inner, h_step) in [(0.001, 1e6), (1e-300, 0.01)] {
+        let h = Host::new("RegionTrackingController");
+        assert_eq!(h.init(|h| assert_eq!(h.set("inner_step", inner), OK)), OK);
+        let before = h.all_reals();
+        assert_eq!(
+            h.step(0.0, h_step),
+            ERROR,
+            "inner_step {inner}, h = {h_step}"
+        );
+        assert!(
+            h.logged("inner steps of inner_step") && h.logged("more than the 1e6 one call takes"),
+            "{}",
+            h.last_message()
+        );
+        assert_eq!(h.all_reals(), before, "nothing is lost");
+    }
+}

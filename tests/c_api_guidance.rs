@@ -215,3 +215,16 @@ fn guided_by_the_fmu_at_10_ms_is_the_harness_guided_loop_bitwise() {
         "at 10 ms the held reference is not the formula"
     );
 }
+
+/// Parameters whose trajectory overflows are an error, not silent infinities and NaNs with an
+/// OK status (`omega = 1e308` gave `eta_d_dot` = NaN at t = 0 and inf after a step).
+#[test]
+fn a_trajectory_that_overflows_is_an_error() {
+    let h = Host::new("OdinGuidance");
+    assert_eq!(h.init(|h| assert_eq!(h.set("omega", 1e308), OK)), ERROR);
+    assert!(
+        h.logged("the trajectory is not finite at t = 0"),
+        "{}",
+        h.last_message()
+    );
+}

@@ -423,3 +423,54 @@ fn null_arrays_are_errors_not_crashes() {
         assert!(h.logged("value is NULL"), "{}", h.last_message());
     }
 }
+
+/// No setting makes a call hang or abort the host: a communication step that would take more
+/// than a million RK4 steps (a huge step, a tiny `solver_step`) or ten million samples of the
+/// current or the noise is an error naming the setting, with the state kept; so is a start
+/// time the processes would have to catch up with from 0. Before, `fmi2DoStep(0, 1e6)` aborted
+/// the process on a 32 GB allocation, `solver_step = 1e-300` gave a Fatal "capacity overflow",
+/// and `noise_sample_time = 1e-300` hung the next `fmi2GetReal`.
+#[test]
+fn no_setting_makes_a_call_hang_or_abort() {
+    for (name, value, h_step, needle) in [
+        (
+            "solver_step",
+            0.001,
+            1e6,
+            "more than the 1e6 one call takes",
+        ),
+        (
+            "solver_step",
+            1e-300,
+            0.01,
+            "steps of solver_step = 1e-300 s",
+        ),
+        (
+            "noise_sample_time",
+            1e-300,
+            0.01,
+            "noise_sample_time = 1e-300 s",
+        ),
+        (
+            "current_sample_time",
+            1e-300,
+            0.01,
+            "current_sample_time = 1e-300 s",
+        ),
+    ] {
+        let h = Host::new("OdinAuv");
+        assert_eq!(h.init(|h| assert_eq!(h.set(name, value), OK)), OK, "{name}");
+        let before = h.all_reals();
+        assert_eq!(h.step(0.0, h_step), ERROR, "{name} = {value}, h = {h_step}");
+        assert!(h.logged(needle), "{name}: {}", h.last_message());
+        assert_eq!(h.all_reals(), before, "{name}: nothing is lost");
+    }
+    let h = Host::new("OdinAuv");
+    assert_eq!(
+        unsafe { fmi2SetupExperiment(h.c, 0, 0.0, 1e17, 0, 0.0) },
+        OK
+    );
+    assert_eq!(h.enter(), OK);
+    assert_eq!(h.exit(), ERROR, "a start time of 1e17 s");
+    assert!(h.logged("a start time of 1e17 s"), "{}", h.last_message());
+}

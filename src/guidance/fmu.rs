@@ -98,6 +98,13 @@ impl Model for OdinGuidance {
             .ok_or_else(|| "the model is not initialized".to_string())?;
         let (pos, vel) = helix.at(t);
         let acc = helix.ddot_at(t);
+        if ![pos, vel, acc].iter().flatten().all(|x| x.is_finite()) {
+            return Err(format!(
+                "the trajectory is not finite at t = {t} with radius = {:e}, omega = {:e}, \
+                 heave_rate = {:e}: the outputs are kept",
+                helix.radius, helix.omega, helix.heave_rate
+            ));
+        }
         v.set_reals(l.eta_d, pos.as_slice());
         v.set_reals(l.eta_d_dot, vel.as_slice());
         v.set_reals(l.eta_d_ddot, acc.as_slice());

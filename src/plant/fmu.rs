@@ -171,6 +171,7 @@ impl Model for OdinAuv {
             ..params::read(v, rest, PARAMETERS)
         };
         p.validate()?;
+        p.check_span("a start time", t0.abs(), false)?;
         let mut sim = Plant::new(&p);
         sim.set_time(t0);
         self.sim = Some(sim);
@@ -194,6 +195,7 @@ impl Model for OdinAuv {
     fn do_step(&mut self, v: &mut Store, t: f64, h: f64) -> HookResult {
         let u = Vector8::from(v.reals::<8>(self.layout.u));
         let sim = self.sim()?;
+        sim.params().check_span("a communication step", h, true)?;
         let before = sim.state().clone();
         sim.do_step(t, h, &u);
         if sim.state().x.iter().any(|x| !x.is_finite()) {
