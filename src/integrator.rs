@@ -1,6 +1,31 @@
 //! Fixed-step classical Runge-Kutta (RK4), kept outside the models (Fossen's MSS style).
 use nalgebra::SVector;
 
+/// The most integration steps one FMI call takes (about 2-3 s of the plant's RK4 steps or the
+/// controller's inner steps on the slowest machine measured), so that no setting makes a call
+/// hang or allocate without bound.
+pub const MAX_STEPS_PER_CALL: f64 = 1e6;
+
+/// Refuses a `span` of time (`what`: "a communication step", ...) that takes more than `max`
+/// `steps` ("steps", "inner steps") of the setting `name = step`, naming it.
+pub fn check_span(
+    what: &str,
+    span: f64,
+    steps: &str,
+    name: &str,
+    step: f64,
+    max: f64,
+) -> Result<(), String> {
+    let n = span / step;
+    if n > max {
+        return Err(format!(
+            "{what} of {span:e} s is {n:.3e} {steps} of {name} = {step:e} s, more than the \
+             {max:e} one call takes: take smaller steps or a larger {name}"
+        ));
+    }
+    Ok(())
+}
+
 /// One RK4 step of `x_dot = f(t, x)` from `t` over `h`.
 pub fn rk4_step<const N: usize>(
     f: impl Fn(f64, &SVector<f64, N>) -> SVector<f64, N>,

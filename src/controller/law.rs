@@ -198,10 +198,6 @@ impl From<Controller> for ControllerSnapshot {
     }
 }
 
-/// The most inner steps one [`Controller::do_step`] takes (about 3 s on the slowest machine
-/// measured): no setting makes a call hang.
-pub const MAX_INNER_STEPS: f64 = 1e6;
-
 fn finite(v: &[f64]) -> bool {
     v.iter().all(|x| x.is_finite())
 }
@@ -372,14 +368,15 @@ impl Controller {
             ));
         }
         let hi = self.params.inner_step;
-        if h / hi > MAX_INNER_STEPS {
-            return Err(format!(
-                "do_step at t = {t}: a communication step of {h:e} s is {:.3e} inner steps of \
-                 inner_step = {hi:e} s, more than the {MAX_INNER_STEPS:e} one call takes: take \
-                 smaller steps or a larger inner_step",
-                h / hi
-            ));
-        }
+        crate::integrator::check_span(
+            "a communication step",
+            h,
+            "inner steps",
+            "inner_step",
+            hi,
+            crate::integrator::MAX_STEPS_PER_CALL,
+        )
+        .map_err(|e| format!("do_step at t = {t}: {e}"))?;
         let n = ((h / hi) - 1e-9).ceil().max(1.0) as usize;
         // The first inner step's instant and step, as the loop below forms them.
         let (t0, dt0) = (t + 0.0 * hi, if n == 1 { t + h - t } else { hi });

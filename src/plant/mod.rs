@@ -65,11 +65,6 @@ impl Default for PlantParams {
     }
 }
 
-/// The most RK4 steps one `do_step` takes (about 2 s on the slowest machine measured): no
-/// setting makes a call hang. A longer communication step than `solver_step` times this is
-/// refused, naming both, so the host takes smaller ones.
-pub const MAX_SOLVER_STEPS: f64 = 1e6;
-
 /// The most samples of the current or the noise one call draws to catch up with the time
 /// (each is far cheaper than an RK4 step: 1e7 took 2.4 s). Both processes run on their grids
 /// from `t = 0`, so a start time or a communication step of more than this many sample times
@@ -78,11 +73,17 @@ pub const MAX_SAMPLES: f64 = 1e7;
 
 impl PlantParams {
     /// Refuses a `span` of time (a communication step, or the catch-up from 0 to the start
-    /// time when `integrate` is false) that would take one call more than [`MAX_SOLVER_STEPS`]
-    /// RK4 steps or [`MAX_SAMPLES`] samples of a process that is on, naming the setting.
+    /// time when `integrate` is false) that would take one call more than
+    /// [`integrator::MAX_STEPS_PER_CALL`] RK4 steps or [`MAX_SAMPLES`] samples of a process
+    /// that is on, naming the setting.
     pub fn check_span(&self, what: &str, span: f64, integrate: bool) -> Result<(), String> {
         let loads = [
-            (integrate, "solver_step", self.solver_step, MAX_SOLVER_STEPS),
+            (
+                integrate,
+                "solver_step",
+                self.solver_step,
+                integrator::MAX_STEPS_PER_CALL,
+            ),
             (
                 self.current_enabled,
                 "current_sample_time",
@@ -97,13 +98,7 @@ impl PlantParams {
             ),
         ];
         for (_, name, step, max) in loads.into_iter().filter(|l| l.0) {
-            let n = span / step;
-            if n > max {
-                return Err(format!(
-                    "{what} of {span:e} s is {n:.3e} steps of {name} = {step:e} s, more than the \
-                     {max:e} one call takes: take smaller steps or a larger {name}"
-                ));
-            }
+            integrator::check_span(what, span, "steps", name, step, max)?;
         }
         Ok(())
     }
