@@ -7,7 +7,9 @@ use nalgebra::SVector;
 pub const MAX_STEPS_PER_CALL: f64 = 1e6;
 
 /// Refuses a `span` of time (`what`: "a communication step", ...) that takes more than `max`
-/// `steps` ("steps", "inner steps") of the setting `name = step`, naming it.
+/// `steps` ("steps", "inner steps") of the setting `name = step`, naming it. Inlined: on every
+/// `fmi2DoStep`, the test is one division and one comparison; the message is out of line.
+#[inline]
 pub fn check_span(
     what: &str,
     span: f64,
@@ -18,12 +20,26 @@ pub fn check_span(
 ) -> Result<(), String> {
     let n = span / step;
     if n > max {
-        return Err(format!(
-            "{what} of {span:e} s is {n:.3e} {steps} of {name} = {step:e} s, more than the \
-             {max:e} one call takes: take smaller steps or a larger {name}"
-        ));
+        return Err(too_many_steps(what, span, n, steps, name, step, max));
     }
     Ok(())
+}
+
+/// The message of [`check_span`].
+#[cold]
+fn too_many_steps(
+    what: &str,
+    span: f64,
+    n: f64,
+    steps: &str,
+    name: &str,
+    step: f64,
+    max: f64,
+) -> String {
+    format!(
+        "{what} of {span:e} s is {n:.3e} {steps} of {name} = {step:e} s, more than the {max:e} \
+         one call takes: take smaller steps or a larger {name}"
+    )
 }
 
 /// One RK4 step of `x_dot = f(t, x)` from `t` over `h`.
