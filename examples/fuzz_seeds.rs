@@ -1,6 +1,6 @@
 //! Writes the seed corpus of the fuzz targets that decode FMU states: real serialized states
 //! of each model in each phase (fuzz/src/lib.rs, `state_seeds`), into
-//! `fuzz/corpus/fmi2_state/` and `fuzz/corpus/fmi3_state/`, one file per state, named after
+//! `fuzz/seeds/fmi2_state/` and `fuzz/seeds/fmi3_state/`, one file per state, named after
 //! the model and the phase. Run it again when the state format changes:
 //! `cargo run --example fuzz_seeds`.
 #[path = "../fuzz/src/lib.rs"]
@@ -10,7 +10,7 @@ use harness::Standard;
 use std::path::Path;
 
 fn main() -> std::io::Result<()> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz/corpus");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz/seeds");
     for (std, target) in [
         (Standard::Fmi2, "fmi2_state"),
         (Standard::Fmi3, "fmi3_state"),
