@@ -169,7 +169,17 @@ const FINDINGS: &[(&str, &str)] = &[
     ("fmi2_state", "controller-nan-output-b"),
     ("fmi2_state", "controller-hang"),
     ("fmi3_state", "nan-output"),
+    ("fmi2_params", "nan-velocity-debug-assert"),
 ];
+
+/// Parameters under which the plant's velocity turns NaN in a step: the FMU refuses the step
+/// (a non-finite state), but in a build with debug assertions the check that the current has
+/// no rotation compared the angular rates with `==`, which NaN fails, and the panic came out
+/// as Fatal. Fixed (the check compares bits).
+#[test]
+fn fmi2_params_nan_velocity_debug_assert() {
+    replay("fmi2_params", "nan-velocity-debug-assert");
+}
 
 // Open on the code these were found on: forged states are taken as they come. The state
 // validation makes them refused (or harmless); then the ignore goes.

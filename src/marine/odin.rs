@@ -387,8 +387,10 @@ impl OdinModel {
         nu_r: &Vector6,
         tau: &Vector6,
     ) -> Vector6 {
+        // Bit for bit (a NaN equals itself here): a NaN velocity is the caller's to refuse, and
+        // it did, as a non-finite state; with `==` this check turned it into a panic.
         debug_assert!(
-            (3..6).all(|i| nu_r[i] == nu[i]),
+            (3..6).all(|i| nu_r[i].to_bits() == nu[i].to_bits()),
             "a current without rotation"
         );
         let k = &self.flat;
