@@ -112,6 +112,13 @@ fn seed_states_are_accepted_and_replay_clean() {
                 "{} is missing: cargo run --example fuzz_seeds",
                 committed.display()
             );
+            let mut f = harness::Fmu::new(std, harness::model_of(input[0]));
+            let framed = f.frame(&input[1..]);
+            assert_eq!(
+                f.deserialize(&framed, None),
+                harness::OK,
+                "{target} seed {name} is refused"
+            );
             run(target, input, CORPUS_LIMIT)
                 .unwrap_or_else(|e| panic!("{target} seed {name}: {e}"));
         }

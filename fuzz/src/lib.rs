@@ -566,6 +566,23 @@ impl Fmu {
     }
 }
 
+impl Fmu {
+    /// `payload` framed as a serialized state of this FMU: the magic of a state that this
+    /// instance serializes (so that a new format version needs no change here), the length,
+    /// the payload and its checksum.
+    pub fn frame(&mut self, payload: &[u8]) -> Vec<u8> {
+        self.get_state(None);
+        let slot = self.states.len().saturating_sub(1);
+        let (_, real) = self.serialize(slot, 0);
+        self.free_state(slot);
+        let mut b = real.map(|r| r[..8].to_vec()).unwrap_or_else(|| vec![0; 8]);
+        b.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+        b.extend_from_slice(payload);
+        b.extend_from_slice(&fnv1a(payload).to_le_bytes());
+        b
+    }
+}
+
 impl Drop for Fmu {
     fn drop(&mut self) {
         // SAFETY: live instance, freed once (its states with it).
@@ -634,17 +651,7 @@ pub fn state(std: Standard, data: &[u8]) {
     let bytes = if sel & 0x40 != 0 {
         rest.to_vec()
     } else {
-        // The magic from a fresh state of this FMU, so that a new format version needs no
-        // change here.
-        f.get_state(None);
-        let (_, real) = f.serialize(0, 0);
-        f.free_state(0);
-        let magic = real.map(|r| r[..8].to_vec()).unwrap_or_else(|| vec![0; 8]);
-        let mut b = magic;
-        b.extend_from_slice(&(rest.len() as u64).to_le_bytes());
-        b.extend_from_slice(rest);
-        b.extend_from_slice(&fnv1a(rest).to_le_bytes());
-        b
+        f.frame(rest)
     };
     if f.deserialize(&bytes, None) > WARNING {
         return;
