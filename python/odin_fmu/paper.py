@@ -84,3 +84,60 @@ def check() -> None:
     for case, rows in TABLES.items():
         for method, r in rows.items():
             assert sum(r.scis) == r.scis_total, (case, method, sum(r.scis), r.scis_total)
+
+
+# ------------------------------------------------------------------ the text's figures
+# Percentages printed in the text (Section 4.2 (1) for Case 1, 4.2 (2) for Case 2, Section 5
+# for the averages), as printed, so that they can be checked against the tables above (see
+# `derived` and odin_fmu.claims). Convention: an SCIS figure is the proposed method's
+# reduction against the other method, 100 (1 - ours/theirs); an SSCS figure is its change,
+# 100 (ours/theirs - 1) (the text's "decreased by 50.39 %" is -50.39, "increased by 4.57 %"
+# is +4.57).
+TEXT_SCIS: dict[tuple[int, int], tuple[float, ...]] = {
+    (1, 2): (91.66, 82.50, 85.52, 73.50, 71.17, 83.66, 84.83, 78.37),
+    (1, 3): (62.21, 56.91, 59.66, 50.00, -2.93, 19.40, 27.04, 6.52),
+    # Case 2 against [28]: the text lists nine figures for eight thrusters; the ninth,
+    # 49.17 %, is the SSCS change repeated (`TEXT_EXTRA`)
+    (2, 2): (90.02, 66.38, 86.20, 75.43, 75.26, 86.47, 85.76, 72.87),
+    (2, 3): (66.55, 52.68, 64.31, 52.82, 16.51, 25.00, 27.39, 20.61),
+}
+TEXT_SCIS_TOTAL = {(1, 2): 84.77, (1, 3): 45.59, (2, 2): 84.25, (2, 3): 51.22}
+TEXT_SSCS = {(1, 2): -50.39, (1, 3): 4.57, (2, 2): -49.17, (2, 3): -1.40}
+TEXT_EXTRA = {(2, 2): 49.17}
+"""A ninth figure in a list of eight thrusters (Section 4.2 (2), against [28])."""
+CONCLUSION = {("scis_total", 2): 84.50, ("scis_total", 3): 48.40,
+              ("sscs", 2): -50.81, ("sscs", 3): 1.59}
+"""Section 5: the averages over the two cases (SCIS reduction, SSCS change) against [28] and
+[31]. The text attributes both SCIS averages to [28]; the second (48.40 %) is the average of
+the reductions against [31] (45.59 %, 51.22 %)."""
+
+
+def reduction(ours: float, theirs: float) -> float:
+    """100 (1 - ours/theirs): how much smoother (SCIS) ours is, in percent."""
+    return 100.0 * (1.0 - ours / theirs)
+
+
+def change(ours: float, theirs: float) -> float:
+    """100 (ours/theirs - 1): ours against theirs, in percent (SSCS)."""
+    return 100.0 * (ours / theirs - 1.0)
+
+
+def derived(case: int, other: int, metric: str) -> float:
+    """The text's figure computed from Table `case`: the SCIS reduction (`scis_T1`..`scis_T8`,
+    `scis_total`) or the SSCS change (`sscs`) of the proposed method against method `other`."""
+    a, b = value(case, 1, metric), value(case, other, metric)
+    return change(a, b) if metric == "sscs" else reduction(a, b)
+
+
+def text_figure(case: int, other: int, metric: str) -> float | None:
+    """The figure the text prints for `derived(case, other, metric)`."""
+    if metric == "sscs":
+        return TEXT_SSCS.get((case, other))
+    if metric == "scis_total":
+        return TEXT_SCIS_TOTAL.get((case, other))
+    return TEXT_SCIS[(case, other)][int(metric[6:]) - 1]
+
+
+def printed_t7_reduction() -> float:
+    """The T7 reduction against [31] in Case 2 with Table 2's printed 38,483 (the text: 27.39)."""
+    return reduction(value(2, 1, "scis_T7"), CORRECTIONS[0]["printed"])

@@ -54,7 +54,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import paths, presets, sweep
+from . import claims, paths, presets, sweep
 from .figures import fig_compare, fig_errors, fig_thrust
 from .master import CASES, METHODS, CoSim
 from .tables import LABEL, aggregate, markdown, ratio_rows, summary_rows, write_csv
@@ -145,10 +145,12 @@ def to_row(flat: dict, exclude=()) -> dict:
 
 def run_all(cases, methods, seeds, stop, fig_seed, jobs, ctrl_set=None, plant_set=None,
             plant_fmu=None, ctrl_fmu=None, scheduler=None, method_params=None, keep=True,
-            info=None):
+            info=None, store=None, resume=True, context=None):
     """All runs on the sweep (`scheduler`: None = a LocalCluster of `jobs` workers, an address,
     a Client or "inline"); returns (rows sorted by case, method, seed, {(case, method): Result
-    of fig_seed}); `keep=False` ships no records back. `info` gets the sweep's summary."""
+    of fig_seed}); `keep=False` ships no records back. `info` gets the sweep's summary.
+    `store`, `resume`, `context`: as in `odin_fmu.sweep.sweep` (each finished run is stored;
+    the runs the store has are not computed again)."""
     runs = make_runs(cases, methods, seeds, stop, fig_seed if keep else None, ctrl_set,
                      plant_set, method_params)
     params = set()
@@ -156,7 +158,8 @@ def run_all(cases, methods, seeds, stop, fig_seed, jobs, ctrl_set=None, plant_se
         params |= {*r["ctrl_params"], *(f"ctrl.{k}" for k in r["ctrl_params"]),
                    *(f"plant.{k}" for k in r["plant_params"])}
     flat = sweep.sweep(runs, scheduler, plant_fmu=plant_fmu, ctrl_fmu=ctrl_fmu,
-                       n_workers=max(1, jobs), frame=False, info=info)
+                       n_workers=max(1, jobs), frame=False, info=info, store=store,
+                       resume=resume, context=context)
     rows, kept = [], {}
     for f in flat:
         rows.append(to_row(f, params))
@@ -212,6 +215,8 @@ def add_arguments(ap: argparse.ArgumentParser) -> argparse.ArgumentParser:
                     help="controller parameter for every run, after the case's (e.g. r5=10)")
     ap.add_argument("--plant-set", action="append", default=[], metavar="NAME=VALUE",
                     help="plant parameter for every run (e.g. current_enabled=false)")
+    ap.add_argument("--no-resume", action="store_true",
+                    help="compute every run again (default: take the runs OUT/runs.sqlite has)")
     return ap
 
 
@@ -245,10 +250,15 @@ def reproduce(a: argparse.Namespace) -> int:
         print(f"--preset {a.preset} changes methods {list(preset['methods'])} only, "
               f"none of which runs", file=sys.stderr)
     sweep_info: dict = {}
+    # every finished run goes to OUT/runs.sqlite at once; a reproduction run again (after a
+    # kill, or with more seeds) computes only the runs that are not there (docs/sweeps.md)
+    a.out.mkdir(parents=True, exist_ok=True)
     rows, keep = run_all(a.cases, methods, seeds, a.stop, a.fig_seed, a.jobs, ctrl_set, plant_set,
                          plant_fmu=plant_fmu, ctrl_fmu=ctrl_fmu,
                          scheduler=a.scheduler, method_params=method_params,
-                         keep=not a.no_figures, info=sweep_info)
+                         keep=not a.no_figures, info=sweep_info,
+                         store=a.out / "runs.sqlite", resume=not getattr(a, "no_resume", False),
+                         context={"preset": a.preset})
     for r in rows:
         if r["error"]:
             print(f"case {r['case']} method {r['method']} seed {r['seed']}: {r['error']}",
@@ -266,7 +276,8 @@ def reproduce(a: argparse.Namespace) -> int:
     if preset:
         note = " ".join(filter(None, [preset["note"], preset_exits(stats, preset, a.cases),
                                       note + "." if note else ""]))
-    (a.out / "tables.md").write_text(markdown(stats, ratios, methods, a.cases, n_seeds, a.stop, note))
+    (a.out / "tables.md").write_text(markdown(stats, ratios, methods, a.cases, n_seeds, a.stop, note)
+                                     + "\n" + claims.write(a.out, rows, a.cases))
     if not a.no_figures:
         for (case, m), res in sorted(keep.items()):
             fig_errors(res, a.out / f"fig_case{case}_{METHODS.get(m, m)}_errors.png")

@@ -43,3 +43,25 @@ def test_text_percentages_match_tables():
 def test_no_paper_values_for_unfiltered():
     assert paper.row(1, 4) is None and paper.value(2, 4, "scis_total") is None
     assert paper.ratio(1, 4, 1, "sscs") is None
+
+
+def test_every_text_figure_follows_from_the_tables_but_one():
+    """The text's 40 percentages of Section 4.2 against the tables: all agree to rounding but
+    Case 1's T5 against [28] (printed 71.17 %, Table 1 gives 73.17 %)."""
+    off = []
+    for case in (1, 2):
+        for other in (2, 3):
+            for metric in [f"scis_T{i}" for i in range(1, 9)] + ["scis_total", "sscs"]:
+                if abs(paper.text_figure(case, other, metric) - paper.derived(case, other, metric)) > 0.005:
+                    off.append((case, other, metric))
+    assert off == [(1, 2, "scis_T5")]
+    assert paper.derived(1, 2, "scis_T5") == pytest.approx(73.17, abs=5e-3)
+
+
+def test_the_conclusions_sscs_average_does_not_follow_from_the_tables():
+    mean = (paper.derived(1, 2, "sscs") + paper.derived(2, 2, "sscs")) / 2
+    assert mean == pytest.approx(-49.78, abs=5e-3) and paper.CONCLUSION[("sscs", 2)] == -50.81
+    for key, other in ((("scis_total", 2), 2), (("scis_total", 3), 3), (("sscs", 3), 3)):
+        metric = key[0]
+        assert (paper.derived(1, other, metric) + paper.derived(2, other, metric)) / 2 == pytest.approx(
+            paper.CONCLUSION[key], abs=0.05)
