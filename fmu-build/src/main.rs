@@ -213,19 +213,35 @@ fn standards(args: &[String]) -> Result<(bool, bool)> {
 fn run() -> Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let write_xml = args.iter().any(|a| a == "--write-xml");
+    // `--root DIR`: another checkout of this workspace (the reproducibility test builds a clone
+    // with this binary instead of building fmu-build there too).
+    let root = args
+        .iter()
+        .position(|a| a == "--root")
+        .and_then(|i| args.get(i + 1))
+        .map(PathBuf::from)
+        .unwrap_or_else(root);
     let out = args
         .iter()
         .position(|a| a == "--out")
         .and_then(|i| args.get(i + 1))
         .map(PathBuf::from)
-        .unwrap_or_else(|| root().join("dist"));
+        .unwrap_or_else(|| root.join("dist"));
     if args.iter().any(|a| a == "--help" || a == "-h") {
-        println!("usage: fmu-build [--fmi 2|3] [--out DIR] [--write-xml] [--native]");
+        println!(
+            "usage: fmu-build [--fmi 2|3] [--root DIR] [--out DIR] [--write-xml] [--native] [--host-only]"
+        );
         println!(
             "  --fmi 2   only DIR/<id>.fmu (FMI 2.0); --fmi 3: only DIR/fmi3/<id>.fmu; default both"
         );
         println!(
             "  --native  link with the host toolchain (the binary then needs this machine's glibc)"
+        );
+        println!(
+            "  --root DIR  build the checkout DIR (default: the one fmu-build was built from)"
+        );
+        println!(
+            "  --host-only  the x86_64 Linux binary only (no win64 / aarch64-linux cross build)"
         );
         println!(
             "win64 / x86_64-windows when the Rust target {} and its mingw-w64 linker are installed;",
@@ -236,7 +252,6 @@ fn run() -> Result<()> {
     }
     let (fmi2, fmi3) = standards(&args)?;
     let native = args.iter().any(|a| a == "--native");
-    let root = root();
     let md = root.join("modelDescription");
     let xmls2 = models()
         .iter()
@@ -261,20 +276,28 @@ fn run() -> Result<()> {
     let read = |p: &Path| fs::read(p).map_err(|e| format!("{}: {e}", p.display()));
     // One library serves both models and both standards (src/lib.rs): each platform is built once.
     let linux = read(&build_library(&root, native)?)?;
+    // Every platform whose toolchain is here; the others are named in one line at the end.
+    let mut left_out: Vec<String> = Vec::new();
+    let host_only = args.iter().any(|a| a == "--host-only");
     let windows = match win64::available() {
+        _ if host_only => {
+            left_out.push("win64/x86_64-windows".into());
+            None
+        }
         Ok(()) => Some(read(&build_cdylib(&root, win64::command(), ".dll")?)?),
         Err(why) => {
-            eprintln!("fmu-build: win64 NOT built: {why}; packaging without a Windows binary");
+            left_out.push(format!("win64/x86_64-windows ({why})"));
             None
         }
     };
-    let aarch64 = if fmi3 {
+    let aarch64 = if fmi3 && host_only {
+        left_out.push("aarch64-linux".into());
+        None
+    } else if fmi3 {
         match build_aarch64(&root) {
             Ok(so) => Some(read(&so)?),
             Err(why) => {
-                eprintln!(
-                    "fmu-build: aarch64-linux NOT built: {why}; the FMI 3.0 FMUs have no aarch64 binary"
-                );
+                left_out.push(format!("aarch64-linux ({why})"));
                 None
             }
         }
@@ -323,12 +346,47 @@ fn run() -> Result<()> {
             );
         }
     }
+    if !left_out.is_empty() {
+        eprintln!("{}", left_out_line(&left_out, host_only));
+    }
     Ok(())
+}
+
+/// The one line that names the platforms left out, why, and the command that adds them.
+fn left_out_line(left_out: &[String], host_only: bool) -> String {
+    if host_only {
+        return format!("fmu-build: left out {} (--host-only)", left_out.join(", "));
+    }
+    format!(
+        "fmu-build: left out {}; `scripts/setup --all` adds their toolchains",
+        left_out.join(", ")
+    )
 }
 
 fn main() {
     if let Err(e) = run() {
         eprintln!("fmu-build: error: {e}");
         std::process::exit(1);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_left_out_platforms_are_one_line_with_the_command_that_adds_them() {
+        let line = left_out_line(
+            &[
+                "win64/x86_64-windows (no Rust target x86_64-pc-windows-gnu)".into(),
+                "aarch64-linux (no Rust target aarch64-unknown-linux-gnu)".into(),
+            ],
+            false,
+        );
+        assert_eq!(line.lines().count(), 1);
+        assert!(line.contains("win64/x86_64-windows") && line.contains("aarch64-linux"));
+        assert!(line.ends_with("`scripts/setup --all` adds their toolchains"));
+        let line = left_out_line(&["aarch64-linux".into()], true);
+        assert_eq!(line, "fmu-build: left out aarch64-linux (--host-only)");
     }
 }

@@ -29,8 +29,6 @@ pub fn rust_target(target: &str) -> Result<(), String> {
     if installed {
         Ok(())
     } else {
-        Err(format!(
-            "the Rust target {target} is not installed (`rustup target add {target}`, which scripts/setup runs)"
-        ))
+        Err(format!("no Rust target {target}"))
     }
 }

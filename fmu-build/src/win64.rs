@@ -8,8 +8,8 @@
 //! `msvcrt.dll`, which Rust's `-gnu` target expects. With mingw's ld and `--no-insert-timestamp`
 //! (build.rs) the DLL exports exactly the 34 functions and is byte-identical from build to build.
 //!
-//! When the Rust target or the mingw linker is missing, fmu-build says so and packages linux64
-//! only (the win64 tests then fail, naming what is missing).
+//! When the Rust target or the mingw linker is missing, fmu-build packages without it and names
+//! it in its one line of left-out platforms (the win64 tests then fail, naming what is missing).
 use crate::toolchain;
 use std::process::Command;
 
@@ -27,7 +27,7 @@ pub fn available() -> std::result::Result<(), String> {
     let linker = linker();
     if !toolchain::on_path(&linker) {
         return Err(format!(
-            "the mingw-w64 linker {linker} was not found (Debian package gcc-mingw-w64-x86-64, which scripts/setup installs)"
+            "no mingw-w64 linker {linker}, Debian's gcc-mingw-w64-x86-64"
         ));
     }
     Ok(())
