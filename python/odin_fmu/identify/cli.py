@@ -35,7 +35,7 @@ import time
 from pathlib import Path
 
 from .. import paths, presets
-from . import evaluate, profile, report, screen, space, study
+from . import evaluate, profile, report, screen, settings, space, study
 
 STAGES = ("screen", "search", "local", "refine", "profile", "export")
 ALL_STAGES = (*STAGES, "report")
@@ -56,8 +56,10 @@ def add_arguments(ap: argparse.ArgumentParser) -> argparse.ArgumentParser:
     ap.add_argument("--storage", default=None, help="Optuna RDB URL (default sqlite:///<out>/study.db)")
     ap.add_argument("--study", default="case1", help="study name in the storage (default case1)")
     ap.add_argument("--sampler-seed", type=int, default=1)
-    ap.add_argument("--factors", nargs="+", default=None, choices=list(space.FACTORS),
-                    help="factors to search (default: the screening's --top)")
+    ap.add_argument("--factors", nargs="+", default=None, metavar="FACTOR",
+                    help="factors to search (default: the screening's --top): open settings "
+                         "and our substitutes only (odin_fmu.identify.settings); one of "
+                         + ", ".join(space.FACTORS))
     ap.add_argument("--top", type=int, default=6, help="factors kept by the screening (default 6)")
     ap.add_argument("--fix", action="append", default=[], metavar="FACTOR=VALUE",
                     help="hold a factor at a value in every stage (it is then not screened or searched)")
@@ -79,11 +81,20 @@ def add_arguments(ap: argparse.ArgumentParser) -> argparse.ArgumentParser:
     return ap
 
 
+def check_factors(names) -> None:
+    """SystemExit for a factor the paper states (naming where) or one the space lacks."""
+    settings.refuse_stated(names)
+    unknown = [n for n in names if n not in space.FACTORS]
+    if unknown:
+        raise SystemExit(f"identify: unknown factor {unknown[0]!r}; factors: {', '.join(space.FACTORS)}")
+
+
 def fixed_factors(items: list[str]) -> dict:
     """`--fix FACTOR=VALUE` items as factor values (numbers parsed; choices matched as text)."""
     out = {}
     for item in items:
         name, sep, text = item.partition("=")
+        settings.refuse_stated([name])
         f = space.FACTORS.get(name)
         if not sep or f is None:
             raise SystemExit(f"--fix {item!r}: expected FACTOR=VALUE, FACTOR one of "
@@ -128,6 +139,9 @@ def _write(path: Path, obj) -> None:
 
 
 def identify(a: argparse.Namespace) -> int:
+    if a.factors:  # before any build or run: a stated setting is never a factor
+        check_factors(a.factors)
+    fixed_factors(a.fix)
     out = a.out or paths.results_dir() / "identify"
     out.mkdir(parents=True, exist_ok=True)
     storage = a.storage or f"sqlite:///{(out / 'study.db').resolve()}"

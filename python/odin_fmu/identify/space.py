@@ -17,6 +17,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+from . import settings
+
 # S1, the defaults of both FMUs (docs/model.md)
 S1_LINEAR = {"X_u": -20.0, "Y_v": -20.0, "Z_w": -20.0, "K_p": -5.0, "M_q": -5.0, "N_r": -5.0}
 S1_QUADRATIC = {"X_uu": -152.0, "Y_vv": -152.0, "Z_ww": -152.0,
@@ -24,20 +26,9 @@ S1_QUADRATIC = {"X_uu": -152.0, "Y_vv": -152.0, "Z_ww": -152.0,
 S1_MASS, S1_G = 125.0, 9.81
 RAD2_TO_DEG2 = (180.0 / math.pi) ** 2
 
-# noise_channels masks: bit i-1 for eta[i], bit i+5 for nu[i] (docs/model.md)
-_X, _Y, _Z, _PHI, _THETA, _PSI = (1 << i for i in range(6))
-_U, _V, _W, _P, _Q, _R = (1 << (6 + i) for i in range(6))
-CHANNELS = {
-    "all": 4095,
-    "pose": 63,
-    "velocity": 4032,
-    "vertical": _Z | _PHI | _THETA | _W | _P | _Q,
-    "vertical_pose": _Z | _PHI | _THETA,
-    "horizontal": _X | _Y | _PSI | _U | _V | _R,
-}
-"""Named sets of noisy signals: all twelve (S1), the pose or the velocities only, the signals of
-the vertical plane (z, phi, theta and w, p, q: what the vertical thrusters T5..T8 act on), the
-same without the velocities, and the horizontal ones (x, y, psi and u, v, r: T1..T4)."""
+CHANNELS = settings.NOISE_READINGS
+"""The readings of 'position' and 'velocity' (Section 4.1 (4)), each with noise on both signals:
+name -> `noise_channels` mask (odin_fmu.identify.settings). Never a free mask."""
 
 
 @dataclass(frozen=True)
@@ -89,12 +80,14 @@ FACTOR_LIST = (
     # -- measurement noise (paper Section 4.1 (4)); the stated variances 0.05 / 0.01 and
     #    cut-offs 2 / 1 rad/s are kept, only their unstated readings vary
     _F("noise_reading", "noise", "choice", 1,
-       "what 'variance 0.05' means: 1 each white sample's variance, 2 a spectral density, "
-       "3 the filtered noise's variance", choices=(1, 2, 3)),
+       "what 'variance 0.05' means in discrete time: 1 each white sample's variance, 2 a spectral "
+       "density held over a sample (3, the filtered noise's variance, contradicts the text)",
+       choices=(1, 2)),
     _F("noise_sample_time", "noise", "log", 0.01,
        "unstated; from the plant's 1 ms solver step to ten communication steps", 0.001, 0.1),
-    _F("noise_channels", "noise", "choice", "all",
-       "the paper adds noise to 'the measurement' without naming the signals",
+    _F("noise_channels", "noise", "choice", "pose+velocity",
+       "noise on the position and on the velocity signal is stated; which components each "
+       "names is not: the whole pose or x, y, z; all six velocities or u, v, w",
        choices=tuple(CHANNELS)),
     _F("noise_filter", "noise", "choice", 1,
        "the low-pass filter's discretisation: 1 exact for a held input, 2 explicit Euler",
@@ -188,6 +181,9 @@ def to_params(point: dict) -> dict:
         for fmu in _FMUS[FACTORS[k].group]:
             out[fmu].update(_PARAMETERS[k](v))
     plant = out["plant"]
+    bad = settings.preset_violations(plant, out["ctrl"])
+    if bad:
+        raise ValueError("; ".join(bad))
     if "current_mu" in plant:  # V_c(0) = 1/mu, the unclamped mean (docs/model.md), in the clamp
         plant["current_v0"] = min(1.0 / plant["current_mu"], plant.get("current_v_max", 1.0))
     elif "current_v_max" in plant:
