@@ -40,6 +40,11 @@ shows; its output goes to `results/printed/` unless `--out` is given (`--set` st
 A run that fails (an FMU returns fmi2Error, e.g. non-finite controller states) is reported in
 the tables as failed, with its time; its record up to the failure still gives the figures.
 `--dist DIR` (or `ODIN_DIST=DIR`) takes the FMUs from DIR (see `odin_fmu.paths`).
+Each finished run is written at once to `runs.sqlite` in the output directory (the sweep's
+store, `odin_fmu.store`, keyed by the run, the preset, both FMUs' SHA-256 and the code, with
+the `--fig-seed` runs' records); run again, a reproduction computes only the runs that store
+lacks, so one killed half-way resumes where it stopped (`--no-resume`: all again;
+docs/sweeps.md). `run_info.json` says how many runs came from the store (`sweep.n_reused`).
 """
 from __future__ import annotations
 

@@ -32,6 +32,16 @@ schema metadata (key `odin_sweep`). The FMUs are copied to a private directory f
 sweep (LocalCluster or inline), so a rebuild of dist/ meanwhile does not mix FMU versions;
 their SHA-256 are in the JSON.
 
+The store (`odin_fmu.store`; `--store`, default the output with suffix `.sqlite`, e.g.
+`results/sweep.sqlite`): each run is written there, in one committed transaction, as soon as
+its row reaches the client, keyed by everything that decides it (run keys, overrides, labels,
+`--digest`, both FMUs' SHA-256, the code). The sweep resumes by default: a run whose key is
+stored is taken from the store and not computed, so a sweep killed at any point (client or
+worker, Ctrl-C or SIGKILL) and started again with the same command computes only the runs it
+had not finished, and a sweep with more seeds only the new seeds; `--no-resume` computes
+every run again and replaces their stored rows. The JSON's `n_reused` and `n_computed` say
+which were which; the throughput figures are those of the computed runs (docs/sweeps.md).
+
 Python API (what `odin_fmu.reproduce` calls):
 
     from odin_fmu import sweep
@@ -40,6 +50,7 @@ Python API (what `odin_fmu.reproduce` calls):
     df = sweep.sweep(runs)            # LocalCluster; or scheduler="tcp://...", a Client, "inline"
     df.attrs["sweep"]["runs_per_s"]
     rows = sweep.sweep(runs, frame=False)      # list of dicts instead of a DataFrame
+    df = sweep.sweep(runs, store="results/my.sqlite")   # stored as they finish; resumes
 
 A run is a dict: `case` (1, 2 or None), `method`, `seed`, `stop`, `step`, `start` (defaults
 1, 1, 1, 100.0, 0.01, 0.0), `ctrl_params` / `plant_params` (overrides), `keep` (True: the row
@@ -62,6 +73,7 @@ import sys
 import tempfile
 import threading
 import time
+import uuid
 from pathlib import Path
 
 import numpy as np
@@ -284,7 +296,8 @@ def client(scheduler=None, n_workers: int | None = None, threads_per_worker: int
 def sweep(runs: list[dict], scheduler=None, *, plant_fmu=None, ctrl_fmu=None,
           n_workers: int | None = None, threads_per_worker: int = 1, progress: bool = True,
           digest: bool = False, frame: bool = True, out=None, snapshot: bool | None = None,
-          info: dict | None = None, dist=None):
+          info: dict | None = None, dist=None, store=None, resume: bool = True,
+          context: dict | None = None):
     """Run every run dict (see the module doc) and return one row per run, in the order of
     `runs`: a pandas DataFrame (`frame=True`; `df.attrs["sweep"]` holds the throughput and
     environment) or a list of dicts.
@@ -296,7 +309,12 @@ def sweep(runs: list[dict], scheduler=None, *, plant_fmu=None, ctrl_fmu=None,
     plant_fmu / ctrl_fmu: default the FMUs of `dist` (`odin_fmu.paths`: ODIN_DIST or dist/).
     snapshot: copy the FMUs to a private directory first (default: unless the workers are
     remote, which need paths they can read). digest: add `record_sha256`. out: also write the
-    table (.parquet or .csv) and `<stem>.json`. info: a dict to fill with the same summary."""
+    table (.parquet or .csv) and `<stem>.json`. info: a dict to fill with the same summary.
+    store: a path (or `odin_fmu.store.Store`) where each finished run is written as soon as
+    its row arrives; with `resume` (default) the runs already there under the same key
+    (`odin_fmu.store.run_key`: the run, `context`, `digest`, both FMUs' SHA-256, the code)
+    are taken from it and only the others computed; `resume=False` computes every run and
+    replaces their stored rows. None: no store."""
     runs = [_normalize(r, i) for i, r in enumerate(runs)]
     if plant_fmu is None or ctrl_fmu is None:
         p_def, c_def = paths.require_fmus(dist)
@@ -314,12 +332,20 @@ def sweep(runs: list[dict], scheduler=None, *, plant_fmu=None, ctrl_fmu=None,
         if snapshot:
             tmp, plant_fmu, ctrl_fmu = copy_fmus(plant_fmu, ctrl_fmu)
             summary.update(plant_sha256=_sha256(plant_fmu), ctrl_sha256=_sha256(ctrl_fmu))
-        if scheduler == "inline":
+        # the store: what is there already, and a writer for each run as it finishes
+        st = None if store is None else clients.enter_context(_open_store(store))
+        rows, todo, sink = _from_store(st, runs, summary, digest, resume, context)
+        if not todo:
+            setup_s, t0 = time.perf_counter() - t_setup, time.perf_counter()
+            summary.update(scheduler="none (every run from the store)", n_workers=0,
+                           threads_per_worker=0)
+            t1 = t0
+        elif scheduler == "inline":
             setup_s = time.perf_counter() - t_setup
             summary.update(scheduler="inline", n_workers=1, threads_per_worker=1)
             t0 = time.perf_counter()
-            rows = _collect(((r, run_one(r, plant_fmu, ctrl_fmu, digest)) for r in runs),
-                            len(runs), progress)
+            rows = _collect(((r, run_one(r, plant_fmu, ctrl_fmu, digest)) for r in todo),
+                            rows, progress, sink)
             t1 = time.perf_counter()
             close_worker_cosims()
         else:
@@ -330,17 +356,27 @@ def sweep(runs: list[dict], scheduler=None, *, plant_fmu=None, ctrl_fmu=None,
                            n_workers=len(nthreads), threads_per_worker=max(nthreads.values(), default=0))
             setup_s = time.perf_counter() - t_setup
             t0 = time.perf_counter()
-            futs = dask.map(_task, runs, plant_fmu=str(plant_fmu), ctrl_fmu=str(ctrl_fmu),
+            futs = dask.map(_task, todo, plant_fmu=str(plant_fmu), ctrl_fmu=str(ctrl_fmu),
                               digest=digest, pure=False)
-            index = {f.key: r for f, r in zip(futs, runs)}
+            index = {f.key: r for f, r in zip(futs, todo)}
+            pending = {f.key: f for f in futs}
+            del futs
+
+            def results():
+                # a future is let go once its row is here (and stored): a worker lost later
+                # then costs only the runs it was running, not the results it still held
+                for f in as_completed(list(pending.values())):
+                    row = f.result()
+                    del pending[f.key]
+                    yield index[f.key], row
+
             try:
-                rows = _collect(((index[f.key], f.result()) for f in as_completed(futs)),
-                                len(runs), progress)
+                rows = _collect(results(), rows, progress, sink)
             except BaseException:
-                dask.cancel(futs)  # a task raised (or Ctrl-C): stop the rest of the sweep
+                dask.cancel(list(pending.values()))  # a task raised (or Ctrl-C): stop the rest
                 raise
             t1 = time.perf_counter()
-            del futs, index
+            del pending, index
             if isinstance(scheduler, str):  # a shared cluster: free our FMU instances there
                 dask.run(close_worker_cosims)
     finally:
@@ -350,24 +386,26 @@ def sweep(runs: list[dict], scheduler=None, *, plant_fmu=None, ctrl_fmu=None,
         if tmp is not None:
             shutil.rmtree(tmp, ignore_errors=True)
     wall = t1 - t0
-    busy = sum(r["wall_s"] for r in rows)
-    cpu = sum(r["cpu_s"] for r in rows)
+    done = [rows[r["run_index"]] for r in todo]  # the runs computed now (the rates are theirs)
+    busy = sum(r["wall_s"] for r in done)
+    cpu = sum(r["cpu_s"] for r in done)
     slots = max(1, summary["n_workers"] * summary["threads_per_worker"])
-    summary.update(wall_s=wall, runs_per_s=len(rows) / wall if wall > 0 else math.nan,
+    summary.update(wall_s=wall, runs_per_s=len(done) / wall if wall > 0 else math.nan,
                    setup_s=setup_s, close_s=close_s, run_wall_sum_s=busy,
-                   run_wall_mean_s=busy / len(rows) if rows else math.nan,
-                   run_cpu_sum_s=cpu, run_cpu_mean_s=cpu / len(rows) if rows else math.nan,
+                   run_wall_mean_s=busy / len(done) if done else math.nan,
+                   run_cpu_sum_s=cpu, run_cpu_mean_s=cpu / len(done) if done else math.nan,
                    # busy share of the worker slots; and the rate if every slot had a free core
                    parallel_efficiency=busy / (wall * slots) if wall > 0 else math.nan,
                    cpu_bound_runs_per_s=slots * len(rows) / cpu if cpu > 0 else math.nan,
                    n_failed=sum(1 for r in rows if r["error"]),
-                   instances=len({r["worker"] for r in rows}),
+                   instances=len({r["worker"] for r in done}),
                    digest=digest, versions=_versions(), cpu_count=os.cpu_count(),
                    platform=platform.platform(), finished=time.strftime("%Y-%m-%dT%H:%M:%S%z"))
     if info is not None:
         info.update(summary)
     if progress:
-        print(f"{len(rows)} runs in {wall:.1f} s: {summary['runs_per_s']:.2f} runs/s on "
+        reused = f" ({summary['n_reused']} more from the store)" if summary["n_reused"] else ""
+        print(f"{len(done)} runs{reused} in {wall:.1f} s: {summary['runs_per_s']:.2f} runs/s on "
               f"{summary['n_workers']} x {summary['threads_per_worker']} "
               f"(mean run {summary['run_wall_mean_s']:.3f} s wall, {summary['run_cpu_mean_s']:.3f} s "
               f"CPU; parallel efficiency "
@@ -387,15 +425,57 @@ def _is_local(client) -> bool:
     return isinstance(getattr(client, "cluster", None), LocalCluster)
 
 
-def _collect(pairs, n, progress) -> list[dict]:
-    """Rows by run_index, with a tqdm bar (runs/s) over completions."""
+def _open_store(store):
+    """A Store for `store` (a path, closed on exit; a Store, left open)."""
+    from .store import Store
+    if isinstance(store, Store):
+        return contextlib.nullcontext(store)
+    return Store(store)
+
+
+def _from_store(st, runs, summary, digest, resume, context):
+    """(rows by run_index with the stored runs filled in, the runs to compute, the function
+    that stores a finished row). Without a store: nothing filled in, every run, no-op."""
+    rows: list = [None] * len(runs)
+    summary.update(n_reused=0, n_computed=len(runs), store=None, session=None)
+    if st is None:
+        return rows, list(runs), lambda run, row: None
+    from .store import run_key
+    session = f"{socket.gethostname()}:{os.getpid()}:{uuid.uuid4().hex[:12]}"
+    fmus = {"plant": summary["plant_sha256"], "ctrl": summary["ctrl_sha256"]}
+    keys = {r["run_index"]: run_key(r, fmus, digest, context) for r in runs}
+    have = st.load(k for k, _ in keys.values()) if resume else {}
+    todo = []
+    for r in runs:
+        key = keys[r["run_index"]][0]
+        got = have.get(key)
+        if got is None or (r.get("keep") and not got[1]):  # missing, or its record is
+            todo.append(r)
+            continue
+        row = got[0]
+        if r.get("keep"):
+            row["result"] = st.result(key)
+        rows[r["run_index"]] = row
+    summary.update(n_reused=len(runs) - len(todo), n_computed=len(todo), store=str(st.path),
+                   session=session)
+
+    def sink(run, row):
+        key, spec = keys[run["run_index"]]
+        st.put(key, spec, {k: v for k, v in row.items() if k != "result"},
+               row.get("result") if run.get("keep") else None, session)
+    return rows, todo, sink
+
+
+def _collect(pairs, rows, progress, sink) -> list[dict]:
+    """Rows by run_index (`rows`, None where still missing, filled in), each stored by
+    `sink` as it arrives, with a tqdm bar (runs/s) over completions."""
     bar = None
     if progress:
         from tqdm import tqdm
-        bar = tqdm(total=n, unit="run", desc="sweep", smoothing=0.1)
-    rows: list = [None] * n
+        bar = tqdm(total=sum(r is None for r in rows), unit="run", desc="sweep", smoothing=0.1)
     try:
         for run, row in pairs:
+            sink(run, row)
             rows[run["run_index"]] = row
             if bar is not None:
                 bar.update()
@@ -536,6 +616,10 @@ def add_arguments(ap: argparse.ArgumentParser) -> argparse.ArgumentParser:
     ap.add_argument("--dist", type=Path, default=None,
                     help="directory of the two FMUs (default: ODIN_DIST, else the checkout's dist/)")
     ap.add_argument("--no-build", action="store_true", help="do not rebuild stale FMUs")
+    ap.add_argument("--store", type=Path, default=None,
+                    help="SQLite store of finished runs (default: --out with suffix .sqlite)")
+    ap.add_argument("--no-resume", action="store_true",
+                    help="compute every run again (default: take the runs the store has)")
     return ap
 
 
@@ -577,10 +661,13 @@ def run_sweep(a: argparse.Namespace) -> int:
     print(f"{len(runs)} runs: {len(a.cases)} cases x {len(methods)} methods {methods} x "
           f"{n_points} grid points x {len(a.seeds)} seeds, {a.stop:g} s each", file=sys.stderr)
     summary: dict = {}
+    store = a.store or a.out.with_suffix(".sqlite")
     df = sweep(runs, a.scheduler, plant_fmu=plant_fmu, ctrl_fmu=ctrl_fmu, n_workers=a.workers,
-               progress=not a.no_progress, digest=a.digest, out=a.out, info=summary)
+               progress=not a.no_progress, digest=a.digest, out=a.out, info=summary,
+               store=store, resume=not a.no_resume)
     print(f"throughput {summary['runs_per_s']:.2f} runs/s ({summary['wall_s']:.1f} s for "
-          f"{len(df)} runs, {summary['n_failed']} failed); wrote {a.out} and "
+          f"{summary['n_computed']} runs computed, {summary['n_reused']} from {store}; "
+          f"{summary['n_failed']} of {len(df)} failed); wrote {a.out} and "
           f"{a.out.with_suffix('.json')}")
     return 0
 
