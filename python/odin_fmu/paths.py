@@ -14,7 +14,8 @@ The FMU directory is, first match wins:
     paths.guidance_path()            # OdinGuidance.fmu there (the third FMU: the reference)
     paths.build_fmus()               # cargo run -p fmu-build, if stale (checkout only)
 
-`build_fmus` only ever builds into the repository's own `dist/`; FMUs named by `ODIN_DIST` or an
+`build_fmus` only ever builds into the repository's own `dist/`, and never with `ODIN_NO_BUILD`
+set (the tests set it: scripts/test builds before pytest); FMUs named by `ODIN_DIST` or an
 explicit directory are never rebuilt, and outside a checkout missing FMUs are an error that
 says where they were looked for.
 """
@@ -134,6 +135,10 @@ def build_fmus(force: bool = False, quiet: bool = False, dist=None) -> tuple[Pat
         return plant, ctrl
     if not _is_repo_dist(plant.parent):
         return require_fmus(dist)
+    if os.environ.get("ODIN_NO_BUILD"):
+        # The tests (tests/conftest.py) set it: they use what scripts/test built, never cargo.
+        raise FileNotFoundError(f"the FMUs in {plant.parent} are missing or older than the sources, "
+                                f"and ODIN_NO_BUILD is set: build them with `{' '.join(BUILD_COMMAND)}`")
     # One build at a time (pytest-xdist workers, two commands at once): the others wait on the
     # lock, then find the FMUs fresh.
     lock = repo_root() / "target" / "build-fmus.lock"

@@ -11,6 +11,10 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
+# scripts/test builds the two release test binaries before pytest (pytest never calls cargo) and
+# writes their paths here: {"hostile": "/.../hostile-<hash>", "fmi3_c_api": ...}.
+BINARIES = ROOT / "target" / "test-artifacts" / "valgrind-binaries.json"
+BUILD = "cargo test --locked --release --no-run --test hostile --test fmi3_c_api"
 
 
 # (test binary, test filter, sequences per FMU): FMI 2.0's campaign, then FMI 3.0's
@@ -18,19 +22,23 @@ ROOT = Path(__file__).resolve().parents[2]
 CAMPAIGNS = [("hostile", None, 10000), ("fmi3_c_api", "hostile_host", 10000)]
 
 
-@pytest.mark.skipif(shutil.which("valgrind") is None, reason="valgrind is installed by scripts/setup")
+def release_test_binary(name):
+    """The path scripts/test recorded for the release test binary `name`; fails, saying how to
+    make it, when it is not there."""
+    try:
+        exe = json.loads(BINARIES.read_text())[name]
+    except (OSError, ValueError, KeyError):
+        pytest.fail(f"no release test binary {name!r} recorded in {BINARIES}: scripts/test builds "
+                    f"it before pytest ({BUILD})", pytrace=False)
+    if not Path(exe).is_file():
+        pytest.fail(f"{exe} (from {BINARIES}) is gone: rerun scripts/test", pytrace=False)
+    return exe
+
+
+@pytest.mark.skipif(shutil.which("valgrind") is None, reason="valgrind is installed by scripts/setup --all")
 @pytest.mark.parametrize("binary,only,sequences", CAMPAIGNS)
 def test_hostile_host_under_valgrind(binary, only, sequences):
-    out = subprocess.run(
-        ["cargo", "test", "--locked", "--release", "--test", binary, "--no-run", "--message-format=json"],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        check=True,
-    ).stdout
-    exes = [json.loads(line)["executable"] for line in out.splitlines()
-            if '"executable":"' in line and binary in line]
-    exe = exes[-1]
+    exe = release_test_binary(binary)
     env = dict(os.environ, HOSTILE_SEQUENCES=str(sequences))
     # "possibly lost" is not counted here: libtest's own main-thread channel context (48 bytes)
     # shows up as possibly lost; the C-host test (test_native_host.py) counts all three kinds.

@@ -2,8 +2,6 @@
 crate and through `fmi-rs` (importers/tests/closed_loop.rs, all four plant/controller
 combinations) gives bitwise the trajectory of the fmpy master for the same seed and step."""
 
-import os
-import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -12,24 +10,25 @@ import pytest
 from odin_fmu import master
 
 ROOT = Path(__file__).resolve().parents[2]
+# scripts/test runs importers/tests/closed_loop.rs with ODIN_TRAJECTORY_DIR set to this directory
+# (its Rust test phase, before pytest: pytest never calls cargo).
+TRAJECTORIES = ROOT / "target" / "test-artifacts" / "importer-trajectories"
+RUN = ("ODIN_TRAJECTORY_DIR=target/test-artifacts/importer-trajectories ODIN_REQUIRE_CONTROLLER=1 "
+       "cargo test --locked --workspace --test closed_loop")
 
 
 @pytest.fixture(scope="module")
-def rust_runs(fmus, tmp_path_factory):
-    out = tmp_path_factory.mktemp("importers")
-    env = dict(os.environ, ODIN_TRAJECTORY_DIR=str(out), ODIN_REQUIRE_CONTROLLER="1")
-    env["ODIN_DIST"] = str(Path(fmus[0]).parent)
-    r = subprocess.run(
-        # --workspace, as in scripts/test's nextest run: the same features, so its build is
-        # reused (`-p importers` alone resolves other features and rebuilt for 92 s in CI).
-        ["cargo", "test", "-q", "--locked", "--workspace", "--test", "closed_loop"],
-        cwd=ROOT,
-        env=env,
-        capture_output=True,
-        text=True,
-    )
-    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
-    return out
+def rust_runs(fmus):
+    files = sorted(TRAJECTORIES.glob("closed_loop*_fmi*.csv"))
+    if not files:
+        pytest.fail(f"no trajectories of the Rust importers in {TRAJECTORIES}: scripts/test writes "
+                    f"them before pytest (or: {RUN})", pytrace=False)
+    built = min(Path(f).stat().st_mtime for f in fmus)
+    old = [f.name for f in files if f.stat().st_mtime < built]
+    if old:
+        pytest.fail(f"{', '.join(old)} in {TRAJECTORIES} are older than the FMUs: rerun scripts/test "
+                    f"(or: {RUN})", pytrace=False)
+    return TRAJECTORIES
 
 
 def load(path):
