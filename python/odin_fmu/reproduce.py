@@ -62,6 +62,7 @@ import numpy as np
 from . import claims, paths, presets, sweep
 from .figures import fig_compare, fig_errors, fig_thrust
 from .master import CASES, METHODS, CoSim
+from .report import write_report
 from .tables import LABEL, aggregate, markdown, ratio_rows, summary_rows, write_csv
 
 __all__ = ["PRESETS", "add_arguments", "aggregate", "main", "make_runs", "markdown", "reproduce",
@@ -300,6 +301,7 @@ def reproduce(a: argparse.Namespace) -> int:
                 python=sys.version.split()[0], numpy=np.__version__, fmpy=fmpy.__version__,
                 machine=f"{platform.platform()}, {os.cpu_count()} CPUs")
     (a.out / "run_info.json").write_text(json.dumps(info, indent=2, default=str))
+    write_report(a.out)  # report.html beside tables.md, from the folder's .md, figures, run_info
     print(f"wrote {a.out} ({len(rows)} runs, {info['wall_s']:.1f} s)")
     return 0
 
