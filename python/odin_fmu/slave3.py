@@ -16,6 +16,18 @@ value-reference array, made once). The stepping loop's ports (`Slave3.port`) ski
 translation where a value-reference array covers whole FMI 3.0 variables in order, as the
 master's do: the FMU then reads and writes the master's records itself, and the Boolean records
 hold fmi3Boolean bytes. The FMI 3.0 logger is not variadic: the message is the message.
+
+Logging. FMI 3.0 (section 2.3.1) has the FMU call `logMessage` only while logging is on:
+instantiated with `loggingOn = fmi3False`, a conforming FMU reports an error by its status
+alone, and the error we raise would have no words of the FMU's. So Slave3 always instantiates
+with `loggingOn = fmi3True`; with `logging_on=False` (the default) it then asks for the
+categories of warnings and errors only (`ERROR_CATEGORIES`, those of them the model
+description declares): `fmi3SetDebugLogging(fmi3False, 0, NULL)` switches every category off,
+`fmi3SetDebugLogging(fmi3True, n, those)` switches those on, after instantiation and after
+every `fmi3Reset` (which restores the instantiation's categories). The calls' own trace
+messages (status OK) are dropped from `log`. `logging_on=True` keeps every category the FMU
+turns on at instantiation. The FMI 2.0 `Slave` is unchanged: FMI 2.0 lets an FMU log errors
+with logging off, which ours do.
 """
 
 from __future__ import annotations
@@ -34,6 +46,9 @@ from .slave import _UNTYPED, STATUS, CoSimError, Port, Slave, _extract, _typed, 
 _TYPES = {"Float64": "Real", "Int32": "Integer", "Boolean": "Boolean", "String": "String"}
 _C = {"Float64": ctypes.c_double, "Int32": ctypes.c_int32, "Boolean": ctypes.c_bool}
 _PORTS = {"get_real": "fmi3GetFloat64", "set_real": "fmi3SetFloat64", "get_bool": "fmi3GetBoolean"}
+ERROR_CATEGORIES = ("logStatusWarning", "logStatusError", "logStatusFatal")
+"""The log categories of warnings and errors (fatal ones included) that Slave3 asks for when
+`logging_on` is False."""
 
 
 @dataclass
@@ -113,7 +128,12 @@ class Slave3(Slave):
             modelIdentifier=self.md.coSimulation.modelIdentifier,
             instanceName=self.instance_name,
         )
-        self.fmu.instantiate(loggingOn=self.logging_on, logMessage=self._logger)
+        # logging on always (FMI 3.0: else the FMU may never say why a call failed); the
+        # categories are narrowed to warnings and errors below unless all were asked for
+        self._categories = [c.name for c in self.md.logCategories if c.name in ERROR_CATEGORIES]
+        self.fmu.instantiate(loggingOn=self.logging_on or bool(self._categories),
+                             logMessage=self._logger)
+        self._set_categories()
         dll = self.fmu.dll
         self.c = self.fmu.component
         proto = ctypes.CFUNCTYPE(
@@ -253,9 +273,25 @@ class Slave3(Slave):
             raise CoSimError(f"{self.md.modelName}: {exc} with {params}: {self.last_messages()}") from exc
         self.state = "initialized"
 
+    def _set_categories(self, since: int | None = None) -> None:
+        """With `logging_on` False: only the warning and error categories the FMU declares
+        (`ERROR_CATEGORIES`), the others off. The OK messages logged from `log[since]` on
+        (default: from now on) are not kept."""
+        if self.logging_on or not self._categories:
+            return
+        n = len(self.log) if since is None else since
+        try:
+            self.fmu.setDebugLogging(False, [])  # no categories given: all of them, off
+            self.fmu.setDebugLogging(True, self._categories)
+        except FMICallException as exc:
+            raise CoSimError(f"{self.md.modelName}: {exc} asking for the log categories "
+                             f"{self._categories}: {self.last_messages()}") from exc
+        self.log[n:] = [e for e in self.log[n:] if e[0] != "OK"]
+
     def reset(self) -> None:
         self._plans.clear()
-        super().reset()
+        super().reset()  # clears the log, then fmi3Reset (or a new instance)
+        self._set_categories(since=0)  # fmi3Reset restores the instantiation's categories
 
     def outputs(self, types: tuple[str, ...]) -> list:
         return [e for e in self.elements if e.causality == "output" and e.type in types]

@@ -5,11 +5,17 @@ at fmi2ExitInitializationMode, src/controller/params.rs for the controller). Eac
 must appear in the CoSimError text with the parameter's name and value, whichever FMU wrote
 it, with logging on or off, with other instances (or fmpy's own simulate_fmu) created in
 between, and in a sweep's row for the run that failed.
+
+FMI 3.0 likewise, by the standard's rule that an FMU calls logMessage only while logging is
+on: the FMI 3.0 slave instantiates with logging on and asks for the warning and error
+categories only (odin_fmu.slave3), after instantiation and after every reset; what the FMU
+logs then is its warnings and errors, and a failing call raises with the FMU's own words.
 """
 import fmpy
+import fmpy.fmi3
 import pytest
 
-from odin_fmu import sweep
+from odin_fmu import slave3, sweep
 from odin_fmu.master import CoSim, CoSimError
 
 PLANT_BAD = {"saturation_neg": -1e4}
@@ -66,3 +72,62 @@ def test_sweep_row_carries_its_runs_message(fmus, scheduler):
     assert [bool(r["error"]) for r in rows] == [False, True, False, True, False]
     assert PLANT_MSG in rows[1]["error"] and "saturation_neg" not in rows[3]["error"]
     assert CTRL_MSG in rows[3]["error"] and "k1" not in rows[1]["error"]
+
+
+# ---------------------------------------------------------------------------- FMI 3.0
+@pytest.mark.parametrize("logging_on", [False, True])
+@pytest.mark.parametrize("which", ["plant", "controller"])
+def test_fmi3_message_in_the_exception(dist, which, logging_on):
+    bad, msg, model = ((dict(plant_params=PLANT_BAD), PLANT_MSG, "OdinAuv") if which == "plant"
+                       else (dict(ctrl_params=CTRL_BAD), CTRL_MSG, "RegionTrackingController"))
+    with CoSim(dist=dist, fmi=3, logging_on=logging_on) as cs:
+        with pytest.raises(CoSimError) as exc:
+            cs.run(stop=0.1, **bad)
+        text = str(exc.value)
+        assert text.startswith(f"{model}: fmi3ExitInitializationMode failed"), text
+        assert msg in text and "(no log messages)" not in text
+        # the instance recovers through fmi3Reset, and the next failure is worded again
+        assert cs.run(stop=0.1).t[-1] == pytest.approx(0.1)
+        with pytest.raises(CoSimError, match=msg):
+            cs.run(stop=0.1, **bad)
+
+
+def test_fmi3_asks_for_warnings_and_errors_only(dist, monkeypatch):
+    """Logging off: instantiated with loggingOn = true, then every category off and exactly
+    the declared warning and error categories on, again after each reset; the log then holds
+    no OK message (no call trace, no event), though a failure's message is there. Logging on:
+    no narrowing, and the trace of the calls is logged."""
+    calls = []
+    inst, dbg = fmpy.fmi3.FMU3Slave.instantiate, fmpy.fmi3.FMU3Slave.setDebugLogging
+
+    def instantiate(self, *a, **kw):
+        calls.append(("instantiate", kw.get("loggingOn")))
+        return inst(self, *a, **kw)
+
+    def set_debug_logging(self, on, categories):
+        calls.append(("setDebugLogging", on, list(categories)))
+        return dbg(self, on, categories)
+
+    monkeypatch.setattr(fmpy.fmi3.FMU3Slave, "instantiate", instantiate)
+    monkeypatch.setattr(fmpy.fmi3.FMU3Slave, "setDebugLogging", set_debug_logging)
+    narrowed = [("setDebugLogging", False, []),
+                ("setDebugLogging", True, ["logStatusWarning", "logStatusError", "logStatusFatal"])]
+    with CoSim(dist=dist, fmi=3) as cs:
+        assert calls == [("instantiate", True), *narrowed] * 2  # plant, controller
+        for s in (cs.plant, cs.ctrl):
+            declared = [c.name for c in s.md.logCategories]
+            assert "logCalls" in declared and "logEvents" in declared
+            assert s._categories == [c for c in declared if c in slave3.ERROR_CATEGORIES]
+        cs.run(stop=0.05)  # the first run: no reset
+        calls.clear()
+        cs.run(case=2, stop=0.5)
+        assert calls == narrowed * 2  # each reset restores the categories: asked again
+        assert all(e[0] != "OK" for s in (cs.plant, cs.ctrl) for e in s.log)
+        with pytest.raises(CoSimError, match=PLANT_MSG):
+            cs.run(stop=0.1, plant_params=PLANT_BAD)
+        assert cs.plant.log and all(e[1] in slave3.ERROR_CATEGORIES for e in cs.plant.log)
+    calls.clear()
+    with CoSim(dist=dist, fmi=3, logging_on=True) as cs:
+        assert calls == [("instantiate", True)] * 2
+        cs.run(stop=0.05)
+        assert any(e[0] == "OK" for e in cs.plant.log)  # the FMU's trace: every category on
