@@ -156,3 +156,72 @@ def test_task_exception_stops_the_sweep_and_closes_the_cluster(fmu_copy):
     while children() - before and time.monotonic() < deadline:
         time.sleep(0.1)
     assert not children() - before, "LocalCluster worker processes still alive"
+
+
+def test_worker_killed_mid_sweep_loses_nothing(fmu_copy, tmp_path):
+    """A LocalCluster of two worker processes; as soon as the store holds two runs, the worker
+    that is running one is SIGKILLed. The sweep still completes: Dask runs the lost run again
+    (on the other worker, or on the one its nanny restarts), every run is in the store
+    exactly once, and each is bitwise the run of an undisturbed sweep."""
+    import os
+    import signal
+    import sqlite3
+    import threading
+
+    from distributed import Client
+
+    plant, ctrl = fmu_copy
+    runs = sweep.make_runs(seeds=[1, 2, 3, 4, 5], methods=[1], cases=[1, 2], stop=60.0)
+    path = tmp_path / "sweep.sqlite"
+    killed: dict = {}
+
+    def n_stored():
+        try:
+            with sqlite3.connect(path, timeout=5) as db:
+                return db.execute("SELECT COUNT(*) FROM runs").fetchone()[0]
+        except sqlite3.OperationalError:
+            return 0
+
+    with sweep.client(None, n_workers=2) as dask:
+        pids = dask.run(os.getpid)  # worker address -> pid
+
+        def killer():
+            deadline = time.monotonic() + 120
+            while time.monotonic() < deadline and not killed:
+                if path.exists() and n_stored() >= 2:
+                    busy = [w for w, keys in dask.processing().items() if keys]
+                    if busy:
+                        killed.update(worker=busy[0], pid=pids[busy[0]], stored=n_stored(),
+                                      running=list(dask.processing()[busy[0]]))
+                        os.kill(pids[busy[0]], signal.SIGKILL)
+                        return
+                time.sleep(0.01)
+
+        t = threading.Thread(target=killer, daemon=True)
+        t.start()
+        info = {}
+        rows = sweep.sweep(runs, dask, plant_fmu=plant, ctrl_fmu=ctrl, digest=True,
+                           progress=False, frame=False, store=path, info=info)
+        t.join(5)
+        assert isinstance(dask, Client) and killed, "no worker was killed"
+        assert killed["running"] and killed["stored"] < len(runs)  # in the middle of the sweep
+        assert not psutil.pid_exists(killed["pid"]) or \
+            psutil.Process(killed["pid"]).status() == psutil.STATUS_ZOMBIE
+
+    assert info["n_computed"] == len(runs) and len(rows) == len(runs)
+    assert [r["error"] for r in rows] == [""] * len(runs)
+    with sqlite3.connect(path) as db:
+        keys = [k for (k,) in db.execute("SELECT key FROM runs")]
+    assert len(keys) == len(set(keys)) == len(runs)  # every run once
+    # an undisturbed sweep of the same runs (inline: bitwise the Dask one, see above)
+    ref = sweep.sweep(runs, "inline", plant_fmu=plant, ctrl_fmu=ctrl, digest=True,
+                      progress=False, frame=False)
+    for row, r in zip(rows, ref):
+        assert row["record_sha256"] == r["record_sha256"]
+        for k in metrics_keys(r):
+            assert bits(row[k]) == bits(r[k]), k
+
+
+def metrics_keys(row):
+    return [k for k in row if k not in sweep.RESERVED and k != "method_name"
+            and not isinstance(row[k], str)]
