@@ -167,7 +167,7 @@ SWEEP_ARGS = ["--seeds", "4", "--cases", "1", "2", "--methods", "1", "--stop", "
 N_SWEEP = 8
 
 
-def test_sweep_client_killed_then_resumed(fmu_dir, tmp_path):
+def test_sweep_client_killed_then_resumed(fmu_dir, tmp_path, monkeypatch):
     """SIGKILL the `odin-fmu sweep` process (client, scheduler and the LocalCluster's parent)
     after its third stored run; the same command again computes only the missing runs, keeps
     the stored ones untouched, and writes the undisturbed table."""
@@ -180,13 +180,10 @@ def test_sweep_client_killed_then_resumed(fmu_dir, tmp_path):
     assert len(set(s for _, s in before.values())) == 1
 
     # the same command again (in this process): the missing runs only
-    os.environ["ODIN_DIST"] = str(fmu_dir)
-    try:
-        assert sweep.main(SWEEP_ARGS + ["--workers", "2", "--out", str(out)]) == 0
-        ref_out = tmp_path / "undisturbed" / "sweep.parquet"
-        assert sweep.main(SWEEP_ARGS + ["--scheduler", "inline", "--out", str(ref_out)]) == 0
-    finally:
-        del os.environ["ODIN_DIST"]
+    monkeypatch.setenv("ODIN_DIST", str(fmu_dir))
+    assert sweep.main(SWEEP_ARGS + ["--workers", "2", "--out", str(out)]) == 0
+    ref_out = tmp_path / "undisturbed" / "sweep.parquet"
+    assert sweep.main(SWEEP_ARGS + ["--scheduler", "inline", "--out", str(ref_out)]) == 0
     info = json.loads(out.with_suffix(".json").read_text())
     assert (info["n_reused"], info["n_computed"]) == (k, N_SWEEP - k)
     after = snapshot(out.with_suffix(".sqlite"))
@@ -206,19 +203,16 @@ REPRO_ARGS = ["--seeds", "2", "--cases", "1", "--methods", "1", "2", "--stop", "
 N_REPRO = 4
 
 
-def test_reproduce_killed_then_resumed(fmu_dir, tmp_path):
+def test_reproduce_killed_then_resumed(fmu_dir, tmp_path, monkeypatch):
     out, ref = tmp_path / "killed", tmp_path / "undisturbed"
     cmd = [sys.executable, "-m", "odin_fmu", "reproduce", *REPRO_ARGS, "--out", str(out)]
     k = kill_when_stored(cmd, out / "runs.sqlite", 1, env_for(fmu_dir))
     assert 1 <= k < N_REPRO and not (out / "tables.md").exists()
     before = snapshot(out / "runs.sqlite")
 
-    os.environ["ODIN_DIST"] = str(fmu_dir)
-    try:
-        assert reproduce.main(REPRO_ARGS + ["--out", str(out)]) == 0
-        assert reproduce.main(REPRO_ARGS + ["--out", str(ref)]) == 0
-    finally:
-        del os.environ["ODIN_DIST"]
+    monkeypatch.setenv("ODIN_DIST", str(fmu_dir))
+    assert reproduce.main(REPRO_ARGS + ["--out", str(out)]) == 0
+    assert reproduce.main(REPRO_ARGS + ["--out", str(ref)]) == 0
     info = json.loads((out / "run_info.json").read_text())["sweep"]
     assert (info["n_reused"], info["n_computed"]) == (k, N_REPRO - k)
     after = snapshot(out / "runs.sqlite")
