@@ -92,6 +92,20 @@ def test_fmi3_message_in_the_exception(dist, which, logging_on):
             cs.run(stop=0.1, **bad)
 
 
+@pytest.mark.parametrize("logging_on", [False, True])
+@pytest.mark.parametrize("fmi", [2, 3])
+def test_step_failure_quotes_the_fmu(dist, fmi, logging_on):
+    """A DoStep the plant refuses (too many solver steps in one call) raises with the plant's
+    own sentence, in either standard, logging on or off."""
+    with CoSim(dist=dist, fmi=fmi, logging_on=logging_on) as cs:
+        with pytest.raises(CoSimError) as exc:
+            cs.run(stop=0.1, plant_params={"solver_step": 1e-9})
+    text = str(exc.value)
+    assert text.startswith(f"OdinAuv: fmi{fmi}DoStep returned Error at t = 0"), text
+    assert f"[Error] fmi{fmi}DoStep: a communication step of" in text
+    assert "solver_step" in text and exc.value.t == 0.0
+
+
 def test_fmi3_asks_for_warnings_and_errors_only(dist, monkeypatch):
     """Logging off: instantiated with loggingOn = true, then every category off and exactly
     the declared warning and error categories on, again after each reset; the log then holds
