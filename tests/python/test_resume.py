@@ -60,13 +60,15 @@ def snapshot(path) -> dict:
 def kill_when_stored(cmd, store_path, at_least, env, timeout=120.0) -> int:
     """Start `cmd` in a session of its own, SIGKILL it as soon as `store_path` holds
     `at_least` runs, kill what it left of its process group, and return the number stored."""
-    p = subprocess.Popen(cmd, env=env, start_new_session=True, stdout=subprocess.DEVNULL,
-                         stderr=subprocess.PIPE)
+    Path(store_path).parent.mkdir(parents=True, exist_ok=True)
+    log = Path(store_path).with_name("killed.log").open("w+")  # a file: a pipe could fill
+    p = subprocess.Popen(cmd, env=env, start_new_session=True, stdout=log, stderr=log)
     deadline = time.monotonic() + timeout
     try:
         while stored(store_path) < at_least:
             if p.poll() is not None:
-                pytest.fail(f"finished before the kill: {p.stderr.read().decode()[-2000:]}")
+                log.seek(0)
+                pytest.fail(f"finished before the kill: {log.read()[-2000:]}")
             if time.monotonic() > deadline:
                 pytest.fail("no run stored in time")
             time.sleep(0.01)
@@ -76,7 +78,7 @@ def kill_when_stored(cmd, store_path, at_least, env, timeout=120.0) -> int:
         if p.poll() is None:
             p.kill()
             p.wait(30)
-        p.stderr.close()
+        log.close()
         # the LocalCluster's worker processes exit when their parent dies; what is left of the
         # group we started (nothing, normally) is ended by its id
         deadline = time.monotonic() + 10
