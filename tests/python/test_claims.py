@@ -129,3 +129,20 @@ def test_write_puts_claims_md_and_csv_in_the_results_folder(tmp_path, capsys):
     assert "| claim |" in (tmp_path / "claims.md").read_text() and "| claim |" in md
     assert len((tmp_path / "claims.csv").read_text().splitlines()) == 1 + len(claims.evaluate(_rows()))
     assert "ordering claims all hold" in capsys.readouterr().out
+
+
+def test_reproduce_writes_and_prints_the_claims_table_from_its_runs(tmp_path, dist, capsys):
+    from odin_fmu import reproduce
+    out = tmp_path / "out"
+    assert reproduce.main(["--seeds", "2", "--stop", "2", "--methods", "1", "2", "3", "--no-build",
+                           "--no-figures", "--scheduler", "inline", "--out", str(out)]) == 0
+    printed = capsys.readouterr().out
+    tables, table = (out / "tables.md").read_text(), (out / "claims.md").read_text()
+    assert "## The paper's claims against ours" in tables and "| claim |" in table
+    assert "| claim |" in printed and "claims:" in printed
+    # the table's numbers are those of the runs: recompute one from runs.csv
+    from odin_fmu.identify import choose
+    rows = choose.read_runs(out)
+    c = _find(claims.evaluate(rows), "pct", 2, 3, "scis_total")
+    assert f"{c.ours[0]:,.2f} ± {c.ours[1]:,.2f} (n=2)" in table
+    assert "-49.78 %" in table
