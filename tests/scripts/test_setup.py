@@ -35,8 +35,14 @@ def test_check_lists_what_the_quick_start_needs_and_passes_here():
     assert r.returncode == 0, r.stdout + r.stderr
     for name in BASE:
         assert status.get(name) == "ok", f"{name} not reported ok:\n{r.stdout}"
-    # The quick start needs no Debian package and no cross target.
+    # The quick start needs no Debian package and no cross target, and some Python pins only.
     assert not set(status) & {*debian_packages(), *TARGETS}, r.stdout
+    quick = int(re.search(r"all (\d+) pins hold \(the quick start's", r.stdout)[1])
+    every = sum(1 for line in (ROOT / "requirements.txt").read_text().splitlines()
+                if line.split("#")[0].strip())
+    assert 0 < quick < every
+    r, status = check("--python")
+    assert r.returncode == 0 and f"all {every} pins hold" in r.stdout, r.stdout
 
 
 def test_check_all_lists_every_requirement_and_passes_here():
