@@ -396,7 +396,7 @@ def sweep(runs: list[dict], scheduler=None, *, plant_fmu=None, ctrl_fmu=None,
                    run_cpu_sum_s=cpu, run_cpu_mean_s=cpu / len(done) if done else math.nan,
                    # busy share of the worker slots; and the rate if every slot had a free core
                    parallel_efficiency=busy / (wall * slots) if wall > 0 else math.nan,
-                   cpu_bound_runs_per_s=slots * len(rows) / cpu if cpu > 0 else math.nan,
+                   cpu_bound_runs_per_s=slots * len(done) / cpu if cpu > 0 else math.nan,
                    n_failed=sum(1 for r in rows if r["error"]),
                    instances=len({r["worker"] for r in done}),
                    digest=digest, versions=_versions(), cpu_count=os.cpu_count(),
