@@ -69,7 +69,7 @@ def _cells(line: str) -> list[str]:
         line = line[1:]
     if line.endswith("|") and not line.endswith("\\|"):
         line = line[:-1]
-    return [c.strip() for c in re.split(r"(?<!\\)\|", line)]
+    return [c.strip().replace("\\|", "|") for c in re.split(r"(?<!\\)\|", line)]
 
 
 def _is_rule(line: str) -> bool:
@@ -112,7 +112,11 @@ def markdown_to_html(text: str, shift: int = 1) -> str:
             rows = []
             i += 2
             while i < len(lines) and "|" in lines[i] and lines[i].strip():
-                rows.append(_cells(lines[i]))
+                cells = _cells(lines[i])
+                if len(cells) > len(head) > 0:
+                    # An unescaped | inside the last cell (e.g. |e|): keep it there.
+                    cells = cells[:len(head) - 1] + ["|".join(cells[len(head) - 1:])]
+                rows.append(cells)
                 i += 1
             th = "".join(f"<th>{_inline(c)}</th>" for c in head)
             body = "".join("<tr>" + "".join(f"<td>{_inline(c)}</td>" for c in r) + "</tr>" for r in rows)

@@ -25,6 +25,7 @@ TABLES = """# Case 1: SCIS per thruster
 |---|---:|---:|---:|
 | proposed | 1.5e+03 +- 12 | 9876 | 9.1e+03 |
 | R28 `a<b>` | 2 | 3 | 4 |
+| R31 | 5 | 6 | max |e| < 1 |
 
 Funnel margin > 0 on *every* seed, **all** runs.
 
@@ -59,6 +60,7 @@ def test_the_page_is_self_contained_with_tables_figures_and_versions(tmp_path):
     assert text.index("Claims") < text.index("Case 1: SCIS per thruster")
     assert text.count("<table>") == 2 and "<td>1.5e+03 +- 12</td>" in text
     assert "<code>a&lt;b&gt;</code>" in text and "<b>" not in text
+    assert "<td>max|e|&lt; 1</td></tr>" in text  # a stray | stays in its cell
     assert "<em>every</em>" in text and "<strong>all</strong>" in text and "<li>two</li>" in text
     for fact in ("identified", "3 seeds, 1..3", "0.3.32", "2.4.6", "abab", "odin_fmu"):
         assert fact in text, fact
