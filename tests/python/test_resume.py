@@ -232,3 +232,19 @@ def read_csv(path) -> list[dict]:
     with path.open(newline="") as f:
         return [{k: v for k, v in r.items() if k != "wall_s"} for r in csv.DictReader(f)
                 if r.get("metric") != "wall_s"]
+
+
+def test_cli_resumes_by_default_and_no_resume_recomputes(fmu_dir, tmp_path, monkeypatch, capsys):
+    monkeypatch.setenv("ODIN_DIST", str(fmu_dir))
+    out, st = tmp_path / "s.csv", tmp_path / "elsewhere" / "store.sqlite"
+    args = ["--seeds", "2", "--cases", "1", "--methods", "1", "--stop", "1", "--scheduler",
+            "inline", "--out", str(out), "--store", str(st), "--no-build", "--no-progress"]
+    counts = []
+    for extra in ([], [], ["--no-resume"]):
+        assert sweep.main(args + extra) == 0
+        info = json.loads(out.with_suffix(".json").read_text())
+        counts.append((info["n_computed"], info["n_reused"]))
+        assert info["store"] == str(st) and len(pd.read_csv(out)) == 2
+    assert counts == [(2, 0), (0, 2), (2, 0)]
+    assert stored(st) == 2 and not out.with_suffix(".sqlite").exists()
+    assert "2 from " in capsys.readouterr().out
