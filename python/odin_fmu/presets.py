@@ -2,8 +2,10 @@
 
 A preset is `{"OdinAuv": {name: value, ...}, "RegionTrackingController": {name: value, ...}}`
 with the FMUs' own variable names: the values that differ from the FMUs' defaults, for
-Case 1 (the controller's defaults). `s1` is empty: the defaults themselves. `identified` is
-written by `odin-fmu identify` (docs/identification.md). Any FMI tool can apply the
+Case 1 (the controller's defaults). `s1` is empty: the defaults themselves. `identified` (the
+quickstart's default) is the preset chosen by the study of docs/identification.md: the best fit
+to Table 1 among the points that keep every stated setting and every ordering claim. Every
+shipped preset keeps every setting the paper states (`odin_fmu.identify.settings`, tested). Any FMI tool can apply the
 same values from `presets/NAME_OdinAuv.ssv` and `presets/NAME_RegionTrackingController.ssv`
 (SSP 1.0 parameter values, written by `write`).
 

@@ -14,7 +14,7 @@ import pytest
 from fmpy import read_model_description
 
 from odin_fmu import paper, presets
-from odin_fmu.identify import objective, profile, screen, space, study
+from odin_fmu.identify import objective, profile, screen, settings, space, study
 
 ENV = {**os.environ, "PYTHONUNBUFFERED": "1"}
 
@@ -48,10 +48,10 @@ def test_every_range_holds_its_s1_value_and_out_of_range_is_refused():
 
 
 def test_readings_map_to_the_parameters_they_name():
-    p = space.to_params({"current_phase_unit": "rad", "noise_channels": "vertical",
+    p = space.to_params({"current_phase_unit": "rad", "noise_channels": "xyz+velocity",
                          "w_minus_b": 10.0, "damping_quadratic": 2.0, "observer_l": 3.0})
     assert p["plant"]["current_phase_variance"] == pytest.approx(50.0 * (180 / math.pi) ** 2)
-    assert p["plant"]["noise_channels"] == 4 + 8 + 16 + 256 + 512 + 1024
+    assert p["plant"]["noise_channels"] == 4039  # x, y, z (bits 0-2) and all of nu (bits 6-11)
     assert p["plant"]["B"] == p["ctrl"]["B"] == pytest.approx(125.0 * 9.81 - 10.0)
     assert p["plant"]["X_uu"] == p["ctrl"]["X_uu"] == -304.0  # the nominal model matches
     assert p["ctrl"]["observer_L"] == 3.0 and "observer_L" not in p["plant"]
@@ -92,7 +92,7 @@ def test_preset_files_agree_and_the_ssv_passes_the_ssp_schema(tmp_path, dist):
 
     from lxml import etree
     ssp_read = importlib.import_module("odin_fmu.ssp.read")
-    pts = space.to_params({"damping_linear": 1.5, "noise_channels": "pose", "observer_l": 1.0})
+    pts = space.to_params({"damping_linear": 1.5, "noise_channels": "pose+uvw", "observer_l": 1.0})
     files = presets.write("trial", pts["plant"], pts["ctrl"], "test preset", tmp_path, dist)
     data = json.loads((tmp_path / "trial.json").read_text())
     assert set(data) == {"OdinAuv", "RegionTrackingController"}
@@ -212,3 +212,115 @@ def test_a_study_refuses_another_set_of_factors(tmp_path):
     study.open_study(db, "x", ["current_psi0"])
     with pytest.raises(ValueError, match="searches"):
         study.open_study(db, "x", ["observer_l"])
+
+
+# ---------------------------------------------------------------- the settings table
+def test_the_four_noise_readings_are_the_masks_of_the_plants_bit_layout():
+    """bit i-1 for eta[i] (x, y, z, phi, theta, psi), bit i+5 for nu[i] (docs/model.md)."""
+    assert settings.NOISE_READINGS == {"pose+velocity": 4095, "xyz+velocity": 4039,
+                                       "pose+uvw": 511, "xyz+uvw": 455}
+    assert space.FACTORS["noise_channels"].choices == tuple(settings.NOISE_READINGS)
+    for mask in settings.NOISE_READINGS.values():  # noise on both the position and the velocity
+        assert mask & 0b111 == 0b111 and mask & (0b111 << 6) == 0b111 << 6
+
+
+@pytest.mark.parametrize("argv, where", [
+    (["--factors", "k1", "current_mu"], "Section 4.2 (1), (2)"),
+    (["--factors", "r5"], "Section 4.2 (1): r5 = 1"),
+    (["--fix", "noise_eta_variance=0.1"], "Section 4.1 (4)"),
+    (["--factors", "fault_k_final"], "Section 4.1 (5)"),
+])
+def test_identify_refuses_a_stated_factor_naming_the_papers_place(argv, where, tmp_path):
+    from odin_fmu.identify import cli
+    with pytest.raises(SystemExit, match="is stated by the paper") as e:
+        cli.main(["--stages", "refine", "--out", str(tmp_path), *argv])
+    assert where in str(e.value)
+    assert not (tmp_path / "study.db").exists()  # refused before anything ran
+
+
+def test_identify_refuses_a_free_noise_mask():
+    with pytest.raises(ValueError, match="noise_channels"):
+        space.to_params({"noise_channels": "velocity"})
+    assert settings.preset_violations({"noise_channels": 4032}, {})
+    assert "Section 4.1 (4)" in settings.preset_violations({"noise_channels": 4032}, {})[0]
+    assert not settings.preset_violations({"noise_channels": 4039}, {})
+
+
+def test_every_factor_is_an_open_setting_or_ours_and_no_stated_parameter_is_a_factor():
+    by_factor = {s.factor: s for s in settings.SETTINGS_LIST if s.factor}
+    for f in space.FACTOR_LIST:
+        s = by_factor.get(f.name) or next(
+            (s for s in settings.SETTINGS_LIST if set(space.to_params({f.name: f.default})["plant"])
+             & set(s.parameters)), None)
+        assert s is not None, f"factor {f.name} has no row in the settings table"
+        assert s.status in ("open", "ours"), (f.name, s.name)
+        assert settings.stated_setting(f.name) is None
+    # every value of every factor keeps the stated settings
+    for f in space.FACTOR_LIST:
+        for x in (0.0, 0.5, 1.0):
+            params = space.to_params({f.name: f.from_unit(x)})
+            assert not settings.preset_violations(params["plant"], params["ctrl"]), f.name
+
+
+def test_every_shipped_preset_keeps_every_stated_setting():
+    names = presets.names()
+    assert "identified" in names
+    for name in names:
+        p = presets.load(name)
+        assert settings.preset_violations(p.plant, p.ctrl) == [], name
+        mask = p.plant.get("noise_channels", 4095)
+        assert mask in settings.NOISE_READINGS.values(), (name, mask)
+        assert p.plant.get("noise_enabled", True) and p.plant.get("current_enabled", True)
+        assert p.plant.get("fault_enabled", True), name
+
+
+def test_the_fmus_defaults_are_the_stated_values(fmus):
+    """The FMUs' start values of every stated parameter are the paper's (Case 1; r5 its
+    documented departure), so a preset that leaves them alone keeps them."""
+    starts = {}
+    for f in fmus:
+        starts.update(_starts(f))
+    for name, (value, where) in settings.STATED_PARAMETERS.items():
+        assert name in starts, name
+        got = starts[name]
+        if isinstance(value, bool):
+            assert str(got).lower() == str(value).lower(), (name, where)
+        else:
+            assert float(got) == pytest.approx(float(value), rel=1e-9), (name, where)
+
+
+def test_docs_carry_the_settings_table_verbatim():
+    from odin_fmu import paths
+    doc = (paths.repo_root() / "docs" / "identification.md").read_text()
+    assert settings.markdown() in doc, "docs/identification.md: regenerate the settings table"
+    assert space.markdown_table() in doc, "docs/identification.md: regenerate the factor table"
+
+
+def test_the_shipped_identified_preset_and_its_ssv_files_agree():
+    p = presets.load("identified")
+    d = presets.preset_dir()
+    assert presets.read_ssv(d / "identified_OdinAuv.ssv") == p.plant
+    assert presets.read_ssv(d / "identified_RegionTrackingController.ssv") == p.ctrl
+    # the chosen reading of Section 4.1 (4): position = x, y, z, velocity = all six components
+    assert p.plant["noise_channels"] == settings.NOISE_READINGS["xyz+velocity"]
+    assert p.plant["B"] == p.ctrl["B"]  # the nominal model matches the plant
+
+
+def test_pareto_front_and_score_of_synthetic_runs():
+    from odin_fmu.identify import pareto
+    assert pareto.pareto_front([(1, 3), (2, 2), (3, 1), (2.5, 2.5), (1, 3.5)]) == [0, 1, 2]
+
+    def run(method, seed, scale, sscs_scale=1.0):
+        r = paper.row(1, method)
+        row = {f"scis_T{i + 1}": v * scale for i, v in enumerate(r.scis)}
+        row.update(case=1, method=method, seed=seed, error="", scis_total=r.scis_total * scale,
+                   sscs=r.sscs * scale * sscs_scale, funnel_margin=0.5, funnel_margin_true=0.5)
+        return row
+    exact = pareto.score([run(m, s, 1.0) for m in (1, 2, 3) for s in (1, 2)])
+    assert exact["proposed"] == pytest.approx(0.0, abs=1e-12)
+    assert exact["joint"] == pytest.approx(0.0, abs=1e-12)
+    assert exact["ordering"]
+    # R28 with a quarter of its SSCS: below the proposed method's, an ordering claim fails
+    off = pareto.score([run(m, s, 1.0, 0.25 if m == 2 else 1.0) for m in (1, 2, 3) for s in (1, 2)])
+    assert not off["ordering"] and off["proposed"] == pytest.approx(0.0, abs=1e-12)
+    assert off["joint"] == pytest.approx(math.sqrt((math.log(0.25) ** 2 / 9) / 3))
