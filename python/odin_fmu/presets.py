@@ -5,9 +5,9 @@ with the FMUs' own variable names: the values that differ from the FMUs' default
 Case 1 (the controller's defaults). `s1` is empty: the defaults themselves. `identified` (the
 quickstart's default) is the preset chosen by the study of docs/identification.md: the best fit
 to Table 1 among the points that keep every stated setting and every ordering claim. Every
-shipped preset keeps every setting the paper states (`odin_fmu.identify.settings`, tested). Any FMI tool can apply the
-same values from `presets/NAME_OdinAuv.ssv` and `presets/NAME_RegionTrackingController.ssv`
-(SSP 1.0 parameter values, written by `write`).
+shipped preset keeps every setting the paper states (`odin_fmu.identify.settings`, tested).
+Any FMI tool can apply the same values from `presets/NAME_OdinAuv.ssv` and
+`presets/NAME_RegionTrackingController.ssv` (SSP 1.0 parameter values, written by `write`).
 
     from odin_fmu import presets
     p = presets.load("identified")
