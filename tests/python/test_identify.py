@@ -324,3 +324,22 @@ def test_pareto_front_and_score_of_synthetic_runs():
     off = pareto.score([run(m, s, 1.0, 0.25 if m == 2 else 1.0) for m in (1, 2, 3) for s in (1, 2)])
     assert not off["ordering"] and off["proposed"] == pytest.approx(0.0, abs=1e-12)
     assert off["joint"] == pytest.approx(math.sqrt((math.log(0.25) ** 2 / 9) / 3))
+
+
+def test_sources_table_reads_reproduce_outputs(tmp_path):
+    from odin_fmu import tables
+    from odin_fmu.identify import sources
+    for name, scale in (("noise", 2.0), ("none", 0.5)):
+        rows = []
+        for m in (1, 2, 3):
+            r = paper.row(1, m)
+            for seed in (1, 2):
+                row = dict(case=1, method=m, seed=seed, wall_s=1.0, error="",
+                           **{f"scis_T{i + 1}": v * scale for i, v in enumerate(r.scis)})
+                row.update(scis_total=r.scis_total * scale, sscs=r.sscs)
+                rows.append(row)
+        (tmp_path / name).mkdir()
+        tables.write_csv(tmp_path / name / "runs.csv", rows)
+    md = sources.table({"noise": tmp_path / "noise", "none": tmp_path / "none"})
+    assert "| proposed | noise | 5,092 | 2,488 |" in md and "| proposed | none | 1,273 |" in md
+    assert "| R31 | paper, Table 1 | 6,737 |" in md and "| 29,242 | 1.93 |" in md
