@@ -262,6 +262,11 @@ def _ours(c: Claim) -> str:
     return f"{_num(mean, d)} ± {_num(half, d)} (n={n})" if np.isfinite(half) else f"{_num(mean, d)} (n={n})"
 
 
+def _cell(text: str) -> str:
+    """Text for a Markdown table cell: a literal | escaped (|e| in a criterion)."""
+    return text.replace("|", "\\|")
+
+
 def markdown(claims: list[Claim], title="The paper's claims against ours") -> str:
     """The claims table (Markdown), then the paper's inconsistencies."""
     n_hold = sum(c.holds for c in claims)
@@ -283,8 +288,8 @@ def markdown(claims: list[Claim], title="The paper's claims against ours") -> st
         paper_cell = "–" if c.paper is None else f"{_num(c.paper)}{unit}"
         text_cell = "–" if c.text is None else f"{_num(c.text)}{unit}"
         ours_cell = _ours(c) + ("" if c.ours[2] == 0 or c.unit in ("seeds", "m") else unit)
-        L.append(f"| {c.group} | {c.label} | {c.where} | {paper_cell} | {text_cell} | {ours_cell} | "
-                 f"**{c.verdict}** | {c.criterion} |")
+        L.append(f"| {_cell(c.group)} | {_cell(c.label)} | {c.where} | {paper_cell} | {text_cell} | "
+                 f"{ours_cell} | **{c.verdict}** | {_cell(c.criterion)} |")
     L += ["", "### Where the paper disagrees with itself", ""]
     L += [f"- {s}" for s in inconsistencies()]
     return "\n".join(L) + "\n"

@@ -146,3 +146,12 @@ def test_reproduce_writes_and_prints_the_claims_table_from_its_runs(tmp_path, di
     c = _find(claims.evaluate(rows), "pct", 2, 3, "scis_total")
     assert f"{c.ours[0]:,.2f} ± {c.ours[1]:,.2f} (n=2)" in table
     assert "-49.78 %" in table
+
+
+def test_every_row_of_the_claims_table_has_eight_cells():
+    md = claims.markdown(claims.evaluate(_rows()))
+    table = [line for line in md.splitlines() if line.startswith("| ")]
+    for line in table:
+        cells = line.replace("\\|", "").strip("|").split("|")
+        assert len(cells) == 8, line
+    assert "max \\|e\\|/rho < 1" in md
