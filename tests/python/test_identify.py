@@ -250,8 +250,8 @@ def test_every_factor_is_an_open_setting_or_ours_and_no_stated_parameter_is_a_fa
     by_factor = {s.factor: s for s in settings.SETTINGS_LIST if s.factor}
     for f in space.FACTOR_LIST:
         s = by_factor.get(f.name) or next(
-            (s for s in settings.SETTINGS_LIST if set(space.to_params({f.name: f.default})["plant"])
-             & set(s.parameters)), None)
+            (s for s in settings.SETTINGS_LIST if {k for side in space.to_params({f.name: f.default}).values()
+                                                  for k in side} & set(s.parameters)), None)
         assert s is not None, f"factor {f.name} has no row in the settings table"
         assert s.status in ("open", "ours"), (f.name, s.name)
         assert settings.stated_setting(f.name) is None

@@ -150,7 +150,8 @@ SETTINGS_LIST = (
       "1, 1, 1, 0.01", ("delta", "a1", "b1", "epsilon_r")),
     S("R28 and R31 constants", "ours", "Section 4.2 (refs. 28, 31, reconstructed)",
       "the comparison laws are cited, not given", "adapt_omega = k2/2, adapt_sigma = 0.01 "
-      "(docs/controller.md)", ("adapt_omega", "adapt_sigma")),
+      "(docs/controller.md); searched in [0.5, 9] and [0.001, 1]", ("adapt_omega", "adapt_sigma"),
+      factor="adapt_omega"),
     S("numerics", "ours", "not stated", "no discretisation given",
       "RK4 1 ms plant, 1 ms controller inner step, 10 ms communication", ("solver_step", "inner_step")),
 )

@@ -124,6 +124,12 @@ FACTOR_LIST = (
     # -- the disturbance observer (ours: the paper's ref. 48 was not found)
     _F("observer_l", "observer", "log", 2.0,
        "gain L of the substitute observer; 0.5 to 8 1/s around S1's 2", 0.5, 8.0),
+    # -- the reconstructed R28's unstated constants (ours; docs/controller.md)
+    _F("adapt_omega", "comparison", "log", 1.5,
+       "R28's adaptation loop frequency, 1/s (gain omega^2); around k2/2 = 1.5, a factor 3 "
+       "down and 6 up", 0.5, 9.0),
+    _F("adapt_sigma", "comparison", "log", 0.01,
+       "R28's sigma-modification, s; 0.001 to 1 around 0.01", 0.001, 1.0),
 )
 FACTORS = {f.name: f for f in FACTOR_LIST}
 
@@ -165,10 +171,13 @@ _PARAMETERS = {
     "z_g": _named("z_g"),
     "w_minus_b": lambda v: {"B": S1_MASS * S1_G - v},
     "observer_l": _named("observer_L"),
+    "adapt_omega": _named("adapt_omega"),
+    "adapt_sigma": _named("adapt_sigma"),
 }
 """Factor -> the FMU parameters of its value."""
 
-_FMUS = {"noise": ("plant",), "current": ("plant",), "vehicle": ("plant", "ctrl"), "observer": ("ctrl",)}
+_FMUS = {"noise": ("plant",), "current": ("plant",), "vehicle": ("plant", "ctrl"), "observer": ("ctrl",),
+         "comparison": ("ctrl",)}
 """A factor's group -> the FMUs its parameters are set on (both carry the vehicle's model)."""
 
 
