@@ -47,6 +47,12 @@ RULES = [
     ("tests/python/test_outside_importers.py", "ecos", ["libtbb"]),
     ("tests/python/test_report.py", "chromium", ["chromium"]),
     ("tests/scripts/test_setup.py", "_all", ["toolchain"]),
+    # 15 s or more in the full run (pytest --durations, 2 cores shared with other work)
+    ("tests/python/test_identify.py", "killed_study_resumes", ["slow"]),
+    ("tests/python/test_cosim.py", "test_reproduce_cli_quick", ["slow"]),
+    ("tests/python/test_resume.py", "killed_then_resumed", ["slow"]),
+    ("tests/python/test_gain_study.py", "test_tiny_grid", ["slow"]),
+    ("tests/python/test_sweep.py", "worker_killed", ["slow"]),
 ]
 
 
