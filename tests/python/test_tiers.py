@@ -42,8 +42,9 @@ def test_markers_come_from_the_rules_and_quick_leaves_out_the_tools_and_rebuilds
     assert all({"qemu", "toolchain"} <= m for m in having("tests/native/test_fmi3_hosts.py", "qemu"))
     assert all("xmllint" in m for m in having("tests/fmu/test_package.py", "xsd"))
     assert all("chromium" in m for m in having("tests/python/test_report.py", "chromium"))
-    assert having("tests/python/test_cosim.py") and not any(
-        m & {"slow", "rebuild", "toolchain"} for m in having("tests/python/test_cosim.py"))
+    assert having("tests/python/test_metrics.py") and not any(
+        m & {"slow", "rebuild", "toolchain"} for m in having("tests/python/test_metrics.py"))
+    assert all("slow" in m for m in having("tests/python/test_cosim.py", "reproduce_cli_quick"))
     # quick = every test without those three markers, and nothing else
     assert set(quick) == {k for k, m in marks.items() if not m & {"slow", "rebuild", "toolchain"}}
     assert len(quick) < len(every)
