@@ -32,6 +32,12 @@ impl Rng {
         }
     }
 
+    /// Whether the generator can draw: xoshiro's all-zero state is a fixed point (it gives 0
+    /// for ever, and a normal draw never ends). No seed reaches it; a decoded state can.
+    pub fn can_draw(&self) -> bool {
+        self.s != [0; 4]
+    }
+
     /// The next 64 random bits.
     pub fn next_u64(&mut self) -> u64 {
         let s = &mut self.s;

@@ -49,7 +49,8 @@ impl Fmu {
                 token.as_ptr(),
                 null(),
                 0,
-                0,
+                // loggingOn: the tests read what the FMU logs (with it off, nothing is).
+                1,
                 0,
                 0,
                 null(),

@@ -1,12 +1,13 @@
 //! The `RegionTrackingController` FMU: the controller's variable table (names of
 //! `docs/interface.md`) and its model hooks.
-use super::{Controller, ControllerParams, Outputs};
+use super::{Controller, ControllerParams, ControllerState, Outputs};
 use crate::fmi::encoding::{decode, encode};
 use crate::fmi::params::{self, Param, boolean, integer, real};
 use crate::fmi::variables::{Store, VarTable, Variable};
 use crate::fmi::{HookResult, Model};
 use crate::marine::Vector6;
 use crate::marine::odin::{self, OdinParams};
+use serde::{Deserialize, Serialize};
 
 /// First value references of the blocks.
 #[derive(Clone, Copy, Debug)]
@@ -183,8 +184,60 @@ fn initial_violation(o: &Outputs) -> Option<String> {
             .enumerate()
             .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))?;
     (e.abs() >= o.rho).then(|| {
-        format!("the first measurement is outside the funnel: |e[{}](0)| = {:.4} >= rho(0) = {:.4}; choose rho_init > |e(0)|", i + 1, e.abs(), o.rho)
+        format!("the first measurement is outside the funnel: |e[{}](0)| = {:e} >= rho(0) = {:e}; choose rho_init > |e(0)|", i + 1, e.abs(), o.rho)
     })
+}
+
+/// The controller's time-varying state as an FMU state holds it: [`ControllerState`] without
+/// the filters' gains and inner step, which are parameters (the variables carry them).
+#[derive(Serialize, Deserialize)]
+struct Saved {
+    filter1: [[f64; 6]; 2],
+    filter2: [[f64; 6]; 2],
+    comp_a: [f64; 6],
+    comp_b: [f64; 6],
+    observer: [[f64; 6]; 2],
+    c: [f64; 6],
+    alpha_prev: [f64; 6],
+    t_prev: f64,
+    adapt: [f64; 6],
+    seeded: bool,
+    constraint_violated: bool,
+}
+
+impl Saved {
+    fn of(s: &ControllerState) -> Self {
+        Self {
+            filter1: [s.filter1.x, s.filter1.w],
+            filter2: [s.filter2.x, s.filter2.w],
+            comp_a: s.comp_a,
+            comp_b: s.comp_b,
+            observer: [s.observer.s0, s.observer.s1],
+            c: s.c,
+            alpha_prev: s.alpha_prev,
+            t_prev: s.t_prev,
+            adapt: s.adapt,
+            seeded: s.seeded,
+            constraint_violated: s.constraint_violated,
+        }
+    }
+
+    /// The state with the filters' gains of `fresh` (the controller's own, from its parameters).
+    fn into_state(self, fresh: &ControllerState) -> ControllerState {
+        let mut s = *fresh;
+        [s.filter1.x, s.filter1.w] = self.filter1;
+        [s.filter2.x, s.filter2.w] = self.filter2;
+        [s.observer.s0, s.observer.s1] = self.observer;
+        s.comp_a = self.comp_a;
+        s.comp_b = self.comp_b;
+        s.c = self.c;
+        s.alpha_prev = self.alpha_prev;
+        s.t_prev = self.t_prev;
+        s.adapt = self.adapt;
+        s.seeded = self.seeded;
+        s.constraint_violated = self.constraint_violated;
+        s
+    }
 }
 
 /// The controller FMU's model.
@@ -237,13 +290,24 @@ impl Model for RegionTrackingController {
             o.tau_ac.as_slice(),
             o.d_hat.as_slice(),
         ];
-        if let Some(bad) = values
-            .iter()
-            .flat_map(|s| s.iter())
-            .find(|x| !x.is_finite())
-        {
+        const NAMES: [&str; 8] = [
+            "u", "eta_d", "e", "rho", "sigma_r", "tau_c", "tau_ac", "d_hat",
+        ];
+        let bad = NAMES.iter().zip(&values).find_map(|(name, s)| {
+            let (i, x) = s.iter().enumerate().find(|(_, x)| !x.is_finite())?;
+            Some((
+                if s.len() == 1 {
+                    name.to_string()
+                } else {
+                    format!("{name}[{}]", i + 1)
+                },
+                *x,
+            ))
+        });
+        if let Some((name, x)) = bad {
             return Err(format!(
-                "an output at t = {t} is {bad}; the outputs at the last good instant are kept"
+                "the output {name} at t = {t:e} is {x:e}; the outputs at the last good instant \
+                 are kept"
             ));
         }
         v.set_reals(l.u, o.u.as_slice());
@@ -275,11 +339,26 @@ impl Model for RegionTrackingController {
     }
 
     fn save(&self) -> Vec<u8> {
-        self.ctrl.as_ref().map(encode).unwrap_or_default()
+        self.ctrl
+            .as_ref()
+            .map(|c| encode(&Saved::of(c.state())))
+            .unwrap_or_default()
     }
 
-    fn restore(&mut self, bytes: &[u8]) -> Result<(), String> {
-        self.ctrl = Some(decode(bytes)?);
+    fn restore(&mut self, bytes: &[u8], t: f64) -> Result<(), String> {
+        let saved: Saved = decode(bytes)?;
+        let ctrl = self.ctrl()?;
+        let st = saved.into_state(ctrl.state());
+        if let Some((name, x)) = st.first_non_finite() {
+            return Err(format!("controller state {name} = {x:e} is not finite"));
+        }
+        if st.seeded && st.t_prev > t + 1e-9 * t.abs().max(1.0) {
+            return Err(format!(
+                "controller state t_prev = {:e} s is after the instance's time {t:e} s",
+                st.t_prev
+            ));
+        }
+        ctrl.restore_state(st);
         Ok(())
     }
 

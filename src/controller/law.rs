@@ -198,8 +198,12 @@ impl From<Controller> for ControllerSnapshot {
     }
 }
 
-fn finite(v: &[f64]) -> bool {
-    v.iter().all(|x| x.is_finite())
+/// The first element of the named vectors that is not finite, as (`name[i]`, value).
+fn first_non_finite(vs: &[(&str, &Vector6)]) -> Option<(String, f64)> {
+    vs.iter().find_map(|(name, v)| {
+        let (i, x) = v.iter().enumerate().find(|(_, x)| !x.is_finite())?;
+        Some((format!("{name}[{}]", i + 1), *x))
+    })
 }
 
 impl Controller {
@@ -272,6 +276,20 @@ impl Controller {
     /// paper's trajectory is evaluated inside). Checked for finiteness by [`Self::do_step`].
     pub fn set_reference(&mut self, eta_d: &Vector6, eta_d_dot: &Vector6, eta_d_ddot: &Vector6) {
         self.external = [*eta_d, *eta_d_dot, *eta_d_ddot];
+    }
+
+    /// Replaces the time-varying state (an FMU state restored): the filters' gains and inner
+    /// step are this controller's, from its parameters, whatever `st` carries.
+    pub fn restore_state(&mut self, mut st: ControllerState) {
+        let p = &self.params;
+        for (f, (r_a, r_b)) in [
+            (&mut st.filter1, (p.r3, p.r4)),
+            (&mut st.filter2, (p.r5, p.r6)),
+        ] {
+            (f.r_a, f.r_b, f.inner_step) = (r_a, r_b, p.inner_step);
+        }
+        self.state = st;
+        self.forget_evaluation();
     }
 
     /// Back to the unseeded start (FMI reset).
@@ -353,19 +371,27 @@ impl Controller {
     ) -> Result<Option<String>, String> {
         if !(t.is_finite() && h.is_finite() && h > 0.0) {
             return Err(format!(
-                "do_step: t = {t}, h = {h}: need finite t and h > 0"
+                "do_step: t = {t:e}, h = {h:e}: need finite t and h > 0"
             ));
         }
-        if !(finite(eta_meas.as_slice()) && finite(nu_meas.as_slice())) {
+        let inputs = [("eta_meas", eta_meas), ("nu_meas", nu_meas)];
+        if let Some((name, x)) = first_non_finite(&inputs) {
             return Err(format!(
-                "do_step at t = {t}: non-finite input eta = {eta_meas:?}, nu = {nu_meas:?}"
+                "do_step at t = {t:e}: input {name} = {x:e} is not finite"
             ));
         }
-        if self.params.reference == 2 && !self.external.iter().all(|x| finite(x.as_slice())) {
-            return Err(format!(
-                "do_step at t = {t}: non-finite reference input {:?}",
-                self.external
-            ));
+        let [pos, vel, acc] = &self.external;
+        let reference = [
+            ("eta_d_in", pos),
+            ("eta_d_dot_in", vel),
+            ("eta_d_ddot_in", acc),
+        ];
+        if self.params.reference == 2 {
+            if let Some((name, x)) = first_non_finite(&reference) {
+                return Err(format!(
+                    "do_step at t = {t:e}: reference input {name} = {x:e} is not finite"
+                ));
+            }
         }
         let hi = self.params.inner_step;
         crate::integrator::check_span(
@@ -376,7 +402,7 @@ impl Controller {
             hi,
             crate::integrator::MAX_STEPS_PER_CALL,
         )
-        .map_err(|e| format!("do_step at t = {t}: {e}"))?;
+        .map_err(|e| format!("do_step at t = {t:e}: {e}"))?;
         let n = ((h / hi) - 1e-9).ceil().max(1.0) as usize;
         // The first inner step's instant and step, as the loop below forms them.
         let (t0, dt0) = (t + 0.0 * hi, if n == 1 { t + h - t } else { hi });
@@ -416,14 +442,15 @@ impl Controller {
         }
         (st.alpha_prev, st.t_prev) = (alpha_t.into(), t);
         st.seeded = true;
-        if !st.is_finite() {
+        if let Some((name, x)) = st.first_non_finite() {
             return Err(format!(
-                "do_step at t = {t}: the controller's states became non-finite: {st:?}"
+                "do_step at t = {t:e}: the controller's state {name} became {x:e}; the state \
+                 at t = {t:e} is kept"
             ));
         }
         let warning = first.map(|(tk, i, e, rho)| {
             st.constraint_violated = true;
-            format!("the tracking error left the funnel at t = {tk:.4} s: axis {} e = {e:.4}, rho = {rho:.4}", i + 1)
+            format!("the tracking error left the funnel at t = {tk:e} s: axis {} e = {e:e}, rho = {rho:e}", i + 1)
         });
         self.state = st;
         self.forget_evaluation();

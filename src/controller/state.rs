@@ -76,6 +76,34 @@ impl ControllerState {
         }
     }
 
+    /// The first state element that is not finite, as (its name, its value): every
+    /// integrated state, the offsets `c` and the last `alpha` with its time.
+    pub fn first_non_finite(&self) -> Option<(String, f64)> {
+        let all: [(&str, &[f64]); 12] = [
+            ("filter1.x", &self.filter1.x),
+            ("filter1.w", &self.filter1.w),
+            ("filter2.x", &self.filter2.x),
+            ("filter2.w", &self.filter2.w),
+            ("comp_a", &self.comp_a),
+            ("comp_b", &self.comp_b),
+            ("observer.s0", &self.observer.s0),
+            ("observer.s1", &self.observer.s1),
+            ("adapt", &self.adapt),
+            ("c", &self.c),
+            ("alpha_prev", &self.alpha_prev),
+            ("t_prev", std::slice::from_ref(&self.t_prev)),
+        ];
+        all.iter().find_map(|(name, v)| {
+            let (i, x) = v.iter().enumerate().find(|(_, x)| !x.is_finite())?;
+            let name = if v.len() == 1 {
+                name.to_string()
+            } else {
+                format!("{name}[{}]", i + 1)
+            };
+            Some((name, *x))
+        })
+    }
+
     /// Every integrated state is finite.
     pub fn is_finite(&self) -> bool {
         let all = [

@@ -6,7 +6,7 @@
 
 use super::ModelInfo;
 use super::ffi::{self, slice, slice_mut, text};
-use super::instance::{CallResult, Dialect, Failure, Instance, Logger};
+use super::instance::{CallResult, Dialect, Failure, Instance, LogRules, Logger};
 use super::states::{Call, State};
 use super::types::*;
 use super::variables::Value;
@@ -21,6 +21,7 @@ static DIALECT: Dialect = Dialect {
     magic: INSTANCE_MAGIC,
     state_name: State::name,
     type_name: Value::type_name,
+    logging: LogRules::Fmi2,
 };
 
 /// The one guard of FMI 2.0: [`ffi::guarded`] with this layer's magic and state table.
@@ -120,12 +121,13 @@ pub unsafe fn instantiate(
         }
         // SAFETY: the host's callback struct; copied, as the standard requires.
         let functions = unsafe { *functions };
-        let name = unsafe { text(instance_name) }.unwrap_or_default();
+        let named = unsafe { ffi::instance_name(instance_name) };
+        let name = named.clone().unwrap_or_default();
         let fail = |msg: String| {
             log_without_instance(&functions, &name, &format!("fmi2Instantiate: {msg}"));
             std::ptr::null_mut()
         };
-        let info = match ffi::identify(models, &name, unsafe { text(guid) }, "GUID") {
+        let info = match ffi::identify(models, named, unsafe { text(guid) }, "GUID") {
             Ok(info) => info,
             Err(why) => return fail(why),
         };
@@ -457,14 +459,39 @@ pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> c_int {
     })
 }
 
-/// Status queries: only `fmi2LastSuccessfulTime` and `fmi2Terminated` have an answer.
+/// Status queries: only `fmi2LastSuccessfulTime` and `fmi2Terminated` have an answer; the
+/// other kinds give `fmi2Discard`, logged with the reason. The value pointer is checked first.
+fn no_status(function: &str, kind: c_int) -> CallResult {
+    Err(Failure {
+        status: Status::Discard,
+        message: format!(
+            "status kind {kind} is not provided: {function} answers {}",
+            match function {
+                "fmi2GetRealStatus" => "fmi2LastSuccessfulTime (2) only",
+                "fmi2GetBooleanStatus" => "fmi2Terminated (4) only",
+                _ =>
+                    "no kind (only fmi2GetRealStatus(fmi2LastSuccessfulTime) and \
+                       fmi2GetBooleanStatus(fmi2Terminated) are provided)",
+            }
+        ),
+    })
+}
+
+/// The value pointer of a status query: NULL is an error.
+fn status_value<T>(value: *mut T) -> Result<(), Failure> {
+    if value.is_null() {
+        Err(Failure::error("value is NULL"))
+    } else {
+        Ok(())
+    }
+}
+
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStatus(
-    c: Fmi2Component,
-    _kind: c_int,
-    _value: *mut c_int,
-) -> c_int {
-    guarded(c, Call::GetStatus, "fmi2GetStatus", |_| Ok(Status::Discard))
+pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, kind: c_int, value: *mut c_int) -> c_int {
+    guarded(c, Call::GetStatus, "fmi2GetStatus", |_| {
+        status_value(value)?;
+        no_status("fmi2GetStatus", kind)
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -474,11 +501,9 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     value: *mut f64,
 ) -> c_int {
     guarded(c, Call::GetStatus, "fmi2GetRealStatus", |inst| {
-        if value.is_null() {
-            return Err(Failure::error("value is NULL"));
-        }
+        status_value(value)?;
         if kind != FMI2_LAST_SUCCESSFUL_TIME {
-            return Ok(Status::Discard);
+            return no_status("fmi2GetRealStatus", kind);
         }
         unsafe { *value = inst.time() };
         Ok(Status::Ok)
@@ -488,11 +513,12 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetIntegerStatus(
     c: Fmi2Component,
-    _kind: c_int,
-    _value: *mut c_int,
+    kind: c_int,
+    value: *mut c_int,
 ) -> c_int {
     guarded(c, Call::GetStatus, "fmi2GetIntegerStatus", |_| {
-        Ok(Status::Discard)
+        status_value(value)?;
+        no_status("fmi2GetIntegerStatus", kind)
     })
 }
 
@@ -503,11 +529,9 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     value: *mut Fmi2Boolean,
 ) -> c_int {
     guarded(c, Call::GetStatus, "fmi2GetBooleanStatus", |_| {
-        if value.is_null() {
-            return Err(Failure::error("value is NULL"));
-        }
+        status_value(value)?;
         if kind != FMI2_TERMINATED {
-            return Ok(Status::Discard);
+            return no_status("fmi2GetBooleanStatus", kind);
         }
         unsafe { *value = FMI2_FALSE };
         Ok(Status::Ok)
@@ -517,10 +541,11 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetStringStatus(
     c: Fmi2Component,
-    _kind: c_int,
-    _value: *mut Fmi2String,
+    kind: c_int,
+    value: *mut Fmi2String,
 ) -> c_int {
     guarded(c, Call::GetStatus, "fmi2GetStringStatus", |_| {
-        Ok(Status::Discard)
+        status_value(value)?;
+        no_status("fmi2GetStringStatus", kind)
     })
 }

@@ -99,13 +99,11 @@ pub unsafe fn free_instance(
 /// `what` in the message).
 pub fn identify(
     models: &'static [ModelInfo],
-    name: &str,
+    name: Result<String, String>,
     token: Option<String>,
     what: &str,
 ) -> Result<&'static ModelInfo, String> {
-    if name.is_empty() {
-        return Err("instanceName is NULL or empty".into());
-    }
+    name?;
     let token = token.ok_or_else(|| format!("{what} is NULL"))?;
     models.iter().find(|m| m.guid == token).ok_or_else(|| {
         let served: Vec<String> = models
@@ -115,6 +113,30 @@ pub fn identify(
         format!(
             "unknown {what} {token}: this library serves {}",
             served.join(", ")
+        )
+    })
+}
+
+/// The `instanceName` argument of instantiate: an error says whether it is NULL, empty or
+/// not UTF-8 (with the position of the first bad byte).
+///
+/// # Safety
+/// `s` is NULL or NUL-terminated.
+pub unsafe fn instance_name(s: *const c_char) -> Result<String, String> {
+    if s.is_null() {
+        return Err("instanceName is NULL".into());
+    }
+    // SAFETY: a NUL-terminated string from the host.
+    let bytes = unsafe { CStr::from_ptr(s) }.to_bytes();
+    if bytes.is_empty() {
+        return Err("instanceName is empty".into());
+    }
+    std::str::from_utf8(bytes).map(str::to_owned).map_err(|e| {
+        format!(
+            "instanceName is not valid UTF-8: byte {} of {} (0x{:02x}) begins no UTF-8 character",
+            e.valid_up_to() + 1,
+            bytes.len(),
+            bytes[e.valid_up_to()]
         )
     })
 }

@@ -36,8 +36,11 @@ pub trait Model: Send {
     fn do_step(&mut self, v: &mut Store, t: f64, h: f64) -> HookResult;
     /// The time-varying state as bytes (FMU state serialization).
     fn save(&self) -> Vec<u8>;
-    /// Restores [`Model::save`]'s bytes; the model has been initialized from the same parameters.
-    fn restore(&mut self, bytes: &[u8]) -> Result<(), String>;
+    /// Restores [`Model::save`]'s bytes at the instance's time `t`; the model has been
+    /// initialized from the same parameters. The bytes are untrusted (a state read from a
+    /// file): every field is checked, an error names it and its value, and the model is left
+    /// unchanged.
+    fn restore(&mut self, bytes: &[u8], t: f64) -> Result<(), String>;
     /// A deep copy (in-memory FMU state).
     fn boxed_clone(&self) -> Box<dyn Model>;
 }

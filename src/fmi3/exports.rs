@@ -13,7 +13,7 @@ use super::states::{Call, State};
 use super::types::*;
 use crate::fmi::ModelInfo;
 use crate::fmi::ffi::{self, put, slice, slice_mut, text};
-use crate::fmi::instance::{CallResult, Dialect, Failure, Instance, Logger};
+use crate::fmi::instance::{CallResult, Dialect, Failure, Instance, LogRules, Logger};
 use crate::fmi::types::Status;
 use crate::fmi::variables::Value;
 use std::ffi::{CString, c_char, c_void};
@@ -38,6 +38,7 @@ static DIALECT: Dialect = Dialect {
     magic: INSTANCE_MAGIC,
     state_name: super::states::name_of,
     type_name,
+    logging: LogRules::Fmi3,
 };
 
 /// The one guard of FMI 3.0: [`ffi::guarded`] with this layer's magic and state table.
@@ -72,9 +73,10 @@ fn logger(env: *mut c_void, log: LogMessageCallback) -> Option<Logger> {
     }))
 }
 
-/// Logs an instantiation failure through the host's callback (there is no instance yet).
-fn refuse(env: *mut c_void, log: LogMessageCallback, message: &str) -> Fmi3Instance {
-    if let Some(logger) = logger(env, log) {
+/// Logs an instantiation failure through the host's callback (there is no instance yet), if
+/// the host asked for logging (`loggingOn`).
+fn refuse(env: *mut c_void, log: LogMessageCallback, on: bool, message: &str) -> Fmi3Instance {
+    if let Some(logger) = logger(env, log).filter(|_| on) {
         let msg = CString::new(message.replace('\0', " ")).unwrap_or_default();
         logger(c"", Status::Error, c"logStatusError", &msg);
     }
@@ -103,9 +105,12 @@ pub unsafe fn instantiate(
     _intermediate_update: *const c_void,
 ) -> Fmi3Instance {
     let made = catch_unwind(|| {
-        let fail = |msg: String| refuse(env, log, &format!("fmi3InstantiateCoSimulation: {msg}"));
-        let name = unsafe { text(instance_name) }.unwrap_or_default();
-        let info = match ffi::identify(models, &name, unsafe { text(token) }, "instantiationToken")
+        let on = logging_on != FMI3_FALSE;
+        let fail =
+            |msg: String| refuse(env, log, on, &format!("fmi3InstantiateCoSimulation: {msg}"));
+        let named = unsafe { ffi::instance_name(instance_name) };
+        let name = named.clone().unwrap_or_default();
+        let info = match ffi::identify(models, named, unsafe { text(token) }, "instantiationToken")
         {
             Ok(info) => info,
             Err(why) => return fail(why),
@@ -134,9 +139,14 @@ pub unsafe fn instantiate(
 }
 
 /// Model Exchange and Scheduled Execution are not provided: NULL, and the log says why.
-unsafe fn not_provided(function: &str, env: *mut c_void, log: LogMessageCallback) -> Fmi3Instance {
+unsafe fn not_provided(
+    function: &str,
+    env: *mut c_void,
+    log: LogMessageCallback,
+    on: bool,
+) -> Fmi3Instance {
     let why = format!("{function}: these FMUs provide Co-Simulation only");
-    catch_unwind(|| refuse(env, log, &why)).unwrap_or(std::ptr::null_mut())
+    catch_unwind(|| refuse(env, log, on, &why)).unwrap_or(std::ptr::null_mut())
 }
 
 /// `fmi3InstantiateModelExchange` and `fmi3InstantiateScheduledExecution`: the common
@@ -149,13 +159,13 @@ macro_rules! instantiate_not_provided {
             _token: Fmi3String,
             _resource_path: Fmi3String,
             _visible: Fmi3Boolean,
-            _logging_on: Fmi3Boolean,
+            logging_on: Fmi3Boolean,
             env: *mut c_void,
             log: LogMessageCallback,
             $($arg: $ty),*
         ) -> Fmi3Instance {
             $(let _ = $arg;)*
-            unsafe { not_provided(stringify!($name), env, log) }
+            unsafe { not_provided(stringify!($name), env, log, logging_on != FMI3_FALSE) }
         }
     )*};
 }
@@ -574,13 +584,23 @@ pub unsafe extern "C" fn fmi3DoStep(
     last_successful_time: *mut f64,
 ) -> Fmi3Status {
     guarded(c, Call::DoStep, "fmi3DoStep", |inst| unsafe {
+        // Every output pointer is checked before any is written: a NULL one leaves the others
+        // as they were.
+        let outputs = [
+            (event_handling_needed.is_null(), "eventHandlingNeeded"),
+            (terminate_simulation.is_null(), "terminateSimulation"),
+            (early_return.is_null(), "earlyReturn"),
+            (last_successful_time.is_null(), "lastSuccessfulTime"),
+        ];
+        if let Some((_, name)) = outputs.iter().find(|(null, _)| *null) {
+            return Err(Failure::error(format!("{name} is NULL; nothing was done")));
+        }
         put(event_handling_needed, FMI3_FALSE, "eventHandlingNeeded")?;
         put(terminate_simulation, FMI3_FALSE, "terminateSimulation")?;
         put(early_return, FMI3_FALSE, "earlyReturn")?;
-        put(last_successful_time, inst.time(), "lastSuccessfulTime")?;
-        let status = inst.do_step(t, h)?;
+        let status = inst.do_step(t, h);
         *last_successful_time = inst.time();
-        Ok(status)
+        status
     })
 }
 

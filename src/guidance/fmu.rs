@@ -1,6 +1,5 @@
 //! The `OdinGuidance` FMU: the paper's trajectory ([`Helix`]) as outputs, its three numbers as
 //! parameters (start values: the paper's).
-use crate::fmi::encoding::{decode, encode};
 use crate::fmi::params::{self, Param, real};
 use crate::fmi::variables::{Store, VarTable, Variable};
 use crate::fmi::{HookResult, Model};
@@ -100,7 +99,7 @@ impl Model for OdinGuidance {
         let acc = helix.ddot_at(t);
         if ![pos, vel, acc].iter().flatten().all(|x| x.is_finite()) {
             return Err(format!(
-                "the trajectory is not finite at t = {t} with radius = {:e}, omega = {:e}, \
+                "the trajectory is not finite at t = {t:e} with radius = {:e}, omega = {:e}, \
                  heave_rate = {:e}: the outputs are kept",
                 helix.radius, helix.omega, helix.heave_rate
             ));
@@ -118,18 +117,19 @@ impl Model for OdinGuidance {
     }
 
     fn save(&self) -> Vec<u8> {
-        // No state: the helix (from the parameters) is all there is to save.
-        encode(&self.helix.map(|h| [h.radius, h.omega, h.heave_rate]))
+        // No state: the helix comes from the parameters, which the variables carry.
+        Vec::new()
     }
 
-    fn restore(&mut self, bytes: &[u8]) -> Result<(), String> {
-        let saved: Option<[f64; 3]> = decode(bytes)?;
-        self.helix = saved.map(|[radius, omega, heave_rate]| Helix {
-            radius,
-            omega,
-            heave_rate,
-        });
-        Ok(())
+    fn restore(&mut self, bytes: &[u8], _t: f64) -> Result<(), String> {
+        if bytes.is_empty() {
+            Ok(())
+        } else {
+            Err(format!(
+                "corrupt model state: the guidance has no state, but the model part has {} bytes",
+                bytes.len()
+            ))
+        }
     }
 
     fn boxed_clone(&self) -> Box<dyn Model> {

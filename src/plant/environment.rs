@@ -234,6 +234,66 @@ impl Current {
     }
 }
 
+/// Checks a sample count `k` decoded from an FMU state against the time `t` of its plant
+/// (`what` names the process): not ahead of the sample that holds at `t`, and, when the
+/// process is on, no more than `max` samples behind it (the catch-up of the next call).
+fn check_samples(what: &str, k: u64, t: f64, h: f64, on: bool, max: f64) -> Result<(), String> {
+    let at = sample_index(t, h);
+    if k > at.saturating_add(1) {
+        return Err(format!(
+            "{what} sample index {k} is ahead of the sample {at} that holds at t = {t:e} s"
+        ));
+    }
+    if on && (at - k.min(at)) as f64 > max {
+        return Err(format!(
+            "{what} sample index {k} is more than {max:e} samples behind the sample {at} that \
+             holds at t = {t:e} s"
+        ));
+    }
+    Ok(())
+}
+
+impl Current {
+    /// Checks a state decoded from an FMU state at plant time `t` (`on`: the current is
+    /// enabled): a finite speed within `[0, v_max]`, a finite direction, a generator that can
+    /// draw, a sample count consistent with `t`.
+    pub fn check(&self, p: &CurrentParams, t: f64, on: bool, max: f64) -> Result<(), String> {
+        if !(self.v.is_finite() && (0.0..=p.v_max).contains(&self.v)) {
+            return Err(format!(
+                "current speed = {:e} m/s is not in [0, current_v_max = {:e}]",
+                self.v, p.v_max
+            ));
+        }
+        if !self.psi.is_finite() {
+            return Err(format!(
+                "current direction = {:e} rad is not finite",
+                self.psi
+            ));
+        }
+        if !self.rng.can_draw() {
+            return Err("the current's random generator is all zero: it cannot draw".into());
+        }
+        check_samples("current", self.k, t, p.sample_time, on, max)
+    }
+}
+
+impl Noise {
+    /// Checks a state decoded from an FMU state at plant time `t`, as [`Current::check`]:
+    /// finite filter states, a generator that can draw, a sample count consistent with `t`.
+    pub fn check(&self, p: &NoiseParams, t: f64, on: bool, max: f64) -> Result<(), String> {
+        if let Some((i, x)) = self.n.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+            return Err(format!(
+                "noise filter state n[{}] = {x:e} is not finite",
+                i + 1
+            ));
+        }
+        if !self.rng.can_draw() {
+            return Err("the noise's random generator is all zero: it cannot draw".into());
+        }
+        check_samples("noise", self.k, t, p.sample_time, on, max)
+    }
+}
+
 /// Low-pass filtered measurement noise on the 12 measured signals, `n[k+1] = a n[k] + (1 - a) w[k]`
 /// with `a = exp(-w_c h_n)` (exact discretisation of `w_c/(s + w_c)` under a held input), `n[0] = 0`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

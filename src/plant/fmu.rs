@@ -201,7 +201,7 @@ impl Model for OdinAuv {
         if sim.state().x.iter().any(|x| !x.is_finite()) {
             sim.set_state(before);
             return Err(format!(
-                "the state became non-finite between t = {t} and {}; the state at t = {t} is kept",
+                "the state became non-finite between t = {t:e} s and {:e} s; the state at t = {t:e} s is kept",
                 t + h
             ));
         }
@@ -216,9 +216,11 @@ impl Model for OdinAuv {
             .unwrap_or_default()
     }
 
-    fn restore(&mut self, bytes: &[u8]) -> Result<(), String> {
+    fn restore(&mut self, bytes: &[u8], t: f64) -> Result<(), String> {
         let s: PlantState = decode(bytes)?;
-        self.sim()?.set_state(s);
+        let sim = self.sim()?;
+        sim.check_state(&s, t)?;
+        sim.set_state(s);
         Ok(())
     }
 

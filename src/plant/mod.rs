@@ -266,6 +266,36 @@ impl Plant {
         self.state = s;
     }
 
+    /// Checks a state decoded from an FMU state for this plant at the instance's time `t`:
+    /// finite `[eta; nu]`, the plant's time that of the instance, the current and the noise
+    /// consistent with it. The error names the field and its value.
+    pub fn check_state(&self, s: &PlantState, t: f64) -> Result<(), String> {
+        const NAMES: [&str; 12] = [
+            "eta[1]", "eta[2]", "eta[3]", "eta[4]", "eta[5]", "eta[6]", "nu[1]", "nu[2]", "nu[3]",
+            "nu[4]", "nu[5]", "nu[6]",
+        ];
+        if let Some((i, x)) = s.x.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+            return Err(format!("plant state {} = {x:e} is not finite", NAMES[i]));
+        }
+        if s.x[4].cos().abs() < 1e-6 {
+            return Err(format!(
+                "plant state eta[5] = {:e} is at the Euler singularity",
+                s.x[4]
+            ));
+        }
+        if !(s.time.is_finite() && (s.time - t).abs() <= 1e-9 * t.abs().max(1.0)) {
+            return Err(format!(
+                "plant time = {:e} s is not the instance's time {t:e} s",
+                s.time
+            ));
+        }
+        let p = &self.params;
+        s.current
+            .check(&p.current, s.time, p.current_enabled, MAX_SAMPLES)?;
+        s.noise
+            .check(&p.noise, s.time, p.noise_enabled, MAX_SAMPLES)
+    }
+
     /// True pose.
     pub fn eta(&self) -> Vector6 {
         Vector6::from_column_slice(&self.state.x[..6])

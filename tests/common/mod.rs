@@ -1,6 +1,8 @@
 //! A small in-process FMI host for the tests: calls the exported `fmi2*` functions of the
 //! library directly and collects what the FMU logs.
 #![allow(dead_code)]
+pub mod both;
+pub mod forge;
 use odin_fmu::fmi::ModelInfo;
 use odin_fmu::fmi::exports::*;
 use odin_fmu::fmi::types::{CallbackFunctions, Fmi2Component, Logger};

@@ -16,6 +16,9 @@ pub fn same_step(a: f64, b: f64) -> bool {
     (a - b).abs() <= 1e-9 * a.abs().max(b.abs())
 }
 
+/// The largest step count of a clock: every count up to it is exact in `f64`.
+const MAX_COUNT: u64 = 1 << 53;
+
 /// `time = base + n h`: `n` steps of one size `h` since `base`. A step within [`same_step`] of
 /// `h` counts as another step of `h` (a master that forms `h` as a difference of two times of
 /// its own, in nanoseconds say, is off in the last bits); a step of another size starts a new
@@ -35,6 +38,38 @@ impl Clock {
             h: 0.0,
             n: 0,
         }
+    }
+
+    /// Checks a clock decoded from an FMU state: finite base and step, a positive step once
+    /// a step was taken, a count that `f64` holds exactly, a base not before `start`.
+    pub fn check(&self, start: f64) -> Result<(), String> {
+        if !self.base.is_finite() {
+            return Err(format!("base = {:e} is not finite", self.base));
+        }
+        if !(self.h.is_finite() && self.h >= 0.0) {
+            return Err(format!("step = {:e} is not finite and >= 0", self.h));
+        }
+        if self.n > MAX_COUNT {
+            return Err(format!("step count n = {} is more than 2^53", self.n));
+        }
+        if self.n > 0 && self.h == 0.0 {
+            return Err(format!("{} steps of size 0", self.n));
+        }
+        if self.n == 0 && self.h != 0.0 {
+            return Err(format!("step = {:e} but no step taken", self.h));
+        }
+        if self.base < start - tolerance(start) {
+            return Err(format!(
+                "base = {:e} s is before startTime = {start:e} s",
+                self.base
+            ));
+        }
+        Ok(())
+    }
+
+    /// Whether no step was taken since `t0` (the clock is [`Clock::at`] `t0`).
+    pub fn is_at(&self, t0: f64) -> bool {
+        self.n == 0 && self.base.to_bits() == t0.to_bits()
     }
 
     /// The current time.

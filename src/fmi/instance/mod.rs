@@ -44,6 +44,20 @@ pub struct Dialect {
     pub state_name: fn(State) -> &'static str,
     /// The standard's name of a value's type (`Real` / `Float64`, ...).
     pub type_name: fn(&Value) -> &'static str,
+    /// The standard's rules of logging.
+    pub logging: LogRules,
+}
+
+/// How a standard's logging works.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LogRules {
+    /// FMI 2.0 (section 2.1.5): errors reach the logger whatever the host switched off; the
+    /// categories decide the rest (the status categories on by default); `fmi2Reset` restores
+    /// the logging of the instantiation.
+    Fmi2,
+    /// FMI 3.0 (section 2.3.1): with logging off, `logMessage` is never called; with it on,
+    /// only the enabled categories are sent; the host's settings survive `fmi3Reset`.
+    Fmi3,
 }
 
 /// The host's logger as the layer wraps it: (instance name, status, category, message).
@@ -73,6 +87,10 @@ pub struct Instance {
     info: &'static ModelInfo,
     dialect: &'static Dialect,
     logger: Option<Logger>,
+    /// `loggingOn` of the instantiation.
+    logging_at_start: bool,
+    /// Whether the logger may be called at all (FMI 3.0's `loggingOn`; always true in FMI 2.0,
+    /// whose categories alone decide).
     logging_on: bool,
     categories: [bool; LOG_CATEGORIES.len()],
     core: Core,
@@ -96,6 +114,7 @@ impl Instance {
             info,
             dialect,
             logger,
+            logging_at_start: logging_on,
             logging_on,
             categories: [false; LOG_CATEGORIES.len()],
             core: Self::fresh_core(info),
@@ -119,10 +138,20 @@ impl Instance {
         }
     }
 
+    /// The logging of instantiation (again after a reset). FMI 2.0: the status categories on
+    /// whatever `loggingOn` says, every category with it. FMI 3.0: every category with
+    /// `loggingOn`, nothing without it.
     fn reset_logging(&mut self) {
+        let on = self.logging_at_start;
+        self.logging_on = on || self.fmi2_logging();
         for (i, (cat, _)) in LOG_CATEGORIES.iter().enumerate() {
-            self.categories[i] = self.logging_on || cat.starts_with("logStatus");
+            self.categories[i] = on || (self.fmi2_logging() && cat.starts_with("logStatus"));
         }
+    }
+
+    /// Whether the FMI 2.0 rules of logging apply ([`LogRules`]).
+    fn fmi2_logging(&self) -> bool {
+        self.dialect.logging == LogRules::Fmi2
     }
 
     /// The current state of the calling sequence.
@@ -159,13 +188,13 @@ impl Instance {
         let Some(logger) = &self.logger else {
             return;
         };
-        let on = match status {
-            Status::Error | Status::Fatal => true,
-            _ => LOG_CATEGORIES
-                .iter()
-                .zip(&self.categories)
-                .any(|((c, _), on)| *on && (*c == category || *c == "logAll")),
-        };
+        let always = self.fmi2_logging() && matches!(status, Status::Error | Status::Fatal);
+        let on = always
+            || (self.logging_on
+                && LOG_CATEGORIES
+                    .iter()
+                    .zip(&self.categories)
+                    .any(|((c, _), on)| *on && (*c == category || *c == "logAll")));
         if !on {
             return;
         }
@@ -186,13 +215,19 @@ impl Instance {
 
     /// Whether any debug category is on (so call tracing is worth formatting).
     pub fn tracing(&self) -> bool {
-        self.categories[LOG_CATEGORIES.len() - 2] || self.categories[LOG_CATEGORIES.len() - 1]
+        self.logging_on
+            && (self.categories[LOG_CATEGORIES.len() - 2]
+                || self.categories[LOG_CATEGORIES.len() - 1])
     }
 
-    /// `fmi2SetDebugLogging`: `categories` empty means all.
+    /// `fmi2SetDebugLogging` / `fmi3SetDebugLogging`: `categories` empty means all. FMI 2.0:
+    /// the listed categories switched on or off. FMI 3.0: on with categories enables exactly
+    /// those (the others off); off with categories switches those off, and logging with the
+    /// last of them; off without categories stops every call of the logger.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> CallResult {
         if categories.is_empty() {
             self.categories = [on; LOG_CATEGORIES.len()];
+            self.logging_on = on || self.fmi2_logging();
             return Ok(Status::Ok);
         }
         let mut idx = Vec::new();
@@ -202,8 +237,14 @@ impl Instance {
                 None => return Err(Failure::error(format!("unknown log category \"{c}\""))),
             }
         }
+        if !self.fmi2_logging() && on {
+            self.categories = [false; LOG_CATEGORIES.len()];
+        }
         for i in idx {
             self.categories[i] = on;
+        }
+        if !self.fmi2_logging() {
+            self.logging_on = self.categories.iter().any(|&c| c);
         }
         Ok(Status::Ok)
     }
@@ -211,12 +252,14 @@ impl Instance {
     /// `fmi2SetupExperiment` (in FMI 3.0 part of `fmi3EnterInitializationMode`).
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> CallResult {
         if !start.is_finite() {
-            return Err(Failure::error(format!("startTime = {start} is not finite")));
+            return Err(Failure::error(format!(
+                "startTime = {start:e} is not finite"
+            )));
         }
         if let Some(s) = stop {
             if s.is_nan() || s < start {
                 return Err(Failure::error(format!(
-                    "stopTime = {s} is before startTime = {start}"
+                    "stopTime = {s:e} is before startTime = {start:e}"
                 )));
             }
         }
@@ -244,12 +287,12 @@ impl Instance {
         Ok(())
     }
 
-    /// Recomputes the outputs if an input, a parameter or the state changed.
+    /// Recomputes the outputs if an input, a parameter or the state changed: in every state
+    /// in which they can be read (after a step, `fmi2Terminate`, a rejected call that left the
+    /// instance in the Error state, a restored FMU state), so that a getter always reports the
+    /// values at the instance's own time.
     fn refresh_outputs(&mut self) -> CallResult {
-        if !matches!(
-            self.core.state,
-            State::InitializationMode | State::StepComplete
-        ) {
+        if self.core.state == State::Fatal {
             return Ok(Status::Ok);
         }
         self.ensure_initialized()?;
@@ -293,7 +336,9 @@ impl Instance {
         self.core = Self::fresh_core(self.info);
         self.model = (self.info.new)();
         self.strings.clear();
-        self.reset_logging();
+        if self.fmi2_logging() {
+            self.reset_logging();
+        }
         Ok(Status::Ok)
     }
 
@@ -394,7 +439,7 @@ impl Instance {
             Ok(())
         } else {
             Err(Failure::error(format!(
-                "{} = {x} is not finite; nothing was set",
+                "{} = {x:e} is not finite; nothing was set",
                 v.name
             )))
         }
@@ -446,12 +491,12 @@ impl Instance {
     pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
         if !t.is_finite() || !h.is_finite() {
             return Err(Failure::error(format!(
-                "currentCommunicationPoint = {t}, communicationStepSize = {h}: not finite"
+                "currentCommunicationPoint = {t:e}, communicationStepSize = {h:e}: not finite"
             )));
         }
         if h <= 0.0 {
             return Err(Failure::error(format!(
-                "communicationStepSize = {h} must be > 0"
+                "communicationStepSize = {h:e} must be > 0"
             )));
         }
         // The master's time is checked against the instance's own, and the model is stepped
@@ -461,7 +506,7 @@ impl Instance {
         let h = self.core.clock.step(h);
         if !self.core.clock.matches(t) {
             return Err(Failure::error(format!(
-                "currentCommunicationPoint = {t} but the FMU is at t = {now} (tolerance {:e} s)",
+                "currentCommunicationPoint = {t:e} but the FMU is at t = {now:e} (tolerance {:e} s)",
                 clock::tolerance(now)
             )));
         }
@@ -469,7 +514,7 @@ impl Instance {
             let end = self.core.clock.after(h);
             if end > stop + clock::tolerance(stop) {
                 return Err(Failure::error(format!(
-                    "step to {end} goes past stopTime = {stop}"
+                    "step to {end:e} goes past stopTime = {stop:e}"
                 )));
             }
         }

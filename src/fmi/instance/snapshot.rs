@@ -1,7 +1,8 @@
 //! FMU states: in-memory snapshots (`fmi2Get/Set/FreeFMUstate`) and their serialized form, a
 //! checksummed, size-limited encoding that carries the GUID, so that garbage or another FMU's
 //! state is rejected with an error before anything is used.
-use super::{CallResult, Core, Failure, Instance, Model, Status, Value};
+use super::clock;
+use super::{CallResult, Core, Failure, Instance, Model, State, Status, Value};
 use crate::fmi::encoding::{decode, encode};
 use serde::{Deserialize, Serialize};
 
@@ -27,7 +28,9 @@ fn fnv1a(bytes: &[u8]) -> u64 {
 }
 
 // 02: the instance time is a clock (base, step, count), not one number.
-const STATE_MAGIC: &[u8; 8] = b"ODINST02";
+// 03: the parameters are in the variables only (the controller's and the guidance's model
+// bytes carried a second copy); every field is validated before a state is taken.
+const STATE_MAGIC: &[u8; 8] = b"ODINST03";
 
 // Raw pointers from the host are dereferenced only after `owns` found them among the live
 // snapshots this instance made, so a stale or foreign pointer is an error, never a read.
@@ -104,9 +107,15 @@ impl Instance {
         } else {
             snap.model.save()
         };
+        // The outputs are computed again after a restore (they are not trusted), so the
+        // bytes always say so: a state deserialized and serialized again is the same bytes.
+        let core = Core {
+            outputs_dirty: true,
+            ..snap.core.clone()
+        };
         let payload = encode(&SerialSnapshot {
             guid: self.info.guid.to_string(),
-            core: snap.core.clone(),
+            core,
             model,
         });
         let mut out = Vec::with_capacity(payload.len() + 24);
@@ -148,17 +157,29 @@ impl Instance {
                 return Err(bad(&format!("variable {} has the wrong type", v.name)));
             }
         }
+        let refused = |why: String| Failure::error(format!("the FMU state is refused: {why}"));
+        self.check_core(&s.core).map_err(refused)?;
         let mut model = (self.info.new)();
-        if !s.core.params_dirty {
+        if s.core.params_dirty {
+            if !s.model.is_empty() {
+                return Err(refused(
+                    "it has model bytes although its parameters were never applied".into(),
+                ));
+            }
+        } else {
+            // Everything computed from the parameters is derived again from the variables;
+            // the model bytes carry the time-varying state alone.
             model
                 .initialize(&s.core.store, s.core.start_time)
-                .map_err(|e| bad(&e))?;
-            model.restore(&s.model).map_err(|e| bad(&e))?;
+                .map_err(refused)?;
+            model
+                .restore(&s.model, s.core.clock.now())
+                .map_err(refused)?;
         }
-        let snap = Snapshot {
-            core: s.core,
-            model,
-        };
+        let mut core = s.core;
+        // The outputs in the bytes are not trusted: they are computed again when read.
+        core.outputs_dirty = true;
+        let snap = Snapshot { core, model };
         if existing.is_null() {
             let ptr = Box::into_raw(Box::new(snap));
             self.snapshots.insert(ptr as usize);
@@ -172,6 +193,88 @@ impl Instance {
                 "the FMU state to overwrite was not made by this instance",
             ))
         }
+    }
+}
+
+/// The largest time a restored state may have, s (about 32 years): far beyond any run, and
+/// small enough that a step of a microsecond still moves the time.
+pub const MAX_RESTORED_TIME: f64 = 1e9;
+
+impl Instance {
+    /// Checks the layer's part of a decoded state before anything is used: the phase and its
+    /// flags, the clock against the start and stop times, and every Real of the variables
+    /// (inputs and parameters as a setter would have taken them). The error names the field.
+    fn check_core(&self, c: &Core) -> Result<(), String> {
+        let phase = (self.dialect.state_name)(c.state);
+        if !matches!(
+            c.state,
+            State::Instantiated
+                | State::InitializationMode
+                | State::StepComplete
+                | State::Terminated
+                | State::Error
+        ) {
+            return Err(format!("its phase {phase} cannot be restored"));
+        }
+        let time = |name: &str, t: f64| {
+            if t.is_finite() && t.abs() <= MAX_RESTORED_TIME {
+                Ok(())
+            } else {
+                Err(format!(
+                    "{name} = {t:e} s is not finite or beyond {MAX_RESTORED_TIME:e} s"
+                ))
+            }
+        };
+        time("startTime", c.start_time)?;
+        if let Some(stop) = c.stop_time {
+            if stop.is_nan() || stop < c.start_time {
+                return Err(format!(
+                    "stopTime = {stop:e} is before startTime = {:e}",
+                    c.start_time
+                ));
+            }
+        }
+        c.clock
+            .check(c.start_time)
+            .map_err(|e| format!("clock: {e}"))?;
+        let now = c.clock.now();
+        time("the clock's time", now)?;
+        if let Some(stop) = c.stop_time {
+            if now > stop + clock::tolerance(stop) {
+                return Err(format!(
+                    "the clock's time {now:e} s is past stopTime = {stop:e}"
+                ));
+            }
+        }
+        if c.params_dirty {
+            if !matches!(
+                c.state,
+                State::Instantiated | State::InitializationMode | State::Error
+            ) {
+                return Err(format!(
+                    "its parameters are marked changed in phase {phase}, where they are fixed"
+                ));
+            }
+            if !c.clock.is_at(c.start_time) {
+                return Err(format!(
+                    "its parameters are marked changed, but the clock ({now:e} s) has left the \
+                     start time {:e} s",
+                    c.start_time
+                ));
+            }
+        } else if c.state == State::Instantiated {
+            return Err(format!(
+                "its parameters are marked applied in phase {phase}, before initialization"
+            ));
+        }
+        for v in &self.info.variables {
+            if let Some(Value::Real(x)) = c.store.value(v.vr) {
+                if !x.is_finite() {
+                    return Err(format!("{} = {x:e} is not finite", v.name));
+                }
+            }
+        }
+        Ok(())
     }
 }
 
