@@ -47,6 +47,7 @@ pub mod guidance;
 pub mod harness;
 pub mod integrator;
 pub mod marine;
+pub mod num;
 pub mod plant;
 pub mod rng;
 pub mod trajectory;

@@ -9,6 +9,7 @@
 //! `t` are the internal reference at `t` bit for bit.
 use crate::marine::Vector6;
 use crate::marine::trig::sin_cos;
+use crate::num::Num;
 
 /// The helix's three numbers.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -67,7 +68,7 @@ impl Helix {
             ("heave_rate", self.heave_rate),
         ] {
             if !x.is_finite() {
-                return Err(format!("{name} = {x} is not finite"));
+                return Err(format!("{name} = {} is not finite", Num(x)));
             }
         }
         Ok(())

@@ -198,7 +198,12 @@ impl From<Controller> for ControllerSnapshot {
     }
 }
 
+fn finite(v: &[f64]) -> bool {
+    v.iter().all(|x| x.is_finite())
+}
+
 /// The first element of the named vectors that is not finite, as (`name[i]`, value).
+#[cold]
 fn first_non_finite(vs: &[(&str, &Vector6)]) -> Option<(String, f64)> {
     vs.iter().find_map(|(name, v)| {
         let (i, x) = v.iter().enumerate().find(|(_, x)| !x.is_finite())?;
@@ -374,24 +379,25 @@ impl Controller {
                 "do_step: t = {t:e}, h = {h:e}: need finite t and h > 0"
             ));
         }
-        let inputs = [("eta_meas", eta_meas), ("nu_meas", nu_meas)];
-        if let Some((name, x)) = first_non_finite(&inputs) {
+        // The fast test on every step; the element is named only when one fails.
+        if !(finite(eta_meas.as_slice()) && finite(nu_meas.as_slice())) {
+            let inputs = [("eta_meas", eta_meas), ("nu_meas", nu_meas)];
+            let (name, x) = first_non_finite(&inputs).unwrap_or_default();
             return Err(format!(
                 "do_step at t = {t:e}: input {name} = {x:e} is not finite"
             ));
         }
-        let [pos, vel, acc] = &self.external;
-        let reference = [
-            ("eta_d_in", pos),
-            ("eta_d_dot_in", vel),
-            ("eta_d_ddot_in", acc),
-        ];
-        if self.params.reference == 2 {
-            if let Some((name, x)) = first_non_finite(&reference) {
-                return Err(format!(
-                    "do_step at t = {t:e}: reference input {name} = {x:e} is not finite"
-                ));
-            }
+        if self.params.reference == 2 && !self.external.iter().all(|x| finite(x.as_slice())) {
+            let [pos, vel, acc] = &self.external;
+            let reference = [
+                ("eta_d_in", pos),
+                ("eta_d_dot_in", vel),
+                ("eta_d_ddot_in", acc),
+            ];
+            let (name, x) = first_non_finite(&reference).unwrap_or_default();
+            return Err(format!(
+                "do_step at t = {t:e}: reference input {name} = {x:e} is not finite"
+            ));
         }
         let hi = self.params.inner_step;
         crate::integrator::check_span(
@@ -442,7 +448,8 @@ impl Controller {
         }
         (st.alpha_prev, st.t_prev) = (alpha_t.into(), t);
         st.seeded = true;
-        if let Some((name, x)) = st.first_non_finite() {
+        if !st.is_finite() {
+            let (name, x) = st.first_non_finite().unwrap_or_default();
             return Err(format!(
                 "do_step at t = {t:e}: the controller's state {name} became {x:e}; the state \
                  at t = {t:e} is kept"

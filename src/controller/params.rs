@@ -9,6 +9,7 @@
 //! `r6 = 10`). [`ControllerParams::printed_case1`] / [`ControllerParams::printed_case2`] are the
 //! paper as printed (`r5 = 1`, `r6 = 10`), which leaves the funnel within 2 s.
 use super::method::Method;
+use crate::num::Num;
 use serde::{Deserialize, Serialize};
 
 /// Every gain and switch of the controller. `Default` is Case 1.
@@ -215,14 +216,17 @@ impl ControllerParams {
         ];
         for (name, v) in finite {
             if !(v.is_finite() && v > 0.0) {
-                return Err(format!("{name} = {v} must be a positive finite number"));
+                return Err(format!(
+                    "{name} = {} must be a positive finite number",
+                    Num(v)
+                ));
             }
         }
         let open_unit = |name: &str, v: f64| {
             if v < 1.0 {
                 Ok(())
             } else {
-                Err(format!("{name} = {v} must lie in (0, 1)"))
+                Err(format!("{name} = {} must lie in (0, 1)", Num(v)))
             }
         };
         open_unit("theta_t", self.theta_t)?;
@@ -230,18 +234,21 @@ impl ControllerParams {
         if self.rho_init <= self.rho_final {
             return Err(format!(
                 "rho_init = {} must exceed rho_final = {}",
-                self.rho_init, self.rho_final
+                Num(self.rho_init),
+                Num(self.rho_final)
             ));
         }
         let kappa = self.q1 / self.q2;
         if kappa >= 1.0 {
             return Err(format!(
-                "q1/q2 = {}/{} = {kappa} must lie in (0, 1)",
-                self.q1, self.q2
+                "q1/q2 = {}/{} = {} must lie in (0, 1)",
+                Num(self.q1),
+                Num(self.q2),
+                Num(kappa)
             ));
         }
         if self.delta > 1.0 {
-            return Err(format!("delta = {} must lie in (0, 1]", self.delta));
+            return Err(format!("delta = {} must lie in (0, 1]", Num(self.delta)));
         }
         Method::try_from(self.method)?;
         if !(1..=2).contains(&self.reference) {

@@ -77,7 +77,10 @@ impl ControllerState {
     }
 
     /// The first state element that is not finite, as (its name, its value): every
-    /// integrated state, the offsets `c` and the last `alpha` with its time.
+    /// integrated state (in the order of [`Self::is_finite`]), the offsets `c` and the last
+    /// `alpha` with its time. Out of line: a step tests [`Self::is_finite`] and names the
+    /// element only when that fails.
+    #[cold]
     pub fn first_non_finite(&self) -> Option<(String, f64)> {
         let all: [(&str, &[f64]); 12] = [
             ("filter1.x", &self.filter1.x),

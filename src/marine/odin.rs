@@ -3,6 +3,7 @@
 //!
 //! One copy of the physics: the plant integrates it, the controller uses it as its nominal model.
 use super::{Matrix3, Matrix6, Matrix6x8, Matrix8x6, Vector3, Vector6, smtrx};
+use crate::num::Num;
 use serde::{Deserialize, Serialize};
 
 /// Physical parameters. `Default` is the S1 set of `docs/model.md` (a substitute: sphere
@@ -119,7 +120,7 @@ impl OdinParams {
                     _ if name.starts_with(['x', 'y', 'z']) => "finite",
                     _ => "finite and <= 0 (Fossen's sign)",
                 };
-                return Err(format!("parameter {name} = {v} must be {rule}"));
+                return Err(format!("parameter {name} = {} must be {rule}", Num(v)));
             }
         }
         Ok(())

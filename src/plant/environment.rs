@@ -1,5 +1,6 @@
 //! Ocean current (Gauss-Markov speed, random-walk direction) and filtered measurement noise,
 //! sampled on fixed grids so that both depend only on time and seed (`docs/model.md`).
+use crate::num::Num;
 use crate::rng::Rng;
 use serde::{Deserialize, Serialize};
 
@@ -135,8 +136,9 @@ impl NoiseParams {
         ] {
             if filter == NoiseFilter::Euler && wc * self.sample_time >= 1.0 {
                 return Err(format!(
-                    "parameter {name} = {wc} times noise_sample_time = {} must be < 1 for noise_filter = 2",
-                    self.sample_time
+                    "parameter {name} = {} times noise_sample_time = {} must be < 1 for noise_filter = 2",
+                    Num(wc),
+                    Num(self.sample_time)
                 ));
             }
         }

@@ -11,6 +11,7 @@ use crate::integrator::{self, inner_steps, rk4_step_stages};
 use crate::marine::odin::OdinParams;
 use crate::marine::trig::sin_cos;
 use crate::marine::{Attitude, OdinModel, Vector3, Vector6, Vector8, jacobian_inverse};
+use crate::num::Num;
 use dynamics::State;
 use environment::{Current, CurrentParams, Noise, NoiseCoefficients, NoiseParams};
 use serde::{Deserialize, Serialize};
@@ -135,19 +136,26 @@ impl PlantParams {
         ];
         for (name, v) in positive {
             if !(v.is_finite() && v > 0.0) {
-                return Err(format!("parameter {name} = {v} must be finite and > 0"));
+                return Err(format!(
+                    "parameter {name} = {} must be finite and > 0",
+                    Num(v)
+                ));
             }
         }
         for (name, v) in non_negative {
             if !(v.is_finite() && v >= 0.0) {
-                return Err(format!("parameter {name} = {v} must be finite and >= 0"));
+                return Err(format!(
+                    "parameter {name} = {} must be finite and >= 0",
+                    Num(v)
+                ));
             }
         }
         let names = ["X_udot", "Y_vdot", "Z_wdot", "K_pdot", "M_qdot", "N_rdot"];
         for (name, &v) in names.iter().zip(&o.added_mass) {
             if !(v.is_finite() && v <= 0.0) {
                 return Err(format!(
-                    "parameter {name} = {v} must be finite and <= 0 (Fossen's sign)"
+                    "parameter {name} = {} must be finite and <= 0 (Fossen's sign)",
+                    Num(v)
                 ));
             }
         }
@@ -157,14 +165,15 @@ impl PlantParams {
         ] {
             if let Some(v) = vals.iter().find(|v| !(v.is_finite() && **v <= 0.0)) {
                 return Err(format!(
-                    "{set} damping coefficient {v} must be finite and <= 0 (Fossen's sign)"
+                    "{set} damping coefficient {} must be finite and <= 0 (Fossen's sign)",
+                    Num(*v)
                 ));
             }
         }
         if !(0.0..=self.current.v_max).contains(&self.current.v0) {
             return Err(format!(
                 "parameter current_v0 = {} must lie in [0, current_v_max]",
-                self.current.v0
+                Num(self.current.v0)
             ));
         }
         if !(1..=8).contains(&self.fault.thruster) {
@@ -177,14 +186,15 @@ impl PlantParams {
         if !(self.fault.t_full > self.fault.t_start) {
             return Err(format!(
                 "parameter fault_t_full = {} must exceed fault_t_start = {}",
-                self.fault.t_full, self.fault.t_start
+                Num(self.fault.t_full),
+                Num(self.fault.t_start)
             ));
         }
         self.noise.validate()?;
         if self.eta0[4].cos().abs() < 1e-6 {
             return Err(format!(
                 "parameter eta0[5] = {} is at the Euler singularity",
-                self.eta0[4]
+                Num(self.eta0[4])
             ));
         }
         let all = self
@@ -194,7 +204,10 @@ impl PlantParams {
             .chain(&o.r_g)
             .chain(&o.r_b);
         if let Some(v) = all.into_iter().find(|v| !v.is_finite()) {
-            return Err(format!("an initial state or centre coordinate is {v}"));
+            return Err(format!(
+                "an initial state or centre coordinate is {}",
+                Num(*v)
+            ));
         }
         Ok(())
     }

@@ -51,9 +51,10 @@ pub struct Dialect {
 /// How a standard's logging works.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum LogRules {
-    /// FMI 2.0 (section 2.1.5): errors reach the logger whatever the host switched off; the
-    /// categories decide the rest (the status categories on by default); `fmi2Reset` restores
-    /// the logging of the instantiation.
+    /// FMI 2.0: errors reach the logger whatever the host switched off (`loggingOn` and
+    /// `fmi2SetDebugLogging` read as the switches of debug logging, the layer's behaviour since
+    /// its start, which the project's masters rely on); the categories decide the rest (the
+    /// status categories on by default); `fmi2Reset` restores the logging of the instantiation.
     Fmi2,
     /// FMI 3.0 (section 2.3.1): with logging off, `logMessage` is never called; with it on,
     /// only the enabled categories are sent; the host's settings survive `fmi3Reset`.
