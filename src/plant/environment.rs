@@ -1,5 +1,6 @@
 //! Ocean current (Gauss-Markov speed, random-walk direction) and filtered measurement noise,
 //! sampled on fixed grids so that both depend only on time and seed (`docs/model.md`).
+use crate::num::Num;
 use crate::rng::Rng;
 use serde::{Deserialize, Serialize};
 
@@ -135,8 +136,9 @@ impl NoiseParams {
         ] {
             if filter == NoiseFilter::Euler && wc * self.sample_time >= 1.0 {
                 return Err(format!(
-                    "parameter {name} = {wc} times noise_sample_time = {} must be < 1 for noise_filter = 2",
-                    self.sample_time
+                    "parameter {name} = {} times noise_sample_time = {} must be < 1 for noise_filter = 2",
+                    Num(wc),
+                    Num(self.sample_time)
                 ));
             }
         }
@@ -231,6 +233,66 @@ impl Current {
             self.k += 1;
         }
         (self.v, self.psi)
+    }
+}
+
+/// Checks a sample count `k` decoded from an FMU state against the time `t` of its plant
+/// (`what` names the process): not ahead of the sample that holds at `t`, and, when the
+/// process is on, no more than `max` samples behind it (the catch-up of the next call).
+fn check_samples(what: &str, k: u64, t: f64, h: f64, on: bool, max: f64) -> Result<(), String> {
+    let at = sample_index(t, h);
+    if k > at.saturating_add(1) {
+        return Err(format!(
+            "{what} sample index {k} is ahead of the sample {at} that holds at t = {t:e} s"
+        ));
+    }
+    if on && (at - k.min(at)) as f64 > max {
+        return Err(format!(
+            "{what} sample index {k} is more than {max:e} samples behind the sample {at} that \
+             holds at t = {t:e} s"
+        ));
+    }
+    Ok(())
+}
+
+impl Current {
+    /// Checks a state decoded from an FMU state at plant time `t` (`on`: the current is
+    /// enabled): a finite speed within `[0, v_max]`, a finite direction, a generator that can
+    /// draw, a sample count consistent with `t`.
+    pub fn check(&self, p: &CurrentParams, t: f64, on: bool, max: f64) -> Result<(), String> {
+        if !(self.v.is_finite() && (0.0..=p.v_max).contains(&self.v)) {
+            return Err(format!(
+                "current speed = {:e} m/s is not in [0, current_v_max = {:e}]",
+                self.v, p.v_max
+            ));
+        }
+        if !self.psi.is_finite() {
+            return Err(format!(
+                "current direction = {:e} rad is not finite",
+                self.psi
+            ));
+        }
+        if !self.rng.can_draw() {
+            return Err("the current's random generator is all zero: it cannot draw".into());
+        }
+        check_samples("current", self.k, t, p.sample_time, on, max)
+    }
+}
+
+impl Noise {
+    /// Checks a state decoded from an FMU state at plant time `t`, as [`Current::check`]:
+    /// finite filter states, a generator that can draw, a sample count consistent with `t`.
+    pub fn check(&self, p: &NoiseParams, t: f64, on: bool, max: f64) -> Result<(), String> {
+        if let Some((i, x)) = self.n.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+            return Err(format!(
+                "noise filter state n[{}] = {x:e} is not finite",
+                i + 1
+            ));
+        }
+        if !self.rng.can_draw() {
+            return Err("the noise's random generator is all zero: it cannot draw".into());
+        }
+        check_samples("noise", self.k, t, p.sample_time, on, max)
     }
 }
 
