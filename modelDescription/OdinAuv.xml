@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OdinAuv" guid="{62c063e5-47f5-91d1-5c62-e500b3c5a7ce}" description="ODIN AUV, 6 DOF (Fossen), eight thrusters with dead zone, saturation and a T2 fault, ocean current and measurement noise" author="odin-fmu" version="0.1.0" generationTool="odin-fmu fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="OdinAuv" guid="{62c063e5-47f5-91d1-5c62-e500b3c5a7ce}" description="ODIN AUV, 6 DOF (Fossen), eight thrusters with dead zone, saturation and a T2 fault, ocean current and measurement noise" author="odin-fmu" version="0.1.0" copyright="Copyright (c) 2026 the odin-fmu authors" license="MIT" generationTool="odin-fmu fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="OdinAuv" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">

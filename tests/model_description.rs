@@ -297,3 +297,22 @@ fn fmi3_outputs_of_the_time_list_it() {
             .all(|v| v.time_dependent)
     );
 }
+
+#[test]
+fn both_standards_carry_the_licence_of_the_license_file() {
+    let license = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("LICENSE"))
+        .expect("LICENSE");
+    assert!(license.starts_with(&format!("{} License", odin_fmu::fmi::LICENSE)));
+    assert!(license.contains(odin_fmu::fmi::COPYRIGHT));
+    for dir in ["", "fmi3"] {
+        for info in models() {
+            let (text, path) = committed(dir, info);
+            for attr in [
+                format!("copyright=\"{}\"", odin_fmu::fmi::COPYRIGHT),
+                format!("license=\"{}\"", odin_fmu::fmi::LICENSE),
+            ] {
+                assert!(text.contains(&attr), "{} lacks {attr}", path.display());
+            }
+        }
+    }
+}

@@ -136,6 +136,10 @@ macro_rules! model_info {
     };
 }
 
+/// The `copyright` and `license` attributes of both standards' model descriptions (LICENSE).
+pub const COPYRIGHT: &str = "Copyright (c) 2026 the odin-fmu authors";
+pub const LICENSE: &str = "MIT";
+
 /// Log categories (`LogCategories` in the XML), in order.
 pub const LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logStatusWarning", "Warnings (logged unless switched off)"),

@@ -110,11 +110,13 @@ pub fn model_description(info: &ModelInfo) -> String {
     out.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let _ = writeln!(
         out,
-        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{}\" guid=\"{}\" description=\"{}\" author=\"odin-fmu\" version=\"{}\" generationTool=\"odin-fmu fmu-build\" variableNamingConvention=\"structured\" numberOfEventIndicators=\"0\">",
+        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{}\" guid=\"{}\" description=\"{}\" author=\"odin-fmu\" version=\"{}\" copyright=\"{}\" license=\"{}\" generationTool=\"odin-fmu fmu-build\" variableNamingConvention=\"structured\" numberOfEventIndicators=\"0\">",
         info.name,
         info.guid,
         escape(info.description),
-        env!("CARGO_PKG_VERSION")
+        env!("CARGO_PKG_VERSION"),
+        crate::fmi::COPYRIGHT,
+        crate::fmi::LICENSE
     );
     let _ = writeln!(
         out,

@@ -224,6 +224,8 @@ pub fn description(info: &ModelInfo) -> Fmi3ModelDescription {
         description: Some(info.description.into()),
         author: Some("odin-fmu".into()),
         version: Some(env!("CARGO_PKG_VERSION").into()),
+        copyright: Some(crate::fmi::COPYRIGHT.into()),
+        license: Some(crate::fmi::LICENSE.into()),
         generation_tool: Some("odin-fmu fmu-build".into()),
         variable_naming_convention: Some("structured".into()),
         co_simulation: Some(Fmi3CoSimulation {
