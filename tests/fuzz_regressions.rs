@@ -188,29 +188,24 @@ fn fmi2_params_nan_velocity_debug_assert() {
     replay("fmi2_params", "nan-velocity-debug-assert");
 }
 
-// Open on the code these were found on: forged states are taken as they come. The state
-// validation makes them refused (or harmless); then the ignore goes.
+// Found when forged states were taken as they came; the state validation refuses them now.
 
 #[test]
-#[ignore = "open: a forged controller state (checksum recomputed) is taken and GetReal answers OK with NaN"]
 fn fmi2_state_controller_nan_output_a() {
     replay("fmi2_state", "controller-nan-output-a");
 }
 
 #[test]
-#[ignore = "open: a forged controller state (checksum recomputed) is taken and GetReal answers OK with NaN"]
 fn fmi2_state_controller_nan_output_b() {
     replay("fmi2_state", "controller-nan-output-b");
 }
 
 #[test]
-#[ignore = "open: a forged controller state (checksum recomputed) is taken and the next call does not return"]
 fn fmi2_state_controller_hang() {
     replay("fmi2_state", "controller-hang");
 }
 
 #[test]
-#[ignore = "open: a forged guidance state (checksum recomputed) is taken and GetFloat64 answers OK with NaN"]
 fn fmi3_state_nan_output() {
     replay("fmi3_state", "nan-output");
 }
