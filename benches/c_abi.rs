@@ -1,7 +1,7 @@
 //! Benchmarks (criterion) of the closed loop as a host sees it: both FMUs instantiated through
 //! the exported `fmi2*` functions with their GUIDs, Case 1 and Case 2 of the controller set by
 //! name through `fmi2SetReal` in initialization mode, and 100 s at `h = 0.01` wired as
-//! `tests/native/host.c` wires it: the controller reads the plant's `eta_meas`, `nu_meas`, the
+//! `python/tests/native/host.c` wires it: the controller reads the plant's `eta_meas`, `nu_meas`, the
 //! plant reads the controller's `u[1..8]`, then each does its `fmi2DoStep`. All disturbances on
 //! (the plant's defaults). Also one plant and one controller `fmi2DoStep` inside that loop.
 use criterion::{Criterion, criterion_group, criterion_main};

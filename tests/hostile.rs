@@ -3,7 +3,7 @@
 //! states) against each FMU through the C API. No call may crash, every status must be a
 //! valid `fmi2Status`, and every call rejected with an error must say why in the log
 //! with a message. `HOSTILE_SEQUENCES` sets the count per FMU (default 10,000); CI also
-//! runs this binary under valgrind memcheck (tests/native/test_hostile_valgrind.py).
+//! runs this binary under valgrind memcheck (python/tests/native/test_hostile_valgrind.py).
 mod common;
 use common::*;
 use odin_fmu::fmi::exports::*;

@@ -1,5 +1,5 @@
 //! A host of both FMUs through their exported `fmi2*` functions, wired as
-//! `tests/native/host.c` wires them (shared by `benches/c_abi.rs` and `examples/c_abi_loop.rs`):
+//! `python/tests/native/host.c` wires them (shared by `benches/c_abi.rs` and `examples/c_abi_loop.rs`):
 //! the controller reads the plant's `eta_meas`, `nu_meas`, the plant reads the controller's
 //! `u[1..8]`, then each does its `fmi2DoStep`. All disturbances on (the plant's defaults).
 #![allow(dead_code)]

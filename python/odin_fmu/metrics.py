@@ -22,7 +22,7 @@ zone and saturation.
 
 The t quantile is computed here because scipy is not a dependency: the Student t CDF
 through the regularised incomplete beta function (continued fraction, Numerical Recipes
-section 6.4), inverted by bisection; `tests/python/test_metrics.py` checks it against a
+section 6.4), inverted by bisection; `python/tests/package/test_metrics.py` checks it against a
 printed table (e.g. t_{0.975, 19} = 2.093).
 """
 from __future__ import annotations

@@ -136,7 +136,7 @@ def build_fmus(force: bool = False, quiet: bool = False, dist=None) -> tuple[Pat
     if not _is_repo_dist(plant.parent):
         return require_fmus(dist)
     if os.environ.get("ODIN_NO_BUILD"):
-        # The tests (tests/conftest.py) set it: they use what scripts/test built, never cargo.
+        # The tests (python/tests/conftest.py) set it: they use what scripts/test built, never cargo.
         raise FileNotFoundError(f"the FMUs in {plant.parent} are missing or older than the sources, "
                                 f"and ODIN_NO_BUILD is set: build them with `{' '.join(BUILD_COMMAND)}`")
     # One build at a time (pytest-xdist workers, two commands at once): the others wait on the

@@ -17,7 +17,7 @@ controller and plant overrides, any label keys of the run, a caller's context (t
 the SHA-256 of the Python modules that compute a row (`CODE`) and the numpy and fmpy
 versions. A run whose key is stored would be recomputed bit for bit (the runs are
 deterministic: a CoSim reset through fmi2Reset gives the results of a fresh one, see
-tests/python/test_sweep.py), so reusing it loses nothing; any change of FMU or code gives new
+python/tests/package/test_sweep.py), so reusing it loses nothing; any change of FMU or code gives new
 keys and the old rows are left unused. Python's JSON writes a float as its shortest
 round-trip text, so two equal floats give the same key and two different ones different keys
 (1 and 1.0 differ, which at worst recomputes a run).

@@ -96,11 +96,11 @@ guidance component, CoSim with that guidance FMU; connections of parts of arrays
 guidance_params; no case defaults on top), and `CoSim.run` is the master. With the same FMUs,
 seed and step the result is bitwise the one of `odin_fmu.run(case=N, seed=seed)` (Guided:
 of `CoSim(..., guidance_fmu=...).run(case=1)`). The SSP 2.0 package's runs are bitwise those of
-`CoSim(fmi=3)` and of the SSP 1.0 package (tests/python/test_ssp.py).
+`CoSim(fmi=3)` and of the SSP 1.0 package (python/tests/package/test_ssp.py).
 
-Who reads which package: the SSP 1.0 package, odin_fmu.ssp, libcosim (tests/python/
+Who reads which package: the SSP 1.0 package, odin_fmu.ssp, libcosim (python/tests/package/
 test_outside_importers.py) and fmpy's `simulate_ssp`, which runs SystemStructure.ssd with another
-coupling scheme (see `run`: `fmpy_run`, `fmpy_scheme`, and tests/python/test_three_masters.py);
+coupling scheme (see `run`: `fmpy_run`, `fmpy_scheme`, and python/tests/package/test_three_masters.py);
 the SSP 2.0 package, odin_fmu.ssp (fmpy 0.3.32's SSP master validates against the SSP 1.0 XSDs
 and drives FMI 1.0 and 2.0 FMUs only, and `fmpy_run` refuses the package; libcosim 0.0.6's FMI
 Library reads no FMI 3.0).

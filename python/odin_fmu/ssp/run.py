@@ -8,7 +8,7 @@ SSP 2.0 package (`ctrl.u -> plant.u`) stands for its elements (`read.element_con
 
 `fmpy.ssp.simulation.simulate_ssp` (fmpy 0.3.32) runs the package too (after validating
 SystemStructure.ssd and the .ssv against the same XSDs), but with another coupling scheme than
-docs/interface.md's, so it cannot give our master's closed loop (tests/python/test_three_masters.py
+docs/interface.md's, so it cannot give our master's closed loop (python/tests/package/test_three_masters.py
 measures how far apart the two are). Read from fmpy/ssp/simulation.py:
 
 - every connector starts at 0.0 (`connector.value = 0.0`, then `set_value` on every input

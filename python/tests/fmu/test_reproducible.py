@@ -19,7 +19,7 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[3]
 FMUS = ["OdinAuv", "RegionTrackingController", "OdinGuidance"]
 # Both standards: dist/<id>.fmu (FMI 2.0) and dist/fmi3/<id>.fmu (FMI 3.0, aarch64 binary included).
 FILES = [f"{m}.fmu" for m in FMUS] + [f"fmi3/{m}.fmu" for m in FMUS]

@@ -282,7 +282,7 @@ def test_fmpy_ssp_is_its_coupling_scheme_bitwise(package, fmus):
     """fmpy's simulate_ssp over 10 s: bitwise its scheme written out on our Slaves
     (ssp.fmpy_scheme), at its own summed times and at computed times alike (the FMU clock),
     and, started from an exchange of the FMUs' outputs instead of zeros, bitwise our master.
-    What remains of fmpy's difference is its zero start (tests/python/test_three_masters.py
+    What remains of fmpy's difference is its zero start (python/tests/package/test_three_masters.py
     measures it over 100 s)."""
     fm = ssp.fmpy_run(package, case=1, stop=STOP, step=0.01)
     ref = master.run(*fmus, case=1, seed=1, stop=STOP, step=0.01)

@@ -14,7 +14,7 @@ from fmpy.validation import validate_fmu
 
 from odin_fmu.master import CoSim
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[3]
 FMUS = ["OdinAuv", "RegionTrackingController", "OdinGuidance"]
 XSD = Path(fmpy.__file__).parent / "schema" / "fmi3" / "fmi3ModelDescription.xsd"
 

@@ -169,7 +169,7 @@ def wine_host(win, exe, *defines):
         ],
         check=True,
     )
-    # The stand-in for bcryptprimitives.dll that wine 8.0 lacks (tests/native/wine/): for this
+    # The stand-in for bcryptprimitives.dll that wine 8.0 lacks (python/tests/native/wine/): for this
     # test host only, beside its .exe, never in a .fmu.
     subprocess.run(
         [

@@ -1,4 +1,4 @@
-"""The tiers (tests/conftest.py): the markers each test gets by path and name, what
+"""The tiers (python/tests/conftest.py): the markers each test gets by path and name, what
 `scripts/test --quick` selects, and that the tests never build the FMUs."""
 import re
 import subprocess
@@ -9,7 +9,7 @@ import pytest
 
 from odin_fmu import paths
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[3]
 QUICK = re.search(r'pytest_tier=\(-m "([^"]+)"\)', (ROOT / "scripts" / "test").read_text())[1]
 
 
@@ -28,23 +28,23 @@ def collect(*args):
 
 
 def test_markers_come_from_the_rules_and_quick_leaves_out_the_tools_and_rebuilds():
-    every = collect("tests")
-    quick = collect("-m", QUICK, "tests")
+    every = collect("python/tests")
+    quick = collect("-m", QUICK, "python/tests")
     assert QUICK == "not slow and not rebuild and not toolchain"
     marks = {k: set(v.split(",")) for k, v in every.items()}
 
     def having(file, name=""):
         return [m for k, m in marks.items() if k.startswith(file) and name in k]
 
-    assert all({"rebuild", "slow"} <= m for m in having("tests/fmu/test_reproducible.py"))
-    assert all({"wine", "cross", "toolchain"} <= m for m in having("tests/native/test_win64.py"))
-    assert all({"valgrind", "toolchain"} <= m for m in having("tests/native/test_hostile_valgrind.py"))
-    assert all({"qemu", "toolchain"} <= m for m in having("tests/native/test_fmi3_hosts.py", "qemu"))
-    assert all("xmllint" in m for m in having("tests/fmu/test_package.py", "xsd"))
-    assert all("chromium" in m for m in having("tests/python/test_report.py", "chromium"))
-    assert having("tests/python/test_metrics.py") and not any(
-        m & {"slow", "rebuild", "toolchain"} for m in having("tests/python/test_metrics.py"))
-    assert all("slow" in m for m in having("tests/python/test_cosim.py", "reproduce_cli_quick"))
+    assert all({"rebuild", "slow"} <= m for m in having("python/tests/fmu/test_reproducible.py"))
+    assert all({"wine", "cross", "toolchain"} <= m for m in having("python/tests/native/test_win64.py"))
+    assert all({"valgrind", "toolchain"} <= m for m in having("python/tests/native/test_hostile_valgrind.py"))
+    assert all({"qemu", "toolchain"} <= m for m in having("python/tests/native/test_fmi3_hosts.py", "qemu"))
+    assert all("xmllint" in m for m in having("python/tests/fmu/test_package.py", "xsd"))
+    assert all("chromium" in m for m in having("python/tests/package/test_report.py", "chromium"))
+    assert having("python/tests/package/test_metrics.py") and not any(
+        m & {"slow", "rebuild", "toolchain"} for m in having("python/tests/package/test_metrics.py"))
+    assert all("slow" in m for m in having("python/tests/package/test_cosim.py", "reproduce_cli_quick"))
     # quick = every test without those three markers, and nothing else
     assert set(quick) == {k for k, m in marks.items() if not m & {"slow", "rebuild", "toolchain"}}
     assert len(quick) < len(every)

@@ -9,7 +9,7 @@ import pytest
 
 from odin_fmu import master
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[3]
 # scripts/test runs importers/tests/closed_loop.rs with ODIN_TRAJECTORY_DIR set to this directory
 # (its Rust test phase, before pytest: pytest never calls cargo).
 TRAJECTORIES = ROOT / "target" / "test-artifacts" / "importer-trajectories"

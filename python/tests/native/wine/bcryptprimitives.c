@@ -2,7 +2,7 @@
  *
  * Rust's std (1.78 and later) imports ProcessPrng from bcryptprimitives.dll, which every
  * Windows 10 and 11 has but wine 8.0 (Debian 12) does not, so without this the FMU's DLL does
- * not load under wine. tests/native/test_win64.py builds this file with mingw into the test's
+ * not load under wine. python/tests/native/test_win64.py builds this file with mingw into the test's
  * temporary directory, beside the test host's .exe, where the Windows loader looks first. It is
  * never built by fmu-build and never shipped in a .fmu: on Windows the system's DLL is used.
  *

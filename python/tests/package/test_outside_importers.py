@@ -206,7 +206,7 @@ def test_libcosim_runs_the_ssp_package_bitwise(dist, tmp_path, case):
 def test_libcosim_runs_the_guided_ssp_bitwise(dist, tmp_path):
     """Three FMUs: the guidance's outputs reach the controller, whose bound `reference = 2`
     libcosim applies (without it the run would be the internal reference's, which differs at
-    10 ms: tests/python/test_guidance.py)."""
+    10 ms: python/tests/package/test_guidance.py)."""
     from odin_fmu import ssp
 
     eta, u = run_libcosim_ssp(unpacked_variant(dist, tmp_path, ssp.GUIDED))

@@ -6,14 +6,14 @@
  * Built with -DFMI3 it is the same master on the FMI 3.0 functions (fmi3InstantiateCoSimulation,
  * fmi3EnterInitializationMode with the times, fmi3GetFloat64 with nValues, fmi3DoStep with its
  * outputs, the non-variadic logger); `u` is then one array variable of 8 values, and the GUID
- * arguments are the instantiationTokens (tests/native/test_fmi3_hosts.py: x86_64, aarch64 under
+ * arguments are the instantiationTokens (python/tests/native/test_fmi3_hosts.py: x86_64, aarch64 under
  * qemu-user, x86_64-windows under wine). */
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #ifdef _WIN32
-/* The mingw build for the win64 binary (tests/native/test_win64.py, run under wine): the four
+/* The mingw build for the win64 binary (python/tests/native/test_win64.py, run under wine): the four
  * dl* calls on LoadLibrary and GetProcAddress; nothing else differs. */
 #include <windows.h>
 #define RTLD_NOW 0

@@ -1,4 +1,4 @@
-"""The FMI 3.0 libraries from a C host (tests/native/host.c built with -DFMI3) on every platform
+"""The FMI 3.0 libraries from a C host (python/tests/native/host.c built with -DFMI3) on every platform
 of the .fmu: x86_64 Linux natively, aarch64 Linux cross-built and run under qemu-user
 (`qemu-aarch64 -L /usr/aarch64-linux-gnu`), x86_64 Windows under wine. The 100 s closed loop of
 aarch64 is bit-identical to x86_64's, and x86_64's is bit-identical to the FMI 2.0 host's.

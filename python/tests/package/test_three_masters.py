@@ -3,7 +3,7 @@ and fault on), `eta` and `u` at every communication point (docs/interface.md's w
 
 1. the project's master, `t_k = k h` computed (odin_fmu.CoSim);
 2. the project's master adding the step up, `t += h` (`CoSim.run(times="summed")`; Ecos does
-   the same, tests/python/test_outside_importers.py);
+   the same, python/tests/package/test_outside_importers.py);
 3. fmpy 0.3.32's `simulate_ssp` on the project's SSP package (`SystemStructure.ssd`, Case 1),
    which also adds its step up.
 

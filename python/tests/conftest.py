@@ -20,7 +20,7 @@ import pytest
 
 from odin_fmu import paths
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 # Set before any test runs; pytest-xdist workers import this file too.
 os.environ["ODIN_NO_BUILD"] = "1"
@@ -32,27 +32,27 @@ TOOLCHAIN = ("cross", "wine", "qemu", "valgrind", "xmllint", "libclang", "libtbb
 # (file glob relative to the checkout, substring of the test name or None for all, markers).
 # "slow" is from `--durations` of a full run on the 2-core machine.
 RULES = [
-    ("tests/fmu/test_reproducible.py", None, ["rebuild", "slow"]),
-    ("tests/fmu/test_package.py", "_xsd", ["xmllint"]),
-    ("tests/fmu/test_package.py", "test_archive_layout", ["cross"]),
-    ("tests/fmu/test_fmi3_package.py", "_xsd", ["xmllint"]),
-    ("tests/fmu/test_fmi3_package.py", "three_platforms", ["cross"]),
-    ("tests/native/test_hostile_valgrind.py", None, ["valgrind", "slow"]),
-    ("tests/native/test_native_host.py", "valgrind", ["valgrind", "slow"]),
-    ("tests/native/test_win64.py", None, ["wine", "cross"]),
-    ("tests/native/test_fmi3_hosts.py", "aarch64", ["cross"]),
-    ("tests/native/test_fmi3_hosts.py", "qemu", ["qemu", "slow"]),
-    ("tests/native/test_fmi3_hosts.py", "windows", ["wine", "cross"]),
-    ("tests/python/test_importers_agree.py", None, ["libclang"]),
-    ("tests/python/test_outside_importers.py", "ecos", ["libtbb"]),
-    ("tests/python/test_report.py", "chromium", ["chromium"]),
-    ("tests/scripts/test_setup.py", "_all", ["toolchain"]),
+    ("python/tests/fmu/test_reproducible.py", None, ["rebuild", "slow"]),
+    ("python/tests/fmu/test_package.py", "_xsd", ["xmllint"]),
+    ("python/tests/fmu/test_package.py", "test_archive_layout", ["cross"]),
+    ("python/tests/fmu/test_fmi3_package.py", "_xsd", ["xmllint"]),
+    ("python/tests/fmu/test_fmi3_package.py", "three_platforms", ["cross"]),
+    ("python/tests/native/test_hostile_valgrind.py", None, ["valgrind", "slow"]),
+    ("python/tests/native/test_native_host.py", "valgrind", ["valgrind", "slow"]),
+    ("python/tests/native/test_win64.py", None, ["wine", "cross"]),
+    ("python/tests/native/test_fmi3_hosts.py", "aarch64", ["cross"]),
+    ("python/tests/native/test_fmi3_hosts.py", "qemu", ["qemu", "slow"]),
+    ("python/tests/native/test_fmi3_hosts.py", "windows", ["wine", "cross"]),
+    ("python/tests/package/test_importers_agree.py", None, ["libclang"]),
+    ("python/tests/package/test_outside_importers.py", "ecos", ["libtbb"]),
+    ("python/tests/package/test_report.py", "chromium", ["chromium"]),
+    ("python/tests/scripts/test_setup.py", "_all", ["toolchain"]),
     # 15 s or more in the full run (pytest --durations, 2 cores shared with other work)
-    ("tests/python/test_identify.py", "killed_study_resumes", ["slow"]),
-    ("tests/python/test_cosim.py", "test_reproduce_cli_quick", ["slow"]),
-    ("tests/python/test_resume.py", "killed_then_resumed", ["slow"]),
-    ("tests/python/test_gain_study.py", "test_tiny_grid", ["slow"]),
-    ("tests/python/test_sweep.py", "worker_killed", ["slow"]),
+    ("python/tests/package/test_identify.py", "killed_study_resumes", ["slow"]),
+    ("python/tests/package/test_cosim.py", "test_reproduce_cli_quick", ["slow"]),
+    ("python/tests/package/test_resume.py", "killed_then_resumed", ["slow"]),
+    ("python/tests/package/test_gain_study.py", "test_tiny_grid", ["slow"]),
+    ("python/tests/package/test_sweep.py", "worker_killed", ["slow"]),
 ]
 
 

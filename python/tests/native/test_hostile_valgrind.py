@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[3]
 # scripts/test builds the two release test binaries before pytest (pytest never calls cargo) and
 # writes their paths here: {"hostile": "/.../hostile-<hash>", "fmi3_c_api": ...}.
 BINARIES = ROOT / "target" / "test-artifacts" / "valgrind-binaries.json"
