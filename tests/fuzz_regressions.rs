@@ -177,6 +177,8 @@ const FINDINGS: &[(&str, &str)] = &[
     ("fmi2_state", "controller-hang"),
     ("fmi3_state", "nan-output"),
     ("fmi2_params", "nan-velocity-debug-assert"),
+    ("fmi2_state", "controller-inf-filter-reserialized"),
+    ("fmi3_state", "controller-nan-filter-reserialized"),
 ];
 
 /// Parameters under which the plant's velocity turns NaN in a step: the FMU refuses the step
@@ -208,6 +210,21 @@ fn fmi2_state_controller_hang() {
 #[test]
 fn fmi3_state_nan_output() {
     replay("fmi3_state", "nan-output");
+}
+
+/// A forged, unseeded controller state whose values pass the checks but overflow when the
+/// state is seeded from the first measurement: the outputs were refused, but the non-finite
+/// seed was kept, so the FMU's own state, saved in the Error state, was refused on the way
+/// back. Fixed: a seed that is not finite is not kept.
+#[test]
+fn fmi2_state_controller_inf_filter_reserialized() {
+    replay("fmi2_state", "controller-inf-filter-reserialized");
+}
+
+/// The same through FMI 3.0 (a NaN seed at t = 5.19e3 s).
+#[test]
+fn fmi3_state_controller_nan_filter_reserialized() {
+    replay("fmi3_state", "controller-nan-filter-reserialized");
 }
 
 #[test]

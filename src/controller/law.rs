@@ -329,15 +329,16 @@ impl Controller {
     /// are (re)seeded from these inputs (`docs/controller.md`: start-up).
     pub fn outputs(&mut self, t: f64, eta_meas: &Vector6, nu_meas: &Vector6) -> Outputs {
         let held = self.held(t, eta_meas, nu_meas);
-        if !self.state.seeded {
-            self.state = self.seed(t, &held);
-        }
+        // Seeded from the first measurement, and kept only if finite: a restored state whose
+        // values overflow must not leave a state the FMU could save but not take back.
+        let seeded = (!self.state.seeded).then(|| self.seed(t, &held));
+        let st = seeded.as_ref().unwrap_or(&self.state);
         let h = self.params.inner_step;
-        let ev = self.eval(&self.state, t, &held, h);
+        let ev = self.eval(st, t, &held, h);
         let d_hat = if self.method == Method::R28 {
-            self.model.m_mul.mul(&Vector6::from(self.state.adapt))
+            self.model.m_mul.mul(&Vector6::from(st.adapt))
         } else if self.observer_active() {
-            self.state.observer.d_hat(&self.model.m_mul)
+            st.observer.d_hat(&self.model.m_mul)
         } else {
             Vector6::zeros()
         };
@@ -350,8 +351,20 @@ impl Controller {
             tau_c: ev.tau_c,
             tau_ac: ev.tau_ac,
             d_hat,
-            constraint_violated: self.state.constraint_violated || ev.outside.is_some(),
+            constraint_violated: st.constraint_violated || ev.outside.is_some(),
         };
+        match seeded {
+            Some(s) if s.first_non_finite().is_none() => self.state = s,
+            // Not kept; the command cannot be formed from it, and the caller refuses it.
+            Some(_) => {
+                self.evaluated = None;
+                return Outputs {
+                    u: outputs.u.map(|_| f64::NAN),
+                    ..outputs
+                };
+            }
+            None => {}
+        }
         let e = Evaluated {
             key: Some(self.key(t, h, eta_meas, nu_meas)),
             held,
