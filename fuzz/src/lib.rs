@@ -250,37 +250,37 @@ impl Fmu {
         self.check("EnterInitializationMode", st)
     }
 
-    pub fn exit(&mut self) -> c_int {
+    /// A call that takes the instance alone, `f2` in FMI 2.0 and `f3` in FMI 3.0.
+    fn call0(
+        &mut self,
+        name: &str,
+        f2: unsafe extern "C" fn(*mut c_void) -> c_int,
+        f3: unsafe extern "C" fn(*mut c_void) -> c_int,
+    ) -> c_int {
         // SAFETY: live instance.
         let st = unsafe {
             match self.std {
-                Standard::Fmi2 => f2::fmi2ExitInitializationMode(self.c),
-                Standard::Fmi3 => f3::fmi3ExitInitializationMode(self.c),
+                Standard::Fmi2 => f2(self.c),
+                Standard::Fmi3 => f3(self.c),
             }
         };
-        self.check("ExitInitializationMode", st)
+        self.check(name, st)
+    }
+
+    pub fn exit(&mut self) -> c_int {
+        self.call0(
+            "ExitInitializationMode",
+            f2::fmi2ExitInitializationMode,
+            f3::fmi3ExitInitializationMode,
+        )
     }
 
     pub fn terminate(&mut self) -> c_int {
-        // SAFETY: live instance.
-        let st = unsafe {
-            match self.std {
-                Standard::Fmi2 => f2::fmi2Terminate(self.c),
-                Standard::Fmi3 => f3::fmi3Terminate(self.c),
-            }
-        };
-        self.check("Terminate", st)
+        self.call0("Terminate", f2::fmi2Terminate, f3::fmi3Terminate)
     }
 
     pub fn reset(&mut self) -> c_int {
-        // SAFETY: live instance.
-        let st = unsafe {
-            match self.std {
-                Standard::Fmi2 => f2::fmi2Reset(self.c),
-                Standard::Fmi3 => f3::fmi3Reset(self.c),
-            }
-        };
-        self.check("Reset", st)
+        self.call0("Reset", f2::fmi2Reset, f3::fmi3Reset)
     }
 
     /// The instance's time as the FMU reports it (FMI 2.0: `fmi2LastSuccessfulTime`; FMI 3.0:
