@@ -19,6 +19,22 @@ impl fmt::Display for Num {
     }
 }
 
+/// The first element of the named slices that is not finite, as its name (`name[i]`, 1-based;
+/// the bare name for a slice of one) and its value: what a message names. Out of line, for
+/// the path that has already found one.
+#[cold]
+pub fn first_non_finite(named: &[(&str, &[f64])]) -> Option<(String, f64)> {
+    named.iter().find_map(|(name, v)| {
+        let (i, x) = v.iter().enumerate().find(|(_, x)| !x.is_finite())?;
+        let name = if v.len() == 1 {
+            name.to_string()
+        } else {
+            format!("{name}[{}]", i + 1)
+        };
+        Some((name, *x))
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::Num;

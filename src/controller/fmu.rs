@@ -7,6 +7,7 @@ use crate::fmi::variables::{Store, VarTable, Variable};
 use crate::fmi::{HookResult, Model};
 use crate::marine::Vector6;
 use crate::marine::odin::{self, OdinParams};
+use crate::num::first_non_finite;
 use serde::{Deserialize, Serialize};
 
 /// First value references of the blocks.
@@ -280,31 +281,19 @@ impl Model for RegionTrackingController {
         let l = self.layout;
         let (eta, nu) = self.inputs(v)?;
         let o: Outputs = self.ctrl()?.outputs(t, &eta, &nu);
-        let values = [
-            o.u.as_slice(),
-            o.eta_d.as_slice(),
-            o.e.as_slice(),
-            &[o.rho],
-            o.sigma_r.as_slice(),
-            o.tau_c.as_slice(),
-            o.tau_ac.as_slice(),
-            o.d_hat.as_slice(),
+        let named: [(&str, &[f64]); 8] = [
+            ("u", o.u.as_slice()),
+            ("eta_d", o.eta_d.as_slice()),
+            ("e", o.e.as_slice()),
+            ("rho", &[o.rho]),
+            ("sigma_r", o.sigma_r.as_slice()),
+            ("tau_c", o.tau_c.as_slice()),
+            ("tau_ac", o.tau_ac.as_slice()),
+            ("d_hat", o.d_hat.as_slice()),
         ];
-        const NAMES: [&str; 8] = [
-            "u", "eta_d", "e", "rho", "sigma_r", "tau_c", "tau_ac", "d_hat",
-        ];
-        let bad = NAMES.iter().zip(&values).find_map(|(name, s)| {
-            let (i, x) = s.iter().enumerate().find(|(_, x)| !x.is_finite())?;
-            Some((
-                if s.len() == 1 {
-                    name.to_string()
-                } else {
-                    format!("{name}[{}]", i + 1)
-                },
-                *x,
-            ))
-        });
-        if let Some((name, x)) = bad {
+        // The fast test on every call; the element is named only when one fails.
+        if !named.iter().all(|(_, s)| s.iter().all(|x| x.is_finite())) {
+            let (name, x) = first_non_finite(&named).unwrap_or_default();
             return Err(format!(
                 "the output {name} at t = {t:e} is {x:e}; the outputs at the last good instant \
                  are kept"

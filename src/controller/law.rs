@@ -48,6 +48,7 @@ use super::zeta::Zeta;
 use crate::marine::kinematics::blockdiag;
 use crate::marine::odin::{OdinModel, OdinParams};
 use crate::marine::{Attitude, Matrix3, Matrix6, Vector3, Vector6, jacobian_inverse};
+use crate::num::first_non_finite;
 use serde::{Deserialize, Serialize};
 
 /// The inputs held over a communication step and what depends only on them.
@@ -200,15 +201,6 @@ impl From<Controller> for ControllerSnapshot {
 
 fn finite(v: &[f64]) -> bool {
     v.iter().all(|x| x.is_finite())
-}
-
-/// The first element of the named vectors that is not finite, as (`name[i]`, value).
-#[cold]
-fn first_non_finite(vs: &[(&str, &Vector6)]) -> Option<(String, f64)> {
-    vs.iter().find_map(|(name, v)| {
-        let (i, x) = v.iter().enumerate().find(|(_, x)| !x.is_finite())?;
-        Some((format!("{name}[{}]", i + 1), *x))
-    })
 }
 
 impl Controller {
@@ -394,7 +386,10 @@ impl Controller {
         }
         // The fast test on every step; the element is named only when one fails.
         if !(finite(eta_meas.as_slice()) && finite(nu_meas.as_slice())) {
-            let inputs = [("eta_meas", eta_meas), ("nu_meas", nu_meas)];
+            let inputs = [
+                ("eta_meas", eta_meas.as_slice()),
+                ("nu_meas", nu_meas.as_slice()),
+            ];
             let (name, x) = first_non_finite(&inputs).unwrap_or_default();
             return Err(format!(
                 "do_step at t = {t:e}: input {name} = {x:e} is not finite"
@@ -403,9 +398,9 @@ impl Controller {
         if self.params.reference == 2 && !self.external.iter().all(|x| finite(x.as_slice())) {
             let [pos, vel, acc] = &self.external;
             let reference = [
-                ("eta_d_in", pos),
-                ("eta_d_dot_in", vel),
-                ("eta_d_ddot_in", acc),
+                ("eta_d_in", pos.as_slice()),
+                ("eta_d_dot_in", vel.as_slice()),
+                ("eta_d_ddot_in", acc.as_slice()),
             ];
             let (name, x) = first_non_finite(&reference).unwrap_or_default();
             return Err(format!(

@@ -96,15 +96,7 @@ impl ControllerState {
             ("alpha_prev", &self.alpha_prev),
             ("t_prev", std::slice::from_ref(&self.t_prev)),
         ];
-        all.iter().find_map(|(name, v)| {
-            let (i, x) = v.iter().enumerate().find(|(_, x)| !x.is_finite())?;
-            let name = if v.len() == 1 {
-                name.to_string()
-            } else {
-                format!("{name}[{}]", i + 1)
-            };
-            Some((name, *x))
-        })
+        crate::num::first_non_finite(&all)
     }
 
     /// Every integrated state is finite.

@@ -48,6 +48,16 @@ pub struct Dialect {
     pub logging: LogRules,
 }
 
+/// `stopTime`, if any, is not before `startTime` (the experiment's and a restored state's).
+pub(super) fn stop_after_start(start: f64, stop: Option<f64>) -> Result<(), String> {
+    match stop {
+        Some(s) if s.is_nan() || s < start => {
+            Err(format!("stopTime = {s:e} is before startTime = {start:e}"))
+        }
+        _ => Ok(()),
+    }
+}
+
 /// How a standard's logging works.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum LogRules {
@@ -257,13 +267,7 @@ impl Instance {
                 "startTime = {start:e} is not finite"
             )));
         }
-        if let Some(s) = stop {
-            if s.is_nan() || s < start {
-                return Err(Failure::error(format!(
-                    "stopTime = {s:e} is before startTime = {start:e}"
-                )));
-            }
-        }
+        stop_after_start(start, stop).map_err(Failure::error)?;
         self.core.start_time = start;
         self.core.clock = Clock::at(start);
         self.core.stop_time = stop;

@@ -226,14 +226,7 @@ impl Instance {
             }
         };
         time("startTime", c.start_time)?;
-        if let Some(stop) = c.stop_time {
-            if stop.is_nan() || stop < c.start_time {
-                return Err(format!(
-                    "stopTime = {stop:e} is before startTime = {:e}",
-                    c.start_time
-                ));
-            }
-        }
+        super::stop_after_start(c.start_time, c.stop_time)?;
         c.clock
             .check(c.start_time)
             .map_err(|e| format!("clock: {e}"))?;
