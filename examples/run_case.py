@@ -6,6 +6,7 @@
 The FMUs come from dist/ of the checkout (or ODIN_DIST); build them first with
 `cargo run -p fmu-build`.
 """
+
 import argparse
 
 from odin_fmu import METHODS, CoSim, metrics
@@ -25,12 +26,15 @@ def main(argv=None) -> dict:
 
     m = metrics.summarize(res)  # SCIS, SSCS, funnel margin, ... as one dict
     print(res)
-    print(f"SCIS total {m['scis_total']:,.0f} N, SSCS {m['sscs']:.2f} 1e7 N^2, "
-          f"funnel margin {m['funnel_margin']:.3f} (< 1: inside the funnel)")
+    print(
+        f"SCIS total {m['scis_total']:,.0f} N, SSCS {m['sscs']:.2f} 1e7 N^2, "
+        f"funnel margin {m['funnel_margin']:.3f} (< 1: inside the funnel)"
+    )
     print("final pose eta =", res.eta[-1].round(3), " desired eta_d =", res.eta_d[-1].round(3))
 
     if a.plot:
         from odin_fmu.figures import fig_errors  # needs the `plot` extra (matplotlib)
+
         fig_errors(res, a.plot)
         print("wrote", a.plot)
     return m

@@ -6,6 +6,7 @@
 
 The workers import the installed `odin_fmu` package; each keeps one CoSim and reuses it.
 """
+
 import argparse
 
 from odin_fmu import sweep
@@ -22,10 +23,10 @@ def main(argv=None):
     ap.add_argument("--out", default=None, help="also write the table (.parquet or .csv)")
     a = ap.parse_args(argv)
 
-    runs = sweep.make_runs(seeds=range(1, a.seeds + 1), methods=a.methods, cases=[a.case],
-                           stop=a.stop)
-    df = sweep.sweep(runs, "inline" if a.inline else None, n_workers=a.workers,
-                     progress=False, out=a.out)  # a pandas DataFrame, one row per run
+    runs = sweep.make_runs(seeds=range(1, a.seeds + 1), methods=a.methods, cases=[a.case], stop=a.stop)
+    df = sweep.sweep(
+        runs, "inline" if a.inline else None, n_workers=a.workers, progress=False, out=a.out
+    )  # a pandas DataFrame, one row per run
 
     print(df.groupby("method_name")[["scis_total", "sscs", "funnel_margin"]].mean())
     info = df.attrs["sweep"]

@@ -9,6 +9,7 @@ guided variant, Guided.ssd, whose reference comes from the guidance FMU); runnin
 odin_fmu's master gives bitwise the trajectory of `odin_fmu.run` with the same case and seed.
 SSP 1.0 with the FMI 2.0 FMUs by default; `--fmi 3`: SSP 2.0 with the FMI 3.0 FMUs.
 """
+
 import argparse
 
 from odin_fmu import run, ssp

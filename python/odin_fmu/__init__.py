@@ -13,6 +13,7 @@ Modules: `slave` (one FMU for a fast master), `master` (the co-simulation: `CoSi
 described in docs/model.md, the controller in docs/controller.md, the variables and the wiring
 in docs/interface.md, the FMI conformance in docs/fmi.md, the whole in docs/architecture.md.
 """
+
 from .master import CASES, METHODS, CoSim, Result, run
 from .slave import CoSimError
 

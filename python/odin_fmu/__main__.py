@@ -1,4 +1,5 @@
 """`python -m odin_fmu ...` is the `odin-fmu` command."""
+
 import sys
 
 from .cli import main

@@ -9,6 +9,7 @@
 
 `odin-fmu SUBCOMMAND --help` lists a sub-command's options.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -19,15 +20,20 @@ from .identify import cli as identify_cli
 from .ssp import cli as ssp_cli
 
 COMMANDS = {
-    "reproduce": (reproduce, reproduce.reproduce,
-                  "reproduce the paper's Tables 1, 2 and Figs. 3-8 into results/"),
+    "reproduce": (
+        reproduce,
+        reproduce.reproduce,
+        "reproduce the paper's Tables 1, 2 and Figs. 3-8 into results/",
+    ),
     "sweep": (sweep, sweep.run_sweep, "Monte Carlo sweep of seeds x methods x cases x grids on Dask"),
-    "gain-study": (gain_study, gain_study.gain_study,
-                   "the second command filter's gains r5, r6 over a grid"),
+    "gain-study": (gain_study, gain_study.gain_study, "the second command filter's gains r5, r6 over a grid"),
     "ssp": (ssp_cli, ssp_cli.ssp_command, "build, validate and run the SSP packages (1.0; --fmi 3: 2.0)"),
     "simulate": (master, master.simulate, "run one co-simulation and report its timing"),
-    "identify": (identify_cli, identify_cli.identify,
-                 "identify the settings the paper leaves open from Table 1 (Case 1)"),
+    "identify": (
+        identify_cli,
+        identify_cli.identify,
+        "identify the settings the paper leaves open from Table 1 (Case 1)",
+    ),
 }
 
 

@@ -10,6 +10,7 @@
 
 matplotlib is the `plot` extra of the package; it is imported only when a figure is drawn.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -22,8 +23,10 @@ from .tables import LABEL
 def pyplot():
     """matplotlib.pyplot with the Agg backend (files only, no display)."""
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
     return plt
 
 
@@ -33,8 +36,9 @@ def _failed(res):
 
 def _finish(plt, fig, path, res, what):
     """Title a per-run figure (case, method, seed, failure), save it and close it."""
-    fig.suptitle(f"Case {res.case}, {LABEL.get(res.method, res.method)}: {what} "
-                 f"(seed {res.seed}){_failed(res)}")
+    fig.suptitle(
+        f"Case {res.case}, {LABEL.get(res.method, res.method)}: {what} (seed {res.seed}){_failed(res)}"
+    )
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -83,8 +87,7 @@ def fig_compare(keep, stats, cases, methods, path):
             res = keep.get((case, m))
             if res is None:
                 continue
-            a0.plot(res.t, metrics.funnel_ratio(res.e, res.rho).max(axis=1), lw=0.7,
-                    label=LABEL.get(m, m))
+            a0.plot(res.t, metrics.funnel_ratio(res.e, res.rho).max(axis=1), lw=0.7, label=LABEL.get(m, m))
             a1.plot(res.t, res.u_s[:, 0], lw=0.5, label=LABEL.get(m, m))
         a0.axhline(1, color="r", ls="-.", lw=0.8)
         th = next((r.params["theta_t"] for (c, _), r in keep.items() if c == case), None)

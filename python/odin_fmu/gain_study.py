@@ -33,6 +33,7 @@ colour scales, worst margin with contours at 1.0 = funnel boundary and 0.9 = the
 printed gains marked o, defaults *), `runs.csv` / `runs.json` (every run, the sweep's
 throughput). The run time is measured and printed.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -93,8 +94,7 @@ def cells(r5s, r6s, ratios, default=None) -> list[dict]:
     out = []
     for y in r5s:
         r5 = _snap(float(y), [d5])
-        out += [dict(panel="r5", y=float(y), r5=r5, r6=float(r6), ratio=r5 / math.sqrt(r6))
-                for r6 in r6s]
+        out += [dict(panel="r5", y=float(y), r5=r5, r6=float(r6), ratio=r5 / math.sqrt(r6)) for r6 in r6s]
     for y in ratios:
         q = _snap(float(y), [r5 / math.sqrt(r6) for r5, r6 in refs])
         for r6 in r6s:
@@ -115,9 +115,14 @@ def make_runs(points, cases, seeds, stop, step=0.01) -> list[dict]:
             if key in seen:
                 continue
             seen.add(key)
-            runs += sweep.make_runs(seeds=seeds, methods=[METHOD], cases=[case],
-                                    ctrl_params={"r5": p["r5"], "r6": p["r6"]}, stop=stop,
-                                    step=step)
+            runs += sweep.make_runs(
+                seeds=seeds,
+                methods=[METHOD],
+                cases=[case],
+                ctrl_params={"r5": p["r5"], "r6": p["r6"]},
+                stop=stop,
+                step=step,
+            )
     return runs
 
 
@@ -128,9 +133,13 @@ def cell_stats(rows) -> dict:
     n_fail = len(rows) - len(ok)
     margins = [r["funnel_margin"] for r in ok]
     exits = [r["first_exit"] for r in ok if np.isfinite(r["first_exit"])]
-    st = dict(n_seeds=len(rows), n_failed=n_fail, seeds_out=len(exits),
-              first_exit_min=min(exits) if exits else math.nan,
-              failed_at_min=min((r["failed_at"] for r in rows if r["error"]), default=math.nan))
+    st = dict(
+        n_seeds=len(rows),
+        n_failed=n_fail,
+        seeds_out=len(exits),
+        first_exit_min=min(exits) if exits else math.nan,
+        failed_at_min=min((r["failed_at"] for r in rows if r["error"]), default=math.nan),
+    )
     for k in ("scis_total", "sscs"):
         m, h = metrics.mean_ci([r[k] for r in ok]) if ok else (math.nan, math.nan)
         st[f"{k}_mean"], st[f"{k}_ci95"] = m, h
@@ -153,8 +162,17 @@ def table(points, cases, rows) -> list[dict]:
     for panel in dict.fromkeys(p["panel"] for p in points):
         for case in cases:
             for p in (q for q in points if q["panel"] == panel):
-                out.append(dict(panel=panel, case=case, y=p["y"], r5=p["r5"], r6=p["r6"],
-                                ratio=p["ratio"], **cell_stats(by[(case, p["r5"], p["r6"])])))
+                out.append(
+                    dict(
+                        panel=panel,
+                        case=case,
+                        y=p["y"],
+                        r5=p["r5"],
+                        r6=p["r6"],
+                        ratio=p["ratio"],
+                        **cell_stats(by[(case, p["r5"], p["r6"])]),
+                    )
+                )
     return out
 
 
@@ -194,40 +212,53 @@ def _cell_text(c, key):
 
 def markdown(tab, cases, n_seeds, stop, timing, default) -> str:
     d5, d6 = default
-    L = [f"# Second command filter gains r5, r6: method 1, {n_seeds} seeds, 0-{stop:g} s", "",
-         f"Run time {timing['total_s']:.1f} s in all ({timing['n_runs']} runs, "
-         f"{timing['sweep']['runs_per_s']:.2f} runs/s on {timing['sweep']['n_workers']} x "
-         f"{timing['sweep']['threads_per_worker']} workers, mean run "
-         f"{timing['sweep']['run_cpu_mean_s']:.3f} s CPU).", "",
-         "Funnel margin: max over axes and t >= 1 s of |e_i|/rho (< 1: inside the funnel; the "
-         f"bound {BOUND}); worst = the largest over seeds. SCIS total (N) and SSCS "
-         "(10^7 N^2): means over seeds (a run that failed has none). Printed gains: "
-         f"r5 = {PRINTED[0]:g}, r6 = {PRINTED[1]:g}; defaults: r5 = {d5:.2f}, "
-         f"r6 = {d6:g}. Cells: `!` some seed left the funnel, `F` some run failed. Where the "
-         "funnel is left the AUV runs away with thrusters at their limits: SCIS is then low and "
-         "SSCS high, neither a sign of a good setting.", ""]
+    L = [
+        f"# Second command filter gains r5, r6: method 1, {n_seeds} seeds, 0-{stop:g} s",
+        "",
+        f"Run time {timing['total_s']:.1f} s in all ({timing['n_runs']} runs, "
+        f"{timing['sweep']['runs_per_s']:.2f} runs/s on {timing['sweep']['n_workers']} x "
+        f"{timing['sweep']['threads_per_worker']} workers, mean run "
+        f"{timing['sweep']['run_cpu_mean_s']:.3f} s CPU).",
+        "",
+        "Funnel margin: max over axes and t >= 1 s of |e_i|/rho (< 1: inside the funnel; the "
+        f"bound {BOUND}); worst = the largest over seeds. SCIS total (N) and SSCS "
+        "(10^7 N^2): means over seeds (a run that failed has none). Printed gains: "
+        f"r5 = {PRINTED[0]:g}, r6 = {PRINTED[1]:g}; defaults: r5 = {d5:.2f}, "
+        f"r6 = {d6:g}. Cells: `!` some seed left the funnel, `F` some run failed. Where the "
+        "funnel is left the AUV runs away with thrusters at their limits: SCIS is then low and "
+        "SSCS high, neither a sign of a good setting.",
+        "",
+    ]
     panels = list(dict.fromkeys(c["panel"] for c in tab))
     for case in cases:
         L += [f"## Case {case}", ""]
         for c in tab:
             if c["panel"] == panels[0] and c["case"] == case and (c["r5"], c["r6"]) in (PRINTED, default):
                 what = "printed" if (c["r5"], c["r6"]) == PRINTED else "default"
-                L.append(f"- {what} (r5 = {c['r5']:.4g}, r6 = {c['r6']:g}): worst margin "
-                         f"{_num(c['margin_worst'])}, mean {_num(c['margin_mean'])}, seeds out "
-                         f"{c['seeds_out']} of {c['n_seeds'] - c['n_failed']}"
-                         + (f" (first at {c['first_exit_min']:.2f} s)" if c["seeds_out"] else "")
-                         + f", SCIS {_num(c['scis_total_mean'])}, SSCS {_num(c['sscs_mean'])}")
+                L.append(
+                    f"- {what} (r5 = {c['r5']:.4g}, r6 = {c['r6']:g}): worst margin "
+                    f"{_num(c['margin_worst'])}, mean {_num(c['margin_mean'])}, seeds out "
+                    f"{c['seeds_out']} of {c['n_seeds'] - c['n_failed']}"
+                    + (f" (first at {c['first_exit_min']:.2f} s)" if c["seeds_out"] else "")
+                    + f", SCIS {_num(c['scis_total_mean'])}, SSCS {_num(c['sscs_mean'])}"
+                )
         L.append("")
         for panel in panels:
             name = "r5" if panel == "r5" else "r5/sqrt(r6)"
-            for key, title in (("margin_worst", "worst funnel margin"),
-                               ("margin_mean", "mean funnel margin"),
-                               ("scis_total_mean", "SCIS total (N)"), ("sscs_mean", "SSCS (10^7 N^2)")):
+            for key, title in (
+                ("margin_worst", "worst funnel margin"),
+                ("margin_mean", "mean funnel margin"),
+                ("scis_total_mean", "SCIS total (N)"),
+                ("sscs_mean", "SSCS (10^7 N^2)"),
+            ):
                 t = [c for c in tab if c["panel"] == panel and c["case"] == case]
                 r6s = list(dict.fromkeys(c["r6"] for c in t))
-                L += [f"### Case {case}, {title}: {name} (rows) x r6 (columns)", "",
-                      f"| {name} | " + " | ".join(_label(r) for r in r6s) + " |",
-                      "|---:|" + "---:|" * len(r6s)]
+                L += [
+                    f"### Case {case}, {title}: {name} (rows) x r6 (columns)",
+                    "",
+                    f"| {name} | " + " | ".join(_label(r) for r in r6s) + " |",
+                    "|---:|" + "---:|" * len(r6s),
+                ]
                 for y in dict.fromkeys(c["y"] for c in t):
                     row = [c for c in t if c["y"] == y]
                     cells_ = []
@@ -243,17 +274,27 @@ def markdown(tab, cases, n_seeds, stop, timing, default) -> str:
     good = {}
     for c in tab:
         good.setdefault((c["r5"], c["r6"]), {})[c["case"]] = c
-    both = [(k, v) for k, v in good.items()
-            if len(v) == len(cases) and all(x["within_bound"] for x in v.values())]
+    both = [
+        (k, v) for k, v in good.items() if len(v) == len(cases) and all(x["within_bound"] for x in v.values())
+    ]
     both.sort(key=lambda kv: sum(x["scis_total_mean"] for x in kv[1].values()))
-    L += [f"## Cells within the {BOUND} bound in every case (all seeds), smoothest first", "",
-          "| r5 | r6 | r5/sqrt(r6) | " + " | ".join(
-              f"Case {c} worst margin | Case {c} SCIS | Case {c} SSCS" for c in cases) + " |",
-          "|---:|---:|---:|" + "---:|---:|---:|" * len(cases)]
+    L += [
+        f"## Cells within the {BOUND} bound in every case (all seeds), smoothest first",
+        "",
+        "| r5 | r6 | r5/sqrt(r6) | "
+        + " | ".join(f"Case {c} worst margin | Case {c} SCIS | Case {c} SSCS" for c in cases)
+        + " |",
+        "|---:|---:|---:|" + "---:|---:|---:|" * len(cases),
+    ]
     for (r5, r6), v in both[:12]:
-        L.append(f"| {r5:.4g} | {r6:g} | {r5 / math.sqrt(r6):.3g} | " + " | ".join(
-            f"{_num(v[c]['margin_worst'])} | {_num(v[c]['scis_total_mean'])} | "
-            f"{_num(v[c]['sscs_mean'])}" for c in cases) + " |")
+        L.append(
+            f"| {r5:.4g} | {r6:g} | {r5 / math.sqrt(r6):.3g} | "
+            + " | ".join(
+                f"{_num(v[c]['margin_worst'])} | {_num(v[c]['scis_total_mean'])} | {_num(v[c]['sscs_mean'])}"
+                for c in cases
+            )
+            + " |"
+        )
     if not both:
         L.append("| (none) | | |" + " | | |" * len(cases))
     L += ["", f"{len(both)} of {len(good)} distinct (r5, r6) hold the bound in every case.", ""]
@@ -267,13 +308,21 @@ def heatmaps(tab, case, path, default) -> None:
     plt = pyplot()
     from matplotlib.colors import LogNorm, TwoSlopeNorm
     from matplotlib.patches import Patch, Rectangle
+
     panels = list(dict.fromkeys(c["panel"] for c in tab))
     sizes = [len(_grid(tab, p, case, "r5")[0]) for p in panels]
-    fig, axs = plt.subplots(len(panels), 3, figsize=(18, 1.6 + 0.6 * sum(sizes) + 0.9 * len(panels)),
-                            squeeze=False, gridspec_kw={"height_ratios": sizes})
-    specs = (("scis_total_mean", "SCIS total (N), mean over seeds", "viridis"),
-             ("sscs_mean", "SSCS (1e7 N^2), mean over seeds", "viridis"),
-             ("margin_worst", "worst funnel margin max |e_i|/rho (t >= 1 s)", "RdYlGn_r"))
+    fig, axs = plt.subplots(
+        len(panels),
+        3,
+        figsize=(18, 1.6 + 0.6 * sum(sizes) + 0.9 * len(panels)),
+        squeeze=False,
+        gridspec_kw={"height_ratios": sizes},
+    )
+    specs = (
+        ("scis_total_mean", "SCIS total (N), mean over seeds", "viridis"),
+        ("sscs_mean", "SSCS (1e7 N^2), mean over seeds", "viridis"),
+        ("margin_worst", "worst funnel margin max |e_i|/rho (t >= 1 s)", "RdYlGn_r"),
+    )
     for j, (key, title, cmap) in enumerate(specs):
         vals = np.concatenate([_grid(tab, p, case, key)[2].ravel() for p in panels])
         vals = vals[np.isfinite(vals) & (vals > 0)]
@@ -289,29 +338,43 @@ def heatmaps(tab, case, path, default) -> None:
             ax = axs[i, j]
             ys, r6s, a = _grid(tab, panel, case, key)
             a = np.where(np.isfinite(a) & (a > 0), a, np.nan)
-            im = ax.imshow(np.log10(a) if margin else a, origin="lower", aspect="auto",
-                           cmap=cmap, norm=norm, interpolation="nearest")
+            im = ax.imshow(
+                np.log10(a) if margin else a,
+                origin="lower",
+                aspect="auto",
+                cmap=cmap,
+                norm=norm,
+                interpolation="nearest",
+            )
             for c in (q for q in tab if q["panel"] == panel and q["case"] == case):
                 y, x = ys.index(c["y"]), r6s.index(c["r6"])
                 v = c[key]
-                shade = norm(math.log10(v) if margin else v) if (
-                    v is not None and np.isfinite(v) and v > 0) else 0.5
+                shade = (
+                    norm(math.log10(v) if margin else v)
+                    if (v is not None and np.isfinite(v) and v > 0)
+                    else 0.5
+                )
                 light = 0.2 < shade < 0.8 if margin else shade > 0.55
                 txt = _cell_text(c, key).replace("failed", "F")
-                ax.text(x, y, txt, ha="center", va="center", fontsize=7.5,
-                        color="k" if light else "w")
+                ax.text(x, y, txt, ha="center", va="center", fontsize=7.5, color="k" if light else "w")
                 for pair, colour in ((PRINTED, "m"), (tuple(default), "c")):
                     if (c["r5"], c["r6"]) == pair:
-                        ax.add_patch(Rectangle((x - 0.47, y - 0.47), 0.94, 0.94, fill=False,
-                                               ec=colour, lw=2.5))
+                        ax.add_patch(
+                            Rectangle((x - 0.47, y - 0.47), 0.94, 0.94, fill=False, ec=colour, lw=2.5)
+                        )
             if margin and min(a.shape) >= 2:
                 z = np.log10(np.where(np.isfinite(a), a, 1e6))
                 if z.min() < 0.0 < z.max() or z.min() < math.log10(BOUND) < z.max():
-                    cs = ax.contour(np.arange(len(r6s)), np.arange(len(ys)), z,
-                                    levels=[math.log10(BOUND), 0.0], colors=["b", "k"],
-                                    linestyles=["--", "-"], linewidths=1.6)
-                    ax.clabel(cs, fmt={cs.levels[0]: f"{BOUND:g}", cs.levels[-1]: "1.0"},
-                              fontsize=7)
+                    cs = ax.contour(
+                        np.arange(len(r6s)),
+                        np.arange(len(ys)),
+                        z,
+                        levels=[math.log10(BOUND), 0.0],
+                        colors=["b", "k"],
+                        linestyles=["--", "-"],
+                        linewidths=1.6,
+                    )
+                    ax.clabel(cs, fmt={cs.levels[0]: f"{BOUND:g}", cs.levels[-1]: "1.0"}, fontsize=7)
             ax.set_xticks(range(len(r6s)), [_label(r) for r in r6s])
             ax.set_yticks(range(len(ys)), [_label(y) for y in ys])
             ax.set_xlabel("r6")
@@ -319,20 +382,30 @@ def heatmaps(tab, case, path, default) -> None:
             ax.set_title(f"Case {case}: {title}", fontsize=10)
             cb = fig.colorbar(im, ax=ax, fraction=0.05, pad=0.02)
             if margin:
-                ticks = [t for t in (0.2, 0.3, 0.5, 1, 2, 5, 10, 30, 100, 300, 1000)
-                         if norm.vmin <= math.log10(t) <= norm.vmax]
+                ticks = [
+                    t
+                    for t in (0.2, 0.3, 0.5, 1, 2, 5, 10, 30, 100, 300, 1000)
+                    if norm.vmin <= math.log10(t) <= norm.vmax
+                ]
                 cb.set_ticks([math.log10(t) for t in ticks], labels=[f"{t:g}" for t in ticks])
-    fig.legend(handles=[Patch(fill=False, ec="m", lw=2.5,
-                              label=f"printed gains r5 = {PRINTED[0]:g}, r6 = {PRINTED[1]:g}"),
-                        Patch(fill=False, ec="c", lw=2.5,
-                              label=f"defaults r5 = {default[0]:.2f}, "
-                                    f"r6 = {default[1]:g}"),
-                        plt.Line2D([], [], color="k", lw=1.6, label="margin 1.0: funnel boundary"),
-                        plt.Line2D([], [], color="b", ls="--", lw=1.6,
-                                   label=f"margin {BOUND:g}: the bound")],
-               loc="lower center", ncol=4, fontsize=9, frameon=False)
-    fig.suptitle(f"Case {case}, method 1 (proposed): second command filter gains r5, r6 "
-                 f"(cell text: value; F = every run failed)")
+    fig.legend(
+        handles=[
+            Patch(
+                fill=False, ec="m", lw=2.5, label=f"printed gains r5 = {PRINTED[0]:g}, r6 = {PRINTED[1]:g}"
+            ),
+            Patch(fill=False, ec="c", lw=2.5, label=f"defaults r5 = {default[0]:.2f}, r6 = {default[1]:g}"),
+            plt.Line2D([], [], color="k", lw=1.6, label="margin 1.0: funnel boundary"),
+            plt.Line2D([], [], color="b", ls="--", lw=1.6, label=f"margin {BOUND:g}: the bound"),
+        ],
+        loc="lower center",
+        ncol=4,
+        fontsize=9,
+        frameon=False,
+    )
+    fig.suptitle(
+        f"Case {case}, method 1 (proposed): second command filter gains r5, r6 "
+        f"(cell text: value; F = every run failed)"
+    )
     fig.tight_layout(rect=(0, 0.04, 1, 1))
     fig.savefig(path, dpi=100)
     plt.close(fig)
@@ -345,20 +418,32 @@ def add_arguments(ap: argparse.ArgumentParser) -> argparse.ArgumentParser:
     ap.add_argument("--cases", type=int, nargs="+", default=[1, 2], choices=sorted(CASES))
     ap.add_argument("--r5", type=float, nargs="+", default=list(R5))
     ap.add_argument("--r6", type=float, nargs="+", default=list(R6))
-    ap.add_argument("--ratios", type=float, nargs="*", default=list(RATIOS),
-                    help="r5/sqrt(r6) of the second panel (none: no second panel)")
+    ap.add_argument(
+        "--ratios",
+        type=float,
+        nargs="*",
+        default=list(RATIOS),
+        help="r5/sqrt(r6) of the second panel (none: no second panel)",
+    )
     ap.add_argument("--stop", type=float, default=100.0)
     ap.add_argument("--step", type=float, default=0.01)
-    ap.add_argument("--scheduler", default=None,
-                    help="address of a running Dask scheduler, or 'inline' (default: LocalCluster)")
-    ap.add_argument("--workers", "--jobs", type=int, default=None,
-                    help="LocalCluster workers (default: CPUs)")
-    ap.add_argument("--out", type=Path, default=None,
-                    help="output directory (default results/gain_study)")
+    ap.add_argument(
+        "--scheduler",
+        default=None,
+        help="address of a running Dask scheduler, or 'inline' (default: LocalCluster)",
+    )
+    ap.add_argument(
+        "--workers", "--jobs", type=int, default=None, help="LocalCluster workers (default: CPUs)"
+    )
+    ap.add_argument("--out", type=Path, default=None, help="output directory (default results/gain_study)")
     ap.add_argument("--no-figures", action="store_true")
     ap.add_argument("--no-progress", action="store_true")
-    ap.add_argument("--dist", type=Path, default=None,
-                    help="directory of the two FMUs (default: ODIN_DIST, else the checkout's dist/)")
+    ap.add_argument(
+        "--dist",
+        type=Path,
+        default=None,
+        help="directory of the two FMUs (default: ODIN_DIST, else the checkout's dist/)",
+    )
     ap.add_argument("--no-build", action="store_true", help="do not rebuild stale FMUs")
     return ap
 
@@ -377,14 +462,23 @@ def gain_study(a: argparse.Namespace) -> int:
     points = cells(a.r5, a.r6, a.ratios, default)
     runs = make_runs(points, a.cases, seeds, a.stop, a.step)
     n_cells = len(points) * len(a.cases)
-    print(f"gain study: {len(points)} cells x {len(a.cases)} cases x {len(seeds)} seeds = "
-          f"{n_cells * len(seeds)} cell runs, {len(runs)} distinct, {a.stop:g} s each",
-          file=sys.stderr)
+    print(
+        f"gain study: {len(points)} cells x {len(a.cases)} cases x {len(seeds)} seeds = "
+        f"{n_cells * len(seeds)} cell runs, {len(runs)} distinct, {a.stop:g} s each",
+        file=sys.stderr,
+    )
     a.out.mkdir(parents=True, exist_ok=True)
     info: dict = {}
-    df = sweep.sweep(runs, a.scheduler, plant_fmu=plant_fmu, ctrl_fmu=ctrl_fmu,
-                     n_workers=a.workers, progress=not a.no_progress, out=a.out / "runs.csv",
-                     info=info)
+    df = sweep.sweep(
+        runs,
+        a.scheduler,
+        plant_fmu=plant_fmu,
+        ctrl_fmu=ctrl_fmu,
+        n_workers=a.workers,
+        progress=not a.no_progress,
+        out=a.out / "runs.csv",
+        info=info,
+    )
     rows = df.drop(columns=[c for c in ("result",) if c in df.columns]).to_dict("records")
     for r in rows:
         r["error"] = r["error"] if isinstance(r["error"], str) else ""
@@ -395,15 +489,26 @@ def gain_study(a: argparse.Namespace) -> int:
         for case in a.cases:
             heatmaps(tab, case, a.out / f"gain_case{case}.png", default)
     total = time.perf_counter() - t_start
-    timing = dict(total_s=total, sweep_and_stats_s=t_sweep, n_runs=len(runs),
-                  n_cell_runs=n_cells * len(seeds), sweep={k: v for k, v in info.items()
-                                                             if k != "versions"})
+    timing = dict(
+        total_s=total,
+        sweep_and_stats_s=t_sweep,
+        n_runs=len(runs),
+        n_cell_runs=n_cells * len(seeds),
+        sweep={k: v for k, v in info.items() if k != "versions"},
+    )
     (a.out / "summary.md").write_text(markdown(tab, a.cases, len(seeds), a.stop, timing, default))
-    (a.out / "gain_study.json").write_text(json.dumps(dict(
-        args={k: str(v) for k, v in vars(a).items()}, default=default, printed=PRINTED,
-        **timing), indent=2, default=str) + "\n")
-    print(f"gain study: {len(runs)} runs in {total:.1f} s in all (sweep {info['wall_s']:.1f} s, "
-          f"{info['runs_per_s']:.2f} runs/s, {info['n_failed']} failed); wrote {a.out}")
+    (a.out / "gain_study.json").write_text(
+        json.dumps(
+            dict(args={k: str(v) for k, v in vars(a).items()}, default=default, printed=PRINTED, **timing),
+            indent=2,
+            default=str,
+        )
+        + "\n"
+    )
+    print(
+        f"gain study: {len(runs)} runs in {total:.1f} s in all (sweep {info['wall_s']:.1f} s, "
+        f"{info['runs_per_s']:.2f} runs/s, {info['n_failed']} failed); wrote {a.out}"
+    )
     return 0
 
 

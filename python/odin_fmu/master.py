@@ -48,6 +48,7 @@ functions with their extra arguments. The loop is one function for timed and unt
 timing wraps each port's function in one that adds its call time to a group, so the untimed
 loop is the plain one.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -106,15 +107,20 @@ class Result:
     def __getattr__(self, name):
         if name.startswith("_"):
             raise AttributeError(name)
-        for d in (self.__dict__.get("ctrl", {}), self.__dict__.get("plant", {}),
-                  self.__dict__.get("guidance", {})):
+        for d in (
+            self.__dict__.get("ctrl", {}),
+            self.__dict__.get("plant", {}),
+            self.__dict__.get("guidance", {}),
+        ):
             if name in d:
                 return d[name]
         raise AttributeError(name)
 
     def __repr__(self):
-        return (f"Result(case={self.case}, method={self.method_name}, seed={self.seed}, "
-                f"{len(self.t)} samples {self.t[0]:g}..{self.t[-1]:g} s, wall {self.wall_s:.2f} s)")
+        return (
+            f"Result(case={self.case}, method={self.method_name}, seed={self.seed}, "
+            f"{len(self.t)} samples {self.t[0]:g}..{self.t[-1]:g} s, wall {self.wall_s:.2f} s)"
+        )
 
     @property
     def method_name(self) -> str:
@@ -126,8 +132,15 @@ class CoSim:
     """The plant and controller instances (and a guidance FMU's, if given), kept between runs
     (fmi2Reset), and the value-reference tables of the wiring."""
 
-    def __init__(self, plant_fmu=None, ctrl_fmu=None, logging_on: bool = False, dist=None,
-                 guidance_fmu=None, fmi: int = 2):
+    def __init__(
+        self,
+        plant_fmu=None,
+        ctrl_fmu=None,
+        logging_on: bool = False,
+        dist=None,
+        guidance_fmu=None,
+        fmi: int = 2,
+    ):
         """`plant_fmu`, `ctrl_fmu`: paths; either left out comes from `dist` (a directory,
         default `odin_fmu.paths.dist_dir()`: ODIN_DIST or the checkout's dist/; its `fmi3/`
         with `fmi=3`). `guidance_fmu`: a path (e.g. `paths.guidance_path()`) to feed the
@@ -167,8 +180,10 @@ class CoSim:
             ins = [n for _, i in REFERENCE_WIRING for n in c.names(i)]
             if len(outs) != 18 or len(ins) != 18:
                 g.free()
-                raise ValueError("the guidance's eta_d, eta_d_dot, eta_d_ddot [1..6] do not match "
-                                 "the controller's eta_d_in, eta_d_dot_in, eta_d_ddot_in [1..6]")
+                raise ValueError(
+                    "the guidance's eta_d, eta_d_dot, eta_d_ddot [1..6] do not match "
+                    "the controller's eta_d_in, eta_d_dot_in, eta_d_ddot_in [1..6]"
+                )
             self.g_ref = OutputBlock([g.vars[n] for n in outs], first=[o for o, _ in REFERENCE_WIRING])
             self.c_ref_vr = c.vr_array(ins)
         self._methods: dict[int, str] | None = None
@@ -227,10 +242,21 @@ class CoSim:
         return found
 
     # -- running
-    def run(self, case: int | None = 1, method: int = 1, seed: int = 1, stop: float = 100.0,
-            step: float = 0.01, start: float = 0.0, plant_params: dict | None = None,
-            ctrl_params: dict | None = None, progress: bool = False, timing: bool = False,
-            times: str = "computed", guidance_params: dict | None = None) -> Result:
+    def run(
+        self,
+        case: int | None = 1,
+        method: int = 1,
+        seed: int = 1,
+        stop: float = 100.0,
+        step: float = 0.01,
+        start: float = 0.0,
+        plant_params: dict | None = None,
+        ctrl_params: dict | None = None,
+        progress: bool = False,
+        timing: bool = False,
+        times: str = "computed",
+        guidance_params: dict | None = None,
+    ) -> Result:
         """Co-simulate one case from `start` to `stop` with communication step `step`.
         `timing=True` times the FMU calls and fills `Result.timing` (seconds per call group);
         the timed loop is a little slower than the plain one (a wrapper per call).
@@ -259,17 +285,25 @@ class CoSim:
             self.guidance.initialize(gp, start, stop)
         t_init = time.perf_counter() - wall0
 
-        recs = dict(pm=np.empty((n + 1, self.p_meas.n)), pr=np.empty((n + 1, self.p_rest.n)),
-                    cr=np.empty((n + 1, self.c_real.n)),
-                    pi=np.zeros((n + 1, self.p_bool.n), self.plant.bool_dtype),
-                    ci=np.zeros((n + 1, self.c_bool.n), self.ctrl.bool_dtype),
-                    gr=np.empty((n + 1, self.g_ref.n if self.guidance is not None else 0)))
+        recs = dict(
+            pm=np.empty((n + 1, self.p_meas.n)),
+            pr=np.empty((n + 1, self.p_rest.n)),
+            cr=np.empty((n + 1, self.c_real.n)),
+            pi=np.zeros((n + 1, self.p_bool.n), self.plant.bool_dtype),
+            ci=np.zeros((n + 1, self.c_bool.n), self.ctrl.bool_dtype),
+            gr=np.empty((n + 1, self.g_ref.n if self.guidance is not None else 0)),
+        )
         chunk = max(1, (n + 1) // 100) if progress else n + 1
         bar = None
         if progress:
             from tqdm import tqdm
-            bar = tqdm(total=n, desc=f"case {case} {METHODS.get(method, method)} seed {seed}",
-                       unit="step", leave=False)
+
+            bar = tqdm(
+                total=n,
+                desc=f"case {case} {METHODS.get(method, method)} seed {seed}",
+                unit="step",
+                leave=False,
+            )
         tm = {"fmi_get_set": 0.0, "doStep_plant": 0.0, "doStep_ctrl": 0.0} if timing else None
         loop0 = time.perf_counter()
         try:
@@ -280,9 +314,10 @@ class CoSim:
                     bar.update(min(k1, n) - min(k0, n))
         except CoSimError as exc:
             # the record up to the failure, for plots and diagnosis: exc.result
-            recs = {k: v[:exc.rows] for k, v in recs.items()}
-            exc.result = self._result(recs, exc.rows, ts, case, method, seed, cp, pp, gp,
-                                      time.perf_counter() - wall0, None)
+            recs = {k: v[: exc.rows] for k, v in recs.items()}
+            exc.result = self._result(
+                recs, exc.rows, ts, case, method, seed, cp, pp, gp, time.perf_counter() - wall0, None
+            )
             exc.result.failed_at = exc.t
             raise
         finally:
@@ -295,30 +330,44 @@ class CoSim:
         if timing:
             tm.update(init=t_init, loop=t_loop, steps=n, record_rows=n + 1)
             tm["python_overhead"] = t_loop - tm["fmi_get_set"] - tm["doStep_plant"] - tm["doStep_ctrl"]
-        return self._result(recs, n + 1, ts, case, method, seed, cp, pp, gp,
-                            time.perf_counter() - wall0, tm)
+        return self._result(recs, n + 1, ts, case, method, seed, cp, pp, gp, time.perf_counter() - wall0, tm)
 
     def _result(self, recs, rows, ts, case, method, seed, cp, pp, gp, wall, tm) -> Result:
         t = np.array(ts[:rows])
-        plant = {**self.p_meas.split(recs["pm"]), **self.p_rest.split(recs["pr"]),
-                 **_bools(self.plant, self.p_bool.split(recs["pi"]))}
+        plant = {
+            **self.p_meas.split(recs["pm"]),
+            **self.p_rest.split(recs["pr"]),
+            **_bools(self.plant, self.p_bool.split(recs["pi"])),
+        }
         ctrl = {**self.c_real.split(recs["cr"]), **_bools(self.ctrl, self.c_bool.split(recs["ci"]))}
         g = self.guidance
         guidance = {} if g is None else self.g_ref.split(recs["gr"])
         log = list(self.plant.log) + list(self.ctrl.log) + (list(g.log) if g is not None else [])
-        res = Result(t=t, plant=plant, ctrl=ctrl, case=case, method=method, seed=seed,
-                     params={**self.ctrl.start_values(), **cp},
-                     plant_params={**self.plant.start_values(), **pp}, guidance=guidance,
-                     guidance_params={} if g is None else {**g.start_values(), **gp},
-                     wall_s=wall, timing=tm, log=log)
+        res = Result(
+            t=t,
+            plant=plant,
+            ctrl=ctrl,
+            case=case,
+            method=method,
+            seed=seed,
+            params={**self.ctrl.start_values(), **cp},
+            plant_params={**self.plant.start_values(), **pp},
+            guidance=guidance,
+            guidance_params={} if g is None else {**g.start_values(), **gp},
+            wall_s=wall,
+            timing=tm,
+            log=log,
+        )
         return res
 
     def _fail(self, slave: Slave, what: str, status: int, rows: int, t: float):
         """Raise CoSimError for the call `what` ("DoStep", ...: its name without the standard's
         prefix); `rows` = how many record rows are complete (for `exc.result`)."""
         slave.state = "error"
-        exc = CoSimError(f"{slave.md.modelName}: {slave.prefix}{what} returned {STATUS[min(status, 5)]} "
-                         f"at t = {t:.6g}: {slave.last_messages()}")
+        exc = CoSimError(
+            f"{slave.md.modelName}: {slave.prefix}{what} returned {STATUS[min(status, 5)]} "
+            f"at t = {t:.6g}: {slave.last_messages()}"
+        )
         exc.rows, exc.t = rows, t
         raise exc
 
@@ -425,6 +474,7 @@ def _timed(f, tm: dict, key: str):
         s = f(*args)
         tm[key] += clock() - c0
         return s
+
     return timed
 
 
@@ -437,15 +487,37 @@ def _bools(slave: Slave, d: dict) -> dict:
     return out
 
 
-def run(plant_fmu=None, ctrl_fmu=None, case: int | None = 1, method: int = 1, seed: int = 1,
-        stop: float = 100.0, step: float = 0.01, plant_params: dict | None = None,
-        ctrl_params: dict | None = None, progress: bool = False, timing: bool = False,
-        dist=None, times: str = "computed", guidance_fmu=None, fmi: int = 2) -> Result:
+def run(
+    plant_fmu=None,
+    ctrl_fmu=None,
+    case: int | None = 1,
+    method: int = 1,
+    seed: int = 1,
+    stop: float = 100.0,
+    step: float = 0.01,
+    plant_params: dict | None = None,
+    ctrl_params: dict | None = None,
+    progress: bool = False,
+    timing: bool = False,
+    dist=None,
+    times: str = "computed",
+    guidance_fmu=None,
+    fmi: int = 2,
+) -> Result:
     """One co-simulation with fresh instances (use `CoSim` for many runs)."""
     with CoSim(plant_fmu, ctrl_fmu, dist=dist, guidance_fmu=guidance_fmu, fmi=fmi) as cs:
-        return cs.run(case=case, method=method, seed=seed, stop=stop, step=step,
-                      plant_params=plant_params, ctrl_params=ctrl_params, progress=progress,
-                      timing=timing, times=times)
+        return cs.run(
+            case=case,
+            method=method,
+            seed=seed,
+            stop=stop,
+            step=step,
+            plant_params=plant_params,
+            ctrl_params=ctrl_params,
+            progress=progress,
+            timing=timing,
+            times=times,
+        )
 
 
 def ffi_overhead(cs: CoSim, calls: int = 100_000) -> float:
@@ -470,20 +542,46 @@ def add_arguments(ap: argparse.ArgumentParser) -> argparse.ArgumentParser:
     ap.add_argument("--step", type=float, default=0.01)
     ap.add_argument("--repeat", type=int, default=3, help="timed runs after one warm-up")
     ap.add_argument("--timing", action="store_true", help="also run the instrumented loop")
-    ap.add_argument("--dist", type=Path, default=None,
-                    help="directory of the two FMUs (default: ODIN_DIST, else the checkout's dist/)")
+    ap.add_argument(
+        "--dist",
+        type=Path,
+        default=None,
+        help="directory of the two FMUs (default: ODIN_DIST, else the checkout's dist/)",
+    )
     ap.add_argument("--no-build", action="store_true", help="do not rebuild stale FMUs")
-    ap.add_argument("--fmi", type=int, default=2, choices=(2, 3),
-                    help="the standard: DIST/*.fmu (FMI 2.0) or DIST/fmi3/*.fmu (FMI 3.0)")
-    ap.add_argument("--plant", action="append", default=[], metavar="NAME=VALUE",
-                    help="a plant parameter, e.g. --plant noise_enabled=false (repeatable)")
-    ap.add_argument("--ctrl", action="append", default=[], metavar="NAME=VALUE",
-                    help="a controller parameter, e.g. --ctrl r5=1 (repeatable)")
-    ap.add_argument("--times", choices=TIMES, default="computed",
-                    help="communication points t_k = k h (default) or t += h")
-    ap.add_argument("--guidance", action="store_true",
-                    help="feed the controller's reference from OdinGuidance.fmu (reference = 2; "
-                         "DIST/fmi3/OdinGuidance.fmu with --fmi 3)")
+    ap.add_argument(
+        "--fmi",
+        type=int,
+        default=2,
+        choices=(2, 3),
+        help="the standard: DIST/*.fmu (FMI 2.0) or DIST/fmi3/*.fmu (FMI 3.0)",
+    )
+    ap.add_argument(
+        "--plant",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="a plant parameter, e.g. --plant noise_enabled=false (repeatable)",
+    )
+    ap.add_argument(
+        "--ctrl",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="a controller parameter, e.g. --ctrl r5=1 (repeatable)",
+    )
+    ap.add_argument(
+        "--times",
+        choices=TIMES,
+        default="computed",
+        help="communication points t_k = k h (default) or t += h",
+    )
+    ap.add_argument(
+        "--guidance",
+        action="store_true",
+        help="feed the controller's reference from OdinGuidance.fmu (reference = 2; "
+        "DIST/fmi3/OdinGuidance.fmu with --fmi 3)",
+    )
     return ap
 
 
@@ -501,10 +599,14 @@ def _assignments(items: list[str], option: str) -> dict[str, str]:
 def simulate(a: argparse.Namespace) -> int:
     """`odin-fmu simulate`: one case, its wall time and metrics."""
     from . import metrics
+
     if not a.no_build:
         paths.build_fmus(dist=a.dist)
-    overrides = dict(plant_params=_assignments(a.plant, "--plant"),
-                     ctrl_params=_assignments(a.ctrl, "--ctrl"), times=a.times)
+    overrides = dict(
+        plant_params=_assignments(a.plant, "--plant"),
+        ctrl_params=_assignments(a.ctrl, "--ctrl"),
+        times=a.times,
+    )
     guidance = None
     if a.guidance:  # the guidance FMU of the same standard
         guidance = paths.guidance_path(paths.dist_dir(a.dist) / "fmi3" if a.fmi == 3 else a.dist)
@@ -516,27 +618,40 @@ def simulate(a: argparse.Namespace) -> int:
         for _ in range(a.repeat):
             r = cs.run(case=a.case, method=a.method, seed=a.seed, stop=a.stop, step=a.step, **overrides)
             walls.append(r.wall_s)
-        print(f"{len(r.t) - 1} steps: wall {min(walls):.3f} s best, {np.mean(walls):.3f} s mean "
-              f"of {a.repeat}")
+        print(
+            f"{len(r.t) - 1} steps: wall {min(walls):.3f} s best, {np.mean(walls):.3f} s mean of {a.repeat}"
+        )
         if a.timing:
-            r = cs.run(case=a.case, method=a.method, seed=a.seed, stop=a.stop, step=a.step,
-                       timing=True, **overrides)
+            r = cs.run(
+                case=a.case, method=a.method, seed=a.seed, stop=a.stop, step=a.step, timing=True, **overrides
+            )
             tm = r.timing
-            print("instrumented run (s): " + ", ".join(
-                f"{k} {v:.4f}" for k, v in tm.items() if isinstance(v, float)))
+            print(
+                "instrumented run (s): "
+                + ", ".join(f"{k} {v:.4f}" for k, v in tm.items() if isinstance(v, float))
+            )
             ov = ffi_overhead(cs)
-            print(f"one empty ctypes call: {ov * 1e6:.2f} us "
-                  f"(x ~9 calls/step = {9 * ov * tm['steps']:.3f} s per run)")
+            print(
+                f"one empty ctypes call: {ov * 1e6:.2f} us "
+                f"(x ~9 calls/step = {9 * ov * tm['steps']:.3f} s per run)"
+            )
         m = metrics.summarize(r)
-        print(f"SCIS total {m['scis_total']:.0f} N, SSCS {m['sscs']:.3f} 1e7 N^2, "
-              f"funnel margin {m['funnel_margin']:.3f}")
+        print(
+            f"SCIS total {m['scis_total']:.0f} N, SSCS {m['sscs']:.3f} 1e7 N^2, "
+            f"funnel margin {m['funnel_margin']:.3f}"
+        )
         ratio = np.abs(r.e) / r.rho[:, None]
         worst = ratio.max(axis=1)
         left = np.flatnonzero(worst > 1.0)
-        print(f"max |e|/rho {worst.max():.4g} (at t = {r.t[int(worst.argmax())]:.2f} s), "
-              + (f"first out of the funnel at t = {r.t[left[0]]:.2f} s, " if left.size else
-                 "the funnel holds, ")
-              + f"max |tau_c| {np.abs(r.ctrl['tau_c']).max():.3g} N")
+        print(
+            f"max |e|/rho {worst.max():.4g} (at t = {r.t[int(worst.argmax())]:.2f} s), "
+            + (
+                f"first out of the funnel at t = {r.t[left[0]]:.2f} s, "
+                if left.size
+                else "the funnel holds, "
+            )
+            + f"max |tau_c| {np.abs(r.ctrl['tau_c']).max():.3g} N"
+        )
     return 0
 
 

@@ -25,6 +25,7 @@ through the regularised incomplete beta function (continued fraction, Numerical 
 section 6.4), inverted by bisection; `python/tests/package/test_metrics.py` checks it against a
 printed table (e.g. t_{0.975, 19} = 2.093).
 """
+
 from __future__ import annotations
 
 import math
@@ -108,21 +109,26 @@ def summarize(res, t_from: float = 1.0, window: float = 40.0) -> dict[str, float
     out["scis_total"] = float(sc.sum())
     out["sscs"] = sscs(res.u_s)
     out["funnel_margin"] = funnel_margin(res.t, res.e, res.rho, t_from)
-    out.update({f"funnel_margin_{a}": float(v)
-                for a, v in zip(AXES, funnel_margin_axes(res.t, res.e, res.rho, t_from))})
+    out.update(
+        {
+            f"funnel_margin_{a}": float(v)
+            for a, v in zip(AXES, funnel_margin_axes(res.t, res.e, res.rho, t_from))
+        }
+    )
     out["first_exit"] = first_exit(res.t, res.e, res.rho)
     eta = getattr(res, "eta", None)
     if eta is not None:  # the same margin, band share and mean |e| on the true (noise-free) pose
         e_true = true_error(eta, res.eta_d)
         out["funnel_margin_true"] = funnel_margin(res.t, e_true, res.rho, t_from)
         out["band_share_true_all"] = band_share_all(res.t, e_true, res.rho, theta_t)
-        out.update({f"mean_abs_e_true_{a}": float(v)
-                    for a, v in zip(AXES, mean_abs_error(res.t, e_true, window))})
-    out.update({f"band_share_{a}": float(v)
-                for a, v in zip(AXES, band_share(res.t, res.e, res.rho, theta_t))})
+        out.update(
+            {f"mean_abs_e_true_{a}": float(v) for a, v in zip(AXES, mean_abs_error(res.t, e_true, window))}
+        )
+    out.update(
+        {f"band_share_{a}": float(v) for a, v in zip(AXES, band_share(res.t, res.e, res.rho, theta_t))}
+    )
     out["band_share_all"] = band_share_all(res.t, res.e, res.rho, theta_t)
-    out.update({f"mean_abs_e_{a}": float(v)
-                for a, v in zip(AXES, mean_abs_error(res.t, res.e, window))})
+    out.update({f"mean_abs_e_{a}": float(v) for a, v in zip(AXES, mean_abs_error(res.t, res.e, window))})
     cv = getattr(res, "constraint_violated", None)
     if cv is not None:
         out["constraint_violated"] = float(np.any(cv))
@@ -138,8 +144,10 @@ def _betacf(a: float, b: float, x: float) -> float:
     h = d
     for m in range(1, 300):
         m2 = 2 * m
-        for aa in (m * (b - m) * x / ((qam + m2) * (a + m2)),
-                   -(a + m) * (qab + m) * x / ((a + m2) * (qap + m2))):
+        for aa in (
+            m * (b - m) * x / ((qam + m2) * (a + m2)),
+            -(a + m) * (qab + m) * x / ((a + m2) * (qap + m2)),
+        ):
             d = 1.0 + aa * d
             d = 1.0 / (d if abs(d) > tiny else tiny)
             c = 1.0 + aa / c

@@ -18,6 +18,7 @@ both imply 3848, a stray digit; `TABLES` holds 3848 and `CORRECTIONS` records th
 Every row of both tables then sums to its printed total (checked by `check()` and by the
 tests).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -49,8 +50,16 @@ TABLES: dict[int, dict[int, Row]] = {
 }
 
 CORRECTIONS = [
-    dict(table=2, case=2, method=3, row="[31]", column="T7", printed=38483, used=3848,
-         reason="row total 55,025 and the text's 27.39 % T7 reduction (1 - 2794/3848) imply 3848"),
+    dict(
+        table=2,
+        case=2,
+        method=3,
+        row="[31]",
+        column="T7",
+        printed=38483,
+        used=3848,
+        reason="row total 55,025 and the text's 27.39 % T7 reduction (1 - 2794/3848) imply 3848",
+    ),
 ]
 
 
@@ -105,8 +114,7 @@ TEXT_SCIS_TOTAL = {(1, 2): 84.77, (1, 3): 45.59, (2, 2): 84.25, (2, 3): 51.22}
 TEXT_SSCS = {(1, 2): -50.39, (1, 3): 4.57, (2, 2): -49.17, (2, 3): -1.40}
 TEXT_EXTRA = {(2, 2): 49.17}
 """A ninth figure in a list of eight thrusters (Section 4.2 (2), against [28])."""
-CONCLUSION = {("scis_total", 2): 84.50, ("scis_total", 3): 48.40,
-              ("sscs", 2): -50.81, ("sscs", 3): 1.59}
+CONCLUSION = {("scis_total", 2): 84.50, ("scis_total", 3): 48.40, ("sscs", 2): -50.81, ("sscs", 3): 1.59}
 """Section 5: the averages over the two cases (SCIS reduction, SSCS change) against [28] and
 [31]. The text attributes both SCIS averages to [28]; the second (48.40 %) is the average of
 the reductions against [31] (45.59 %, 51.22 %)."""

@@ -19,6 +19,7 @@ set (the tests set it: scripts/test builds before pytest); FMUs named by `ODIN_D
 explicit directory are never rebuilt, and outside a checkout missing FMUs are an error that
 says where they were looked for.
 """
+
 from __future__ import annotations
 
 import fcntl
@@ -71,8 +72,11 @@ def guidance_path(dist=None) -> Path:
     """The guidance FMU in `dist_dir(dist)`, raising FileNotFoundError if it is not there."""
     g = dist_dir(dist) / GUIDANCE_NAME
     if not g.is_file():
-        how = (f"build it with `{' '.join(BUILD_COMMAND)}`" if _is_repo_dist(g.parent)
-               else "point ODIN_DIST or --dist at a directory holding it")
+        how = (
+            f"build it with `{' '.join(BUILD_COMMAND)}`"
+            if _is_repo_dist(g.parent)
+            else "point ODIN_DIST or --dist at a directory holding it"
+        )
         raise FileNotFoundError(f"no {GUIDANCE_NAME} in {g.parent} ({_source(dist)}); {how}")
     return g
 
@@ -82,10 +86,14 @@ def require_fmus(dist=None) -> tuple[Path, Path]:
     plant, ctrl = fmu_paths(dist)
     missing = [p for p in (plant, ctrl) if not p.is_file()]
     if missing:
-        how = (f"build them with `{' '.join(BUILD_COMMAND)}`" if _is_repo_dist(plant.parent)
-               else "point ODIN_DIST or --dist at a directory holding both")
-        raise FileNotFoundError(f"no {', '.join(p.name for p in missing)} in {plant.parent} "
-                                f"({_source(dist)}); {how}")
+        how = (
+            f"build them with `{' '.join(BUILD_COMMAND)}`"
+            if _is_repo_dist(plant.parent)
+            else "point ODIN_DIST or --dist at a directory holding both"
+        )
+        raise FileNotFoundError(
+            f"no {', '.join(p.name for p in missing)} in {plant.parent} ({_source(dist)}); {how}"
+        )
     return plant, ctrl
 
 
@@ -137,8 +145,10 @@ def build_fmus(force: bool = False, quiet: bool = False, dist=None) -> tuple[Pat
         return require_fmus(dist)
     if os.environ.get("ODIN_NO_BUILD"):
         # The tests (python/tests/conftest.py) set it: they use what scripts/test built, never cargo.
-        raise FileNotFoundError(f"the FMUs in {plant.parent} are missing or older than the sources, "
-                                f"and ODIN_NO_BUILD is set: build them with `{' '.join(BUILD_COMMAND)}`")
+        raise FileNotFoundError(
+            f"the FMUs in {plant.parent} are missing or older than the sources, "
+            f"and ODIN_NO_BUILD is set: build them with `{' '.join(BUILD_COMMAND)}`"
+        )
     # One build at a time (pytest-xdist workers, two commands at once): the others wait on the
     # lock, then find the FMUs fresh.
     lock = repo_root() / "target" / "build-fmus.lock"

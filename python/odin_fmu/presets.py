@@ -14,6 +14,7 @@ Any FMI tool can apply the same values from `presets/NAME_OdinAuv.ssv` and
     p.plant, p.ctrl                    # dicts of overrides
     presets.names()                    # ["identified", "s1"]
 """
+
 from __future__ import annotations
 
 import json
@@ -58,27 +59,38 @@ def load(name: str) -> Preset:
 def _ssv(name: str, component: str, values: dict, md, description: str) -> bytes:
     ET.register_namespace("ssv", SSV_NS)
     q = lambda tag: f"{{{SSV_NS}}}{tag}"  # noqa: E731
-    root = ET.Element(q("ParameterSet"), {"version": "1.0", "name": f"{name}_{component}",
-                                           "description": description,
-                                           "generationTool": "odin-fmu identify"})
+    root = ET.Element(
+        q("ParameterSet"),
+        {
+            "version": "1.0",
+            "name": f"{name}_{component}",
+            "description": description,
+            "generationTool": "odin-fmu identify",
+        },
+    )
     params = ET.SubElement(root, q("Parameters"))
     types = {v.name: v.type for v in md.modelVariables}
     for k, v in values.items():
         kind = types.get(k)
         if kind is None:
             raise KeyError(f"{component} has no variable {k!r}")
-        text = {"Real": lambda x: repr(float(x)), "Integer": lambda x: str(int(x)),
-                "Boolean": lambda x: "true" if x else "false"}.get(kind, str)(v)
+        text = {
+            "Real": lambda x: repr(float(x)),
+            "Integer": lambda x: str(int(x)),
+            "Boolean": lambda x: "true" if x else "false",
+        }.get(kind, str)(v)
         ET.SubElement(ET.SubElement(params, q("Parameter"), name=k), q(kind), value=text)
     ET.indent(root)
     return b'<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="utf-8") + b"\n"
 
 
-def write(name: str, plant: dict, ctrl: dict, description: str, out: Path | None = None,
-          dist=None) -> list[Path]:
+def write(
+    name: str, plant: dict, ctrl: dict, description: str, out: Path | None = None, dist=None
+) -> list[Path]:
     """Write `NAME.json` and the two `.ssv` files into `out` (default `preset_dir()`), every
     name checked against the FMUs' model descriptions. Returns the files written."""
     from fmpy import read_model_description
+
     out = Path(out) if out is not None else preset_dir()
     out.mkdir(parents=True, exist_ok=True)
     plant_fmu, ctrl_fmu = paths.require_fmus(dist)
@@ -99,6 +111,7 @@ def read_ssv(path) -> dict:
     for p in root.iter(f"{{{SSV_NS}}}Parameter"):
         (el,) = list(p)
         kind, text = el.tag.split("}")[1], el.get("value")
-        out[p.get("name")] = {"Real": float, "Integer": int,
-                              "Boolean": lambda s: s == "true"}.get(kind, str)(text)
+        out[p.get("name")] = {"Real": float, "Integer": int, "Boolean": lambda s: s == "true"}.get(kind, str)(
+            text
+        )
     return out

@@ -12,6 +12,7 @@ script, font or link to anything outside it, so it opens anywhere, offline, as o
 The Markdown subset the results pages use is converted here (headings, pipe tables, lists,
 fenced code, paragraphs, `code`, **bold**, *emphasis*, links); all text is HTML-escaped.
 """
+
 from __future__ import annotations
 
 import base64
@@ -96,7 +97,7 @@ def markdown_to_html(text: str, shift: int = 1) -> str:
             j = i + 1
             while j < len(lines) and not lines[j].strip().startswith("```"):
                 j += 1
-            out.append(f"<pre><code>{html.escape(chr(10).join(lines[i + 1:j]))}</code></pre>")
+            out.append(f"<pre><code>{html.escape(chr(10).join(lines[i + 1 : j]))}</code></pre>")
             i = j + 1
             continue
         m = re.match(r"(#{1,6})\s+(.*?)\s*#*\s*$", line)
@@ -115,7 +116,7 @@ def markdown_to_html(text: str, shift: int = 1) -> str:
                 cells = _cells(lines[i])
                 if len(cells) > len(head) > 0:
                     # An unescaped | inside the last cell (e.g. |e|): keep it there.
-                    cells = cells[:len(head) - 1] + ["|".join(cells[len(head) - 1:])]
+                    cells = cells[: len(head) - 1] + ["|".join(cells[len(head) - 1 :])]
                 rows.append(cells)
                 i += 1
             th = "".join(f"<th>{_inline(c)}</th>" for c in head)
@@ -149,8 +150,11 @@ def markdown_to_html(text: str, shift: int = 1) -> str:
 
 # ------------------------------------------------------------------ the page
 def _definition_list(items) -> str:
-    return "<dl>" + "".join(f"<dt>{html.escape(str(k))}</dt><dd>{html.escape(str(v))}</dd>"
-                            for k, v in items) + "</dl>"
+    return (
+        "<dl>"
+        + "".join(f"<dt>{html.escape(str(k))}</dt><dd>{html.escape(str(v))}</dd>" for k, v in items)
+        + "</dl>"
+    )
 
 
 def _fmu_versions(info: dict) -> list[tuple[str, str]]:
@@ -161,11 +165,16 @@ def _fmu_versions(info: dict) -> list[tuple[str, str]]:
         desc = f"SHA-256 {sha}"
         try:
             from . import paths
+
             path = paths.dist_dir(None if dist in (None, "None") else dist) / name
             with zipfile.ZipFile(path) as z:
                 md = ET.fromstring(z.read("modelDescription.xml"))
-            got = [f"FMI {md.get('fmiVersion')}", md.get("version") and f"version {md.get('version')}",
-                   md.get("generationTool"), md.get("guid") and f"guid {md.get('guid')}"]
+            got = [
+                f"FMI {md.get('fmiVersion')}",
+                md.get("version") and f"version {md.get('version')}",
+                md.get("generationTool"),
+                md.get("guid") and f"guid {md.get('guid')}",
+            ]
             desc = ", ".join(filter(None, got)) + "; " + desc
         except (OSError, KeyError, ET.ParseError, zipfile.BadZipFile):
             pass  # the FMU has moved since: its hash stays the record
@@ -175,6 +184,7 @@ def _fmu_versions(info: dict) -> list[tuple[str, str]]:
 
 def _tool_versions(info: dict) -> list[tuple[str, str]]:
     from . import __version__
+
     rows = [("odin_fmu", __version__)]
     rows += [(k, info[k]) for k in ("python", "numpy", "fmpy") if info.get(k)]
     for mod in ("matplotlib", "dask"):
@@ -197,36 +207,47 @@ def build_report(folder: Path) -> str:
     args = info.get("args") or {}
     preset = info.get("preset") or "none (the FMUs' defaults)"
     seeds = info.get("seeds") or []
-    seeds_text = (f"{len(seeds)} seeds, {seeds[0]}..{seeds[-1]}" if len(seeds) > 1
-                  else ", ".join(map(str, seeds)) or "not recorded")
-    body = [f"<h1>Reproduction of Section 4 of {html.escape(PAPER)}</h1>",
-            f"<p class=\"source\">From the results folder <code>{html.escape(folder.name)}</code>: "
-            "the tables beside the paper's, the figures, and the setting of the run.</p>"]
+    seeds_text = (
+        f"{len(seeds)} seeds, {seeds[0]}..{seeds[-1]}"
+        if len(seeds) > 1
+        else ", ".join(map(str, seeds)) or "not recorded"
+    )
+    body = [
+        f"<h1>Reproduction of Section 4 of {html.escape(PAPER)}</h1>",
+        f'<p class="source">From the results folder <code>{html.escape(folder.name)}</code>: '
+        "the tables beside the paper's, the figures, and the setting of the run.</p>",
+    ]
 
     pages = [folder / p for p in PAGES if (folder / p).is_file()]
     pages += sorted(p for p in folder.glob("*.md") if p.name not in PAGES)
     for page in pages:
-        body.append(f"<section id=\"{html.escape(page.stem)}\">")
+        body.append(f'<section id="{html.escape(page.stem)}">')
         body.append(markdown_to_html(page.read_text()))
-        body.append(f"<p class=\"source\">{html.escape(page.name)}</p></section>")
+        body.append(f'<p class="source">{html.escape(page.name)}</p></section>')
 
     figures = sorted(folder.glob("*.png"))
     if figures:
-        body.append("<section id=\"figures\"><h2>Figures</h2>")
+        body.append('<section id="figures"><h2>Figures</h2>')
         seed = args.get("fig_seed")
         if seed:
             body.append(f"<p>From the runs with seed {html.escape(str(seed))}.</p>")
         for f in figures:
             data = base64.b64encode(f.read_bytes()).decode("ascii")
-            body.append(f"<figure><img alt=\"{html.escape(f.stem)}\" src=\"data:image/png;base64,{data}\">"
-                        f"<figcaption>{html.escape(f.name)}</figcaption></figure>")
+            body.append(
+                f'<figure><img alt="{html.escape(f.stem)}" src="data:image/png;base64,{data}">'
+                f"<figcaption>{html.escape(f.name)}</figcaption></figure>"
+            )
         body.append("</section>")
 
     run = [("preset", preset)]
     if info.get("preset_params"):
         run.append(("preset parameters", json.dumps(info["preset_params"], sort_keys=True)))
-    run += [("seeds", seeds_text), ("methods", ", ".join(map(str, info.get("methods") or [])) or "-"),
-            ("cases", args.get("cases", "-")), ("stop time [s]", args.get("stop", "-"))]
+    run += [
+        ("seeds", seeds_text),
+        ("methods", ", ".join(map(str, info.get("methods") or [])) or "-"),
+        ("cases", args.get("cases", "-")),
+        ("stop time [s]", args.get("stop", "-")),
+    ]
     for k in ("set", "plant_set"):
         if args.get(k) not in (None, "[]"):
             run.append((f"--{k.replace('_', '-')}", args[k]))
@@ -234,14 +255,20 @@ def build_report(folder: Path) -> str:
         run.append(("failed runs", info["failed_runs"]))
     if info.get("wall_s") is not None:
         run.append(("wall time [s]", f"{info['wall_s']:.1f}"))
-    body.append("<section id=\"run\"><h2>The run</h2>" + _definition_list(run) + "</section>")
-    body.append("<section id=\"versions\"><h2>Versions</h2><h3>FMUs</h3>"
-                + _definition_list(_fmu_versions(info)) + "<h3>Tools</h3>"
-                + _definition_list(_tool_versions(info)) + "</section>")
-    return ("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
-            "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"
-            f"<title>odin-fmu reproduction: {html.escape(folder.name)}</title>"
-            f"<style>{CSS}</style></head>\n<body>\n" + "\n".join(body) + "\n</body></html>\n")
+    body.append('<section id="run"><h2>The run</h2>' + _definition_list(run) + "</section>")
+    body.append(
+        '<section id="versions"><h2>Versions</h2><h3>FMUs</h3>'
+        + _definition_list(_fmu_versions(info))
+        + "<h3>Tools</h3>"
+        + _definition_list(_tool_versions(info))
+        + "</section>"
+    )
+    return (
+        '<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">'
+        '<meta name="viewport" content="width=device-width, initial-scale=1">'
+        f"<title>odin-fmu reproduction: {html.escape(folder.name)}</title>"
+        f"<style>{CSS}</style></head>\n<body>\n" + "\n".join(body) + "\n</body></html>\n"
+    )
 
 
 def write_report(folder: Path) -> Path:

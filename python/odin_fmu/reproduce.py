@@ -46,6 +46,7 @@ the `--fig-seed` runs' records); run again, a reproduction computes only the run
 lacks, so one killed half-way resumes where it stopped (`--no-resume`: all again;
 docs/sweeps.md). `run_info.json` says how many runs came from the store (`sweep.n_reused`).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -65,17 +66,31 @@ from .master import CASES, METHODS, CoSim
 from .report import write_report
 from .tables import LABEL, aggregate, markdown, ratio_rows, summary_rows, write_csv
 
-__all__ = ["PRESETS", "add_arguments", "aggregate", "main", "make_runs", "markdown", "reproduce",
-           "run_all", "to_row", "write_csv"]
+__all__ = [
+    "PRESETS",
+    "add_arguments",
+    "aggregate",
+    "main",
+    "make_runs",
+    "markdown",
+    "reproduce",
+    "run_all",
+    "to_row",
+    "write_csv",
+]
 
 
 # ------------------------------------------------------------------ running
 PRESETS = {
-    "printed": dict(methods=(1,), ctrl={"r5": 1.0, "r6": 10.0}, out="printed",
-                    note="Preset `printed`: the proposed method runs with the paper's printed "
-                         "second-filter gains r5 = 1, r6 = 10 (this repository's defaults: "
-                         "r5 = 58.09, r6 = 10; README, \"The controller: "
-                         "deviations from the printed paper\"); the other methods are unchanged."),
+    "printed": dict(
+        methods=(1,),
+        ctrl={"r5": 1.0, "r6": 10.0},
+        out="printed",
+        note="Preset `printed`: the proposed method runs with the paper's printed "
+        "second-filter gains r5 = 1, r6 = 10 (this repository's defaults: "
+        'r5 = 58.09, r6 = 10; README, "The controller: '
+        'deviations from the printed paper"); the other methods are unchanged.',
+    ),
 }
 """Named controller-parameter sets for some methods (`--preset NAME`), applied before `--set`.
 Any other `--preset NAME` is a file preset (`odin_fmu.presets`, `presets/NAME.json`): its plant
@@ -90,11 +105,15 @@ def file_preset(name: str) -> tuple[dict, dict, dict]:
     clash = sorted(set(p.ctrl) & case_keys)
     if clash:
         raise SystemExit(f"preset {name} sets {clash}, which the cases set; remove them from the preset")
-    listed = lambda d: ", ".join(f"{k} = {v:.6g}" if isinstance(v, float) else f"{k} = {v}"  # noqa: E731
-                                 for k, v in d.items()) or "none"
-    note = (f"Preset `{name}` (presets/{name}.json) in every run; plant: {listed(p.plant)}; "
-            f"controller: {listed(p.ctrl)}.")
+    listed = lambda d: (  # noqa: E731
+        ", ".join(f"{k} = {v:.6g}" if isinstance(v, float) else f"{k} = {v}" for k, v in d.items()) or "none"
+    )
+    note = (
+        f"Preset `{name}` (presets/{name}.json) in every run; plant: {listed(p.plant)}; "
+        f"controller: {listed(p.ctrl)}."
+    )
     return p.plant, p.ctrl, dict(methods=(), ctrl={}, out=name, note=note)
+
 
 ROW_KEYS = ("case", "method", "seed", "wall_s", "error")
 """The leading columns of a reproduce row (then every metric; `failed_at` for a failed run)."""
@@ -113,13 +132,14 @@ def preset_exits(stats, preset, cases) -> str:
             nf = int(st["runs_failed"][0])
             when = f", first exit at {mean:.2f} s on average" if n_out else ""
             fail = f", {nf} failed (first at {st['failed_at'][0]:.2f} s)" if nf else ""
-            parts.append(f"Case {case} {LABEL.get(m, m)}: {n_out} of {n - nf} completed runs "
-                         f"left the funnel{when}, worst margin {st['funnel_margin_max'][0]:,.3g}{fail}")
+            parts.append(
+                f"Case {case} {LABEL.get(m, m)}: {n_out} of {n - nf} completed runs "
+                f"left the funnel{when}, worst margin {st['funnel_margin_max'][0]:,.3g}{fail}"
+            )
     return "; ".join(parts) + "." if parts else ""
 
 
-def make_runs(cases, methods, seeds, stop, fig_seed=None, ctrl_set=None, plant_set=None,
-              method_params=None):
+def make_runs(cases, methods, seeds, stop, fig_seed=None, ctrl_set=None, plant_set=None, method_params=None):
     """The sweep's run dicts, case x method x seed (seeds innermost). `method_params`: method ->
     controller overrides for that method only (a preset), applied before `ctrl_set`. The
     `fig_seed` runs are `keep=True` (their records come back)."""
@@ -127,8 +147,14 @@ def make_runs(cases, methods, seeds, stop, fig_seed=None, ctrl_set=None, plant_s
     for c in cases:
         for m in methods:
             cp = {**(method_params or {}).get(m, {}), **(ctrl_set or {})}
-            runs += sweep.make_runs(seeds=seeds, methods=[m], cases=[c], ctrl_params=cp,
-                                    plant_params=dict(plant_set or {}), stop=stop)
+            runs += sweep.make_runs(
+                seeds=seeds,
+                methods=[m],
+                cases=[c],
+                ctrl_params=cp,
+                plant_params=dict(plant_set or {}),
+                stop=stop,
+            )
     for r in runs:
         if fig_seed is not None and r["seed"] == fig_seed:
             r["keep"] = True
@@ -149,23 +175,52 @@ def to_row(flat: dict, exclude=()) -> dict:
     return row
 
 
-def run_all(cases, methods, seeds, stop, fig_seed, jobs, ctrl_set=None, plant_set=None,
-            plant_fmu=None, ctrl_fmu=None, scheduler=None, method_params=None, keep=True,
-            info=None, store=None, resume=True, context=None):
+def run_all(
+    cases,
+    methods,
+    seeds,
+    stop,
+    fig_seed,
+    jobs,
+    ctrl_set=None,
+    plant_set=None,
+    plant_fmu=None,
+    ctrl_fmu=None,
+    scheduler=None,
+    method_params=None,
+    keep=True,
+    info=None,
+    store=None,
+    resume=True,
+    context=None,
+):
     """All runs on the sweep (`scheduler`: None = a LocalCluster of `jobs` workers, an address,
     a Client or "inline"); returns (rows sorted by case, method, seed, {(case, method): Result
     of fig_seed}); `keep=False` ships no records back. `info` gets the sweep's summary.
     `store`, `resume`, `context`: as in `odin_fmu.sweep.sweep` (each finished run is stored;
     the runs the store has are not computed again)."""
-    runs = make_runs(cases, methods, seeds, stop, fig_seed if keep else None, ctrl_set,
-                     plant_set, method_params)
+    runs = make_runs(
+        cases, methods, seeds, stop, fig_seed if keep else None, ctrl_set, plant_set, method_params
+    )
     params = set()
     for r in runs:
-        params |= {*r["ctrl_params"], *(f"ctrl.{k}" for k in r["ctrl_params"]),
-                   *(f"plant.{k}" for k in r["plant_params"])}
-    flat = sweep.sweep(runs, scheduler, plant_fmu=plant_fmu, ctrl_fmu=ctrl_fmu,
-                       n_workers=max(1, jobs), frame=False, info=info, store=store,
-                       resume=resume, context=context)
+        params |= {
+            *r["ctrl_params"],
+            *(f"ctrl.{k}" for k in r["ctrl_params"]),
+            *(f"plant.{k}" for k in r["plant_params"]),
+        }
+    flat = sweep.sweep(
+        runs,
+        scheduler,
+        plant_fmu=plant_fmu,
+        ctrl_fmu=ctrl_fmu,
+        n_workers=max(1, jobs),
+        frame=False,
+        info=info,
+        store=store,
+        resume=resume,
+        context=context,
+    )
     rows, kept = [], {}
     for f in flat:
         rows.append(to_row(f, params))
@@ -201,28 +256,61 @@ def add_arguments(ap: argparse.ArgumentParser) -> argparse.ArgumentParser:
     ap.add_argument("--seeds", type=int, default=None, help="seeds 1..N (default 20, --quick 3)")
     ap.add_argument("--quick", action="store_true", help="3 seeds")
     ap.add_argument("--cases", type=int, nargs="+", default=[1, 2], choices=[1, 2])
-    ap.add_argument("--methods", type=int, nargs="+", default=None,
-                    help="controller methods (default: every one the FMU implements)")
+    ap.add_argument(
+        "--methods",
+        type=int,
+        nargs="+",
+        default=None,
+        help="controller methods (default: every one the FMU implements)",
+    )
     ap.add_argument("--stop", type=float, default=100.0)
     ap.add_argument("--fig-seed", type=int, default=1)
     ap.add_argument("--no-figures", action="store_true")
-    ap.add_argument("--jobs", type=int, default=min(4, os.cpu_count() or 1),
-                    help="LocalCluster worker processes (default: CPUs, at most 4)")
-    ap.add_argument("--scheduler", default=None,
-                    help="address of a running Dask scheduler, or 'inline' (default: LocalCluster)")
-    ap.add_argument("--preset", choices=sorted({*PRESETS, *presets.names()}), default=None,
-                    help="printed: the paper's r5 = 1, r6 = 10 for the proposed method; s1, "
-                         "identified, ...: presets/NAME.json for both FMUs (default --out results/NAME)")
+    ap.add_argument(
+        "--jobs",
+        type=int,
+        default=min(4, os.cpu_count() or 1),
+        help="LocalCluster worker processes (default: CPUs, at most 4)",
+    )
+    ap.add_argument(
+        "--scheduler",
+        default=None,
+        help="address of a running Dask scheduler, or 'inline' (default: LocalCluster)",
+    )
+    ap.add_argument(
+        "--preset",
+        choices=sorted({*PRESETS, *presets.names()}),
+        default=None,
+        help="printed: the paper's r5 = 1, r6 = 10 for the proposed method; s1, "
+        "identified, ...: presets/NAME.json for both FMUs (default --out results/NAME)",
+    )
     ap.add_argument("--out", type=Path, default=None, help="output directory (default results/)")
-    ap.add_argument("--dist", type=Path, default=None,
-                    help="directory of the two FMUs (default: ODIN_DIST, else the checkout's dist/)")
+    ap.add_argument(
+        "--dist",
+        type=Path,
+        default=None,
+        help="directory of the two FMUs (default: ODIN_DIST, else the checkout's dist/)",
+    )
     ap.add_argument("--no-build", action="store_true", help="do not rebuild stale FMUs")
-    ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
-                    help="controller parameter for every run, after the case's (e.g. r5=10)")
-    ap.add_argument("--plant-set", action="append", default=[], metavar="NAME=VALUE",
-                    help="plant parameter for every run (e.g. current_enabled=false)")
-    ap.add_argument("--no-resume", action="store_true",
-                    help="compute every run again (default: take the runs OUT/runs.sqlite has)")
+    ap.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="controller parameter for every run, after the case's (e.g. r5=10)",
+    )
+    ap.add_argument(
+        "--plant-set",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="plant parameter for every run (e.g. current_enabled=false)",
+    )
+    ap.add_argument(
+        "--no-resume",
+        action="store_true",
+        help="compute every run again (default: take the runs OUT/runs.sqlite has)",
+    )
     return ap
 
 
@@ -253,53 +341,86 @@ def reproduce(a: argparse.Namespace) -> int:
 
     method_params = {m: dict(preset["ctrl"]) for m in preset["methods"]} if preset else None
     if preset and preset["methods"] and not set(preset["methods"]) & set(methods):
-        print(f"--preset {a.preset} changes methods {list(preset['methods'])} only, "
-              f"none of which runs", file=sys.stderr)
+        print(
+            f"--preset {a.preset} changes methods {list(preset['methods'])} only, none of which runs",
+            file=sys.stderr,
+        )
     sweep_info: dict = {}
     # every finished run goes to OUT/runs.sqlite at once; a reproduction run again (after a
     # kill, or with more seeds) computes only the runs that are not there (docs/sweeps.md)
     a.out.mkdir(parents=True, exist_ok=True)
-    rows, keep = run_all(a.cases, methods, seeds, a.stop, a.fig_seed, a.jobs, ctrl_set, plant_set,
-                         plant_fmu=plant_fmu, ctrl_fmu=ctrl_fmu,
-                         scheduler=a.scheduler, method_params=method_params,
-                         keep=not a.no_figures, info=sweep_info,
-                         store=a.out / "runs.sqlite", resume=not getattr(a, "no_resume", False),
-                         context={"preset": a.preset})
+    rows, keep = run_all(
+        a.cases,
+        methods,
+        seeds,
+        a.stop,
+        a.fig_seed,
+        a.jobs,
+        ctrl_set,
+        plant_set,
+        plant_fmu=plant_fmu,
+        ctrl_fmu=ctrl_fmu,
+        scheduler=a.scheduler,
+        method_params=method_params,
+        keep=not a.no_figures,
+        info=sweep_info,
+        store=a.out / "runs.sqlite",
+        resume=not getattr(a, "no_resume", False),
+        context={"preset": a.preset},
+    )
     for r in rows:
         if r["error"]:
-            print(f"case {r['case']} method {r['method']} seed {r['seed']}: {r['error']}",
-                  file=sys.stderr)
+            print(f"case {r['case']} method {r['method']} seed {r['seed']}: {r['error']}", file=sys.stderr)
     stats, ratios = aggregate(rows)
 
     a.out.mkdir(parents=True, exist_ok=True)
     write_csv(a.out / "runs.csv", rows, ("case", "method", "seed", "wall_s", "error"))
-    write_csv(a.out / "summary.csv", summary_rows(stats),
-              ("case", "method", "method_name", "metric", "n", "mean", "ci95", "paper"))
-    write_csv(a.out / "ratios.csv", ratio_rows(ratios),
-              ("case", "ratio", "metric", "n", "mean", "ci95", "paper"))
-    note = "; ".join(f"{what} overrides in every run: " + ", ".join(f"{k} = {v}" for k, v in d.items())
-                     for what, d in (("Controller", user_ctrl), ("Plant", user_plant)) if d)
+    write_csv(
+        a.out / "summary.csv",
+        summary_rows(stats),
+        ("case", "method", "method_name", "metric", "n", "mean", "ci95", "paper"),
+    )
+    write_csv(
+        a.out / "ratios.csv", ratio_rows(ratios), ("case", "ratio", "metric", "n", "mean", "ci95", "paper")
+    )
+    note = "; ".join(
+        f"{what} overrides in every run: " + ", ".join(f"{k} = {v}" for k, v in d.items())
+        for what, d in (("Controller", user_ctrl), ("Plant", user_plant))
+        if d
+    )
     if preset:
-        note = " ".join(filter(None, [preset["note"], preset_exits(stats, preset, a.cases),
-                                      note + "." if note else ""]))
-    (a.out / "tables.md").write_text(markdown(stats, ratios, methods, a.cases, n_seeds, a.stop, note)
-                                     + "\n" + claims.write(a.out, rows, a.cases))
+        note = " ".join(
+            filter(None, [preset["note"], preset_exits(stats, preset, a.cases), note + "." if note else ""])
+        )
+    (a.out / "tables.md").write_text(
+        markdown(stats, ratios, methods, a.cases, n_seeds, a.stop, note)
+        + "\n"
+        + claims.write(a.out, rows, a.cases)
+    )
     if not a.no_figures:
         for (case, m), res in sorted(keep.items()):
             fig_errors(res, a.out / f"fig_case{case}_{METHODS.get(m, m)}_errors.png")
             fig_thrust(res, a.out / f"fig_case{case}_{METHODS.get(m, m)}_thrust.png")
         fig_compare(keep, stats, a.cases, methods, a.out / "fig_compare.png")
     import fmpy
-    info = dict(args={k: str(v) for k, v in vars(a).items()}, seeds=seeds, methods=methods,
-                available_methods=available, wall_s=time.perf_counter() - wall0,
-                mean_run_wall_s=float(np.mean([r["wall_s"] for r in rows])) if rows else None,
-                failed_runs=sum(1 for r in rows if r["error"]),
-                preset=a.preset, preset_params=(
-                    {METHODS.get(m, m): p for m, p in method_params.items()} if method_params else None),
-                sweep={k: v for k, v in sweep_info.items() if k not in ("versions",)},
-                fmus={p.name: _sha256(p) for p in (plant_fmu, ctrl_fmu)},
-                python=sys.version.split()[0], numpy=np.__version__, fmpy=fmpy.__version__,
-                machine=f"{platform.platform()}, {os.cpu_count()} CPUs")
+
+    info = dict(
+        args={k: str(v) for k, v in vars(a).items()},
+        seeds=seeds,
+        methods=methods,
+        available_methods=available,
+        wall_s=time.perf_counter() - wall0,
+        mean_run_wall_s=float(np.mean([r["wall_s"] for r in rows])) if rows else None,
+        failed_runs=sum(1 for r in rows if r["error"]),
+        preset=a.preset,
+        preset_params=({METHODS.get(m, m): p for m, p in method_params.items()} if method_params else None),
+        sweep={k: v for k, v in sweep_info.items() if k not in ("versions",)},
+        fmus={p.name: _sha256(p) for p in (plant_fmu, ctrl_fmu)},
+        python=sys.version.split()[0],
+        numpy=np.__version__,
+        fmpy=fmpy.__version__,
+        machine=f"{platform.platform()}, {os.cpu_count()} CPUs",
+    )
     (a.out / "run_info.json").write_text(json.dumps(info, indent=2, default=str))
     write_report(a.out)  # report.html beside tables.md, from the folder's .md, figures, run_info
     print(f"wrote {a.out} ({len(rows)} runs, {info['wall_s']:.1f} s)")

@@ -32,6 +32,7 @@ declared with that string as a sixth fixed argument, which is how the x86-64 Sys
 AArch64 Linux ABIs pass it (the FMUs are built for linux64 only). Another format string is
 recorded as it is, unformatted, and its arguments are not read.
 """
+
 from __future__ import annotations
 
 import atexit
@@ -55,8 +56,9 @@ from fmpy.simulation import settable_in_initialization_mode, settable_in_instant
 
 STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
 
-_LOGGER = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p,
-                           ctypes.c_char_p, ctypes.c_char_p)
+_LOGGER = ctypes.CFUNCTYPE(
+    None, ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p, ctypes.c_char_p, ctypes.c_char_p
+)
 """fmi2CallbackLogger as our FMUs call it: (env, instance, status, category, "%s", message)."""
 
 
@@ -116,8 +118,7 @@ class OutputBlock:
         self.vars, self.slices = [], {}
         for b in order:
             vs = sorted(groups[b], key=lambda v: split_name(v.name)[1])
-            self.slices[b] = (slice(len(self.vars), len(self.vars) + len(vs)),
-                              split_name(vs[0].name)[1] == 0)
+            self.slices[b] = (slice(len(self.vars), len(self.vars) + len(vs)), split_name(vs[0].name)[1] == 0)
             self.vars += vs
         self.n = len(self.vars)
         self.vr = (ctypes.c_uint * max(self.n, 1))(*[v.valueReference for v in self.vars])
@@ -139,8 +140,9 @@ class Slave:
         self.unzipdir = _extract(self.path)
         self.md = read_model_description(self.unzipdir, validate=False)
         if self.md.fmiVersion != "2.0":
-            raise ValueError(f"{self.path.name}: FMI {self.md.fmiVersion}, not 2.0 "
-                             "(odin_fmu.slave3.Slave3 drives FMI 3.0)")
+            raise ValueError(
+                f"{self.path.name}: FMI {self.md.fmiVersion}, not 2.0 (odin_fmu.slave3.Slave3 drives FMI 3.0)"
+            )
         self.vars = {v.name: v for v in self.md.modelVariables}
         self.instance_name, self.logging_on = instance_name, logging_on
         self.log: list[tuple[str, str, str]] = []  # (status, category, message)
@@ -159,13 +161,17 @@ class Slave:
     def _logger(self, env, instance, status, category, message, arg):
         s = STATUS[status] if 0 <= status < len(STATUS) else str(status)
         text = arg if message == b"%s" else message
-        self.log.append((s, (category or b"").decode(errors="replace"),
-                         (text or b"").decode(errors="replace")))
+        self.log.append(
+            (s, (category or b"").decode(errors="replace"), (text or b"").decode(errors="replace"))
+        )
 
     def _instantiate(self):
-        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzipdir,
-                             modelIdentifier=self.md.coSimulation.modelIdentifier,
-                             instanceName=self.instance_name)
+        self.fmu = FMU2Slave(
+            guid=self.md.guid,
+            unzipDirectory=self.unzipdir,
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName=self.instance_name,
+        )
         self.fmu.instantiate(callbacks=self._callbacks, loggingOn=self.logging_on)
         dll = self.fmu.dll
         self.c = self.fmu.component
@@ -182,23 +188,20 @@ class Slave:
         """`kind` ("get_real", "set_real" or "get_bool") of the `n` value references `vrs`,
         with the values at `Port.values`. Valid until the next reset or free."""
         values = ctypes.c_void_p()
-        args = (ctypes.c_void_p(self.c), ctypes.c_void_p(ctypes.addressof(vrs)), ctypes.c_size_t(n),
-                values)
+        args = (ctypes.c_void_p(self.c), ctypes.c_void_p(ctypes.addressof(vrs)), ctypes.c_size_t(n), values)
         return Port(self._untyped[_PORTS[kind]], args, values)
 
     def step_port(self, h: float) -> Port:
         """`fmi2DoStep(t, h, noSetFMUStatePriorToCurrentPoint = fmi2True)`, t at `Port.t`."""
         t = ctypes.c_double()
-        return Port(self._untyped["fmi2DoStep"], (ctypes.c_void_p(self.c), t, ctypes.c_double(h), 1),
-                    t=t)
+        return Port(self._untyped["fmi2DoStep"], (ctypes.c_void_p(self.c), t, ctypes.c_double(h), 1), t=t)
 
     # -- variables
     def names(self, base: str) -> list[str]:
         """`'u'` -> `['u[1]', ..., 'u[n]']` as the FMU declares them; a scalar -> `[base]`."""
         if base in self.vars:
             return [base]
-        out = sorted((n for n in self.vars if split_name(n)[0] == base),
-                     key=lambda n: split_name(n)[1])
+        out = sorted((n for n in self.vars if split_name(n)[0] == base), key=lambda n: split_name(n)[1])
         if not out:
             raise KeyError(f"{self.md.modelName} has no variable {base!r}")
         return out
@@ -214,8 +217,7 @@ class Slave:
         (a new dict each call; the model description's values are read once)."""
         if causality not in self._start_values:
             self._start_values[causality] = self._read_start_values(causality)
-        return {k: (list(v) if isinstance(v, list) else v)
-                for k, v in self._start_values[causality].items()}
+        return {k: (list(v) if isinstance(v, list) else v) for k, v in self._start_values[causality].items()}
 
     def _read_start_values(self, causality: str) -> dict:
         out: dict = {}
@@ -228,8 +230,7 @@ class Slave:
                 out.setdefault(b, {})[i] = val
             else:
                 out[v.name] = val
-        return {k: ([v[i] for i in sorted(v)] if isinstance(v, dict) else v)
-                for k, v in out.items()}
+        return {k: ([v[i] for i in sorted(v)] if isinstance(v, dict) else v) for k, v in out.items()}
 
     def expand(self, params: dict) -> list[tuple]:
         """`{'eta0': [..], 'k1': 1.5}` -> `[(variable, value), ...]` for the structured names."""
@@ -269,12 +270,16 @@ class Slave:
             self.fmu.setupExperiment(startTime=start, stopTime=stop)
             self._set([(v, x) for v, x in items if settable_in_instantiated(v)])
             self.fmu.enterInitializationMode()
-            self._set([(v, x) for v, x in items
-                       if not settable_in_instantiated(v) and settable_in_initialization_mode(v)])
+            self._set(
+                [
+                    (v, x)
+                    for v, x in items
+                    if not settable_in_instantiated(v) and settable_in_initialization_mode(v)
+                ]
+            )
             self.fmu.exitInitializationMode()
         except FMICallException as exc:
-            raise CoSimError(f"{self.md.modelName}: {exc} with {params}: "
-                             f"{self.last_messages()}") from exc
+            raise CoSimError(f"{self.md.modelName}: {exc} with {params}: {self.last_messages()}") from exc
         self.state = "initialized"
 
     def reset(self) -> None:

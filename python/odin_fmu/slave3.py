@@ -84,8 +84,9 @@ class Slave3(Slave):
         self.unzipdir = _extract(self.path)
         self.md = read_model_description(self.unzipdir, validate=False)
         if self.md.fmiVersion != "3.0":
-            raise ValueError(f"{self.path.name}: FMI {self.md.fmiVersion}, not 3.0 "
-                             "(odin_fmu.slave.Slave drives FMI 2.0)")
+            raise ValueError(
+                f"{self.path.name}: FMI {self.md.fmiVersion}, not 3.0 (odin_fmu.slave.Slave drives FMI 2.0)"
+            )
         self.elements: list[Element] = []
         for v in self.md.modelVariables:
             if v.causality == "independent":
@@ -131,8 +132,7 @@ class Slave3(Slave):
         # logging on always (FMI 3.0: else the FMU may never say why a call failed); the
         # categories are narrowed to warnings and errors below unless all were asked for
         self._categories = [c.name for c in self.md.logCategories if c.name in ERROR_CATEGORIES]
-        self.fmu.instantiate(loggingOn=self.logging_on or bool(self._categories),
-                             logMessage=self._logger)
+        self.fmu.instantiate(loggingOn=self.logging_on or bool(self._categories), logMessage=self._logger)
         self._set_categories()
         dll = self.fmu.dll
         self.c = self.fmu.component
@@ -162,8 +162,9 @@ class Slave3(Slave):
         values = ctypes.c_void_p()
         if total == n and np.array_equal(where, np.arange(n)):
             fn = self._untyped[_PORTS[kind]]
-            return Port(fn, (ctypes.c_void_p(self.c), vr3, ctypes.c_size_t(m), values,
-                             ctypes.c_size_t(n)), values)
+            return Port(
+                fn, (ctypes.c_void_p(self.c), vr3, ctypes.c_size_t(m), values, ctypes.c_size_t(n)), values
+            )
         translated, c, addr = getattr(self, kind), self.c, ctypes.addressof(vrs)
         return Port(lambda: translated(c, addr, n, values.value), (), values)
 
@@ -172,8 +173,11 @@ class Slave3(Slave):
         its four outputs are written to this Slave's buffers."""
         t = ctypes.c_double()
         outs = tuple(ctypes.c_void_p(a) for a in self._step_out)
-        return Port(self._untyped["fmi3DoStep"],
-                    (ctypes.c_void_p(self.c), t, ctypes.c_double(h), ctypes.c_bool(True), *outs), t=t)
+        return Port(
+            self._untyped["fmi3DoStep"],
+            (ctypes.c_void_p(self.c), t, ctypes.c_double(h), ctypes.c_bool(True), *outs),
+            t=t,
+        )
 
     # -- the raw entry points of Slave, translated
     def _plan(self, vr_addr: int, n: int, ty: str):
@@ -284,8 +288,10 @@ class Slave3(Slave):
             self.fmu.setDebugLogging(False, [])  # no categories given: all of them, off
             self.fmu.setDebugLogging(True, self._categories)
         except FMICallException as exc:
-            raise CoSimError(f"{self.md.modelName}: {exc} asking for the log categories "
-                             f"{self._categories}: {self.last_messages()}") from exc
+            raise CoSimError(
+                f"{self.md.modelName}: {exc} asking for the log categories "
+                f"{self._categories}: {self.last_messages()}"
+            ) from exc
         self.log[n:] = [e for e in self.log[n:] if e[0] != "OK"]
 
     def reset(self) -> None:

@@ -29,6 +29,7 @@ beside it; a store from an unknown source should not be opened (a pickle can run
 Each put is one transaction in WAL mode: a process killed at any instant leaves every
 committed run readable and no partial one.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -87,8 +88,9 @@ def run_key(run: dict, fmus: dict, digest: bool, context: dict | None = None) ->
     """(key, spec) of a normalized run dict (`odin_fmu.sweep._normalize`). Left out: the run's
     position (`run_index`) and whether its record is wanted (`keep`, see `Store.load`)."""
     spec = {k: v for k, v in run.items() if k not in ("run_index", "keep")}
-    spec.update(_fmus=fmus, _code=CODE, _versions=VERSIONS, _digest=bool(digest),
-                _context=dict(context or {}))
+    spec.update(
+        _fmus=fmus, _code=CODE, _versions=VERSIONS, _digest=bool(digest), _context=dict(context or {})
+    )
     text = json.dumps(spec, sort_keys=True, separators=(",", ":"), default=_plain)
     return hashlib.sha256(text.encode()).hexdigest(), text
 
@@ -117,20 +119,24 @@ class Store:
     def put(self, key: str, spec: str, row: dict, result=None, session: str = "") -> None:
         """Store one run (replacing a row of the same key) and commit."""
         blob = pickle.dumps(row, protocol=pickle.HIGHEST_PROTOCOL)
-        res = None if result is None else zlib.compress(
-            pickle.dumps(result, protocol=pickle.HIGHEST_PROTOCOL), 1)
+        res = (
+            None
+            if result is None
+            else zlib.compress(pickle.dumps(result, protocol=pickle.HIGHEST_PROTOCOL), 1)
+        )
         with self.db:
-            self.db.execute("INSERT OR REPLACE INTO runs VALUES (?, ?, ?, ?, ?, ?)",
-                            (key, spec, blob, res, session, time.time()))
+            self.db.execute(
+                "INSERT OR REPLACE INTO runs VALUES (?, ?, ?, ?, ?, ?)",
+                (key, spec, blob, res, session, time.time()),
+            )
 
     def load(self, keys) -> dict:
         """{key: (row, has_result)} for the given keys that are stored."""
         out = {}
         keys = list(dict.fromkeys(keys))
         for i in range(0, len(keys), 500):
-            part = keys[i:i + 500]
-            q = ("SELECT key, row, result IS NOT NULL FROM runs WHERE key IN "
-                 f"({','.join('?' * len(part))})")
+            part = keys[i : i + 500]
+            q = f"SELECT key, row, result IS NOT NULL FROM runs WHERE key IN ({','.join('?' * len(part))})"
             for key, blob, has in self.db.execute(q, part):
                 out[key] = (pickle.loads(blob), bool(has))
         return out

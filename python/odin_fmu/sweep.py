@@ -57,6 +57,7 @@ A run is a dict: `case` (1, 2 or None), `method`, `seed`, `stop`, `step`, `start
 also holds the `odin_fmu.master.Result` under "result"; shipped back whole, so keep few), and any
 other scalar keys (labels), copied into its row unchanged.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -83,15 +84,35 @@ from .master import CASES, METHODS, CoSim, CoSimError
 
 RUN_KEYS = ("case", "method", "seed", "start", "stop", "step")
 DEFAULTS = dict(case=1, method=1, seed=1, start=0.0, stop=100.0, step=0.01)
-RESERVED = {"run_index", *RUN_KEYS, "method_name", "error", "failed_at", "wall_s", "cpu_s",
-            "worker", "instance_runs", "record_sha256", "result"}
+RESERVED = {
+    "run_index",
+    *RUN_KEYS,
+    "method_name",
+    "error",
+    "failed_at",
+    "wall_s",
+    "cpu_s",
+    "worker",
+    "instance_runs",
+    "record_sha256",
+    "result",
+}
 
 
 # ---------------------------------------------------------------------------- runs
-def make_runs(seeds=range(1, 11), methods=(1,), cases=(1, 2), grid: dict | None = None,
-              plant_grid: dict | None = None, ctrl_params: dict | None = None,
-              plant_params: dict | None = None, stop: float = 100.0, step: float = 0.01,
-              start: float = 0.0, **extra) -> list[dict]:
+def make_runs(
+    seeds=range(1, 11),
+    methods=(1,),
+    cases=(1, 2),
+    grid: dict | None = None,
+    plant_grid: dict | None = None,
+    ctrl_params: dict | None = None,
+    plant_params: dict | None = None,
+    stop: float = 100.0,
+    step: float = 0.01,
+    start: float = 0.0,
+    **extra,
+) -> list[dict]:
     """The runs of cases x methods x grid points x seeds (seeds innermost). `grid`:
     controller parameter -> values, `plant_grid` likewise for the plant (full product);
     `ctrl_params` / `plant_params`: fixed overrides in every run (the grid's win)."""
@@ -106,9 +127,19 @@ def make_runs(seeds=range(1, 11), methods=(1,), cases=(1, 2), grid: dict | None 
                 for (kind, name), v in zip(keys, point):
                     (cp if kind == "c" else pp)[name] = v
                 for seed in seeds:
-                    out.append(dict(case=case, method=int(method), seed=int(seed), start=start,
-                                    stop=stop, step=step, ctrl_params=dict(cp),
-                                    plant_params=dict(pp), **extra))
+                    out.append(
+                        dict(
+                            case=case,
+                            method=int(method),
+                            seed=int(seed),
+                            start=start,
+                            stop=stop,
+                            step=step,
+                            ctrl_params=dict(cp),
+                            plant_params=dict(pp),
+                            **extra,
+                        )
+                    )
     return out
 
 
@@ -195,9 +226,16 @@ def run_one(run: dict, plant_fmu, ctrl_fmu, digest: bool = False, cosim=None) ->
         cs, n_before = entry
     else:
         entry, cs, n_before = None, cosim, 0
-    args = dict(case=run["case"], method=run["method"], seed=run["seed"], start=run["start"],
-                stop=run["stop"], step=run["step"], ctrl_params=run["ctrl_params"] or None,
-                plant_params=run["plant_params"] or None)
+    args = dict(
+        case=run["case"],
+        method=run["method"],
+        seed=run["seed"],
+        start=run["start"],
+        stop=run["stop"],
+        step=run["step"],
+        ctrl_params=run["ctrl_params"] or None,
+        plant_params=run["plant_params"] or None,
+    )
     row: dict = {"error": "", "failed_at": math.nan}
     try:
         try:
@@ -216,8 +254,12 @@ def run_one(run: dict, plant_fmu, ctrl_fmu, digest: bool = False, cosim=None) ->
         raise
     if digest:
         row["record_sha256"] = record_digest(res) if res is not None else ""
-    row.update(wall_s=time.perf_counter() - t0, cpu_s=time.thread_time() - c0,
-               worker=f"{socket.gethostname()}:{os.getpid()}", instance_runs=n_before)
+    row.update(
+        wall_s=time.perf_counter() - t0,
+        cpu_s=time.thread_time() - c0,
+        worker=f"{socket.gethostname()}:{os.getpid()}",
+        instance_runs=n_before,
+    )
     if run.get("keep"):
         row["result"] = res
     return row
@@ -248,6 +290,7 @@ def copy_fmus(plant_fmu, ctrl_fmu) -> tuple[Path, Path, Path]:
             shutil.copy2(plant_fmu, p)
             shutil.copy2(ctrl_fmu, c)
             import zipfile
+
             for f in (p, c):  # a copy taken while fmu-build was writing is not a valid zip
                 with zipfile.ZipFile(f) as z:
                     if z.testzip() is not None:
@@ -262,12 +305,16 @@ def copy_fmus(plant_fmu, ctrl_fmu) -> tuple[Path, Path, Path]:
 
 def _local_cluster(n_workers, threads_per_worker):
     from distributed import LocalCluster
+
     # the workers run this interpreter and import odin_fmu as installed (no upload, no path)
-    return LocalCluster(n_workers=n_workers or os.cpu_count() or 1,
-                        threads_per_worker=threads_per_worker, processes=True,
-                        dashboard_address=None,
-                        # no dashboard; the scheduler's HTTP routes on a free port, not 8787
-                        scheduler_kwargs={"dashboard": False, "dashboard_address": "127.0.0.1:0"})
+    return LocalCluster(
+        n_workers=n_workers or os.cpu_count() or 1,
+        threads_per_worker=threads_per_worker,
+        processes=True,
+        dashboard_address=None,
+        # no dashboard; the scheduler's HTTP routes on a free port, not 8787
+        scheduler_kwargs={"dashboard": False, "dashboard_address": "127.0.0.1:0"},
+    )
 
 
 @contextlib.contextmanager
@@ -277,6 +324,7 @@ def client(scheduler=None, n_workers: int | None = None, threads_per_worker: int
     a client of that cluster, closed on exit (the cluster stays); a `distributed.Client` ->
     itself, left open."""
     from distributed import Client
+
     cluster = _local_cluster(n_workers, threads_per_worker) if scheduler is None else None
     if cluster is not None:
         c = Client(cluster)
@@ -293,11 +341,25 @@ def client(scheduler=None, n_workers: int | None = None, threads_per_worker: int
             cluster.close()
 
 
-def sweep(runs: list[dict], scheduler=None, *, plant_fmu=None, ctrl_fmu=None,
-          n_workers: int | None = None, threads_per_worker: int = 1, progress: bool = True,
-          digest: bool = False, frame: bool = True, out=None, snapshot: bool | None = None,
-          info: dict | None = None, dist=None, store=None, resume: bool = True,
-          context: dict | None = None):
+def sweep(
+    runs: list[dict],
+    scheduler=None,
+    *,
+    plant_fmu=None,
+    ctrl_fmu=None,
+    n_workers: int | None = None,
+    threads_per_worker: int = 1,
+    progress: bool = True,
+    digest: bool = False,
+    frame: bool = True,
+    out=None,
+    snapshot: bool | None = None,
+    info: dict | None = None,
+    dist=None,
+    store=None,
+    resume: bool = True,
+    context: dict | None = None,
+):
     """Run every run dict (see the module doc) and return one row per run, in the order of
     `runs`: a pandas DataFrame (`frame=True`; `df.attrs["sweep"]` holds the throughput and
     environment) or a list of dicts.
@@ -323,8 +385,13 @@ def sweep(runs: list[dict], scheduler=None, *, plant_fmu=None, ctrl_fmu=None,
     remote = scheduler is not None and scheduler != "inline"
     remote = remote and not (hasattr(scheduler, "cluster") and _is_local(scheduler))
     snapshot = (not remote) if snapshot is None else snapshot
-    summary = dict(n_runs=len(runs), plant_fmu=str(plant_fmu), ctrl_fmu=str(ctrl_fmu),
-                   plant_sha256=_sha256(plant_fmu), ctrl_sha256=_sha256(ctrl_fmu))
+    summary = dict(
+        n_runs=len(runs),
+        plant_fmu=str(plant_fmu),
+        ctrl_fmu=str(ctrl_fmu),
+        plant_sha256=_sha256(plant_fmu),
+        ctrl_sha256=_sha256(ctrl_fmu),
+    )
     tmp = None
     clients = contextlib.ExitStack()
     t_setup = time.perf_counter()
@@ -337,27 +404,32 @@ def sweep(runs: list[dict], scheduler=None, *, plant_fmu=None, ctrl_fmu=None,
         rows, todo, sink = _from_store(st, runs, summary, digest, resume, context)
         if not todo:
             setup_s, t0 = time.perf_counter() - t_setup, time.perf_counter()
-            summary.update(scheduler="none (every run from the store)", n_workers=0,
-                           threads_per_worker=0)
+            summary.update(scheduler="none (every run from the store)", n_workers=0, threads_per_worker=0)
             t1 = t0
         elif scheduler == "inline":
             setup_s = time.perf_counter() - t_setup
             summary.update(scheduler="inline", n_workers=1, threads_per_worker=1)
             t0 = time.perf_counter()
-            rows = _collect(((r, run_one(r, plant_fmu, ctrl_fmu, digest)) for r in todo),
-                            rows, progress, sink)
+            rows = _collect(
+                ((r, run_one(r, plant_fmu, ctrl_fmu, digest)) for r in todo), rows, progress, sink
+            )
             t1 = time.perf_counter()
             close_worker_cosims()
         else:
             from distributed import as_completed
+
             dask = clients.enter_context(client(scheduler, n_workers, threads_per_worker))
             nthreads = dask.nthreads()
-            summary.update(scheduler=dask.scheduler.address if scheduler is not None else "LocalCluster",
-                           n_workers=len(nthreads), threads_per_worker=max(nthreads.values(), default=0))
+            summary.update(
+                scheduler=dask.scheduler.address if scheduler is not None else "LocalCluster",
+                n_workers=len(nthreads),
+                threads_per_worker=max(nthreads.values(), default=0),
+            )
             setup_s = time.perf_counter() - t_setup
             t0 = time.perf_counter()
-            futs = dask.map(_task, todo, plant_fmu=str(plant_fmu), ctrl_fmu=str(ctrl_fmu),
-                              digest=digest, pure=False)
+            futs = dask.map(
+                _task, todo, plant_fmu=str(plant_fmu), ctrl_fmu=str(ctrl_fmu), digest=digest, pure=False
+            )
             index = {f.key: r for f, r in zip(futs, todo)}
             pending = {f.key: f for f in futs}
             del futs
@@ -390,26 +462,38 @@ def sweep(runs: list[dict], scheduler=None, *, plant_fmu=None, ctrl_fmu=None,
     busy = sum(r["wall_s"] for r in done)
     cpu = sum(r["cpu_s"] for r in done)
     slots = max(1, summary["n_workers"] * summary["threads_per_worker"])
-    summary.update(wall_s=wall, runs_per_s=len(done) / wall if wall > 0 else math.nan,
-                   setup_s=setup_s, close_s=close_s, run_wall_sum_s=busy,
-                   run_wall_mean_s=busy / len(done) if done else math.nan,
-                   run_cpu_sum_s=cpu, run_cpu_mean_s=cpu / len(done) if done else math.nan,
-                   # busy share of the worker slots; and the rate if every slot had a free core
-                   parallel_efficiency=busy / (wall * slots) if wall > 0 else math.nan,
-                   cpu_bound_runs_per_s=slots * len(done) / cpu if cpu > 0 else math.nan,
-                   n_failed=sum(1 for r in rows if r["error"]),
-                   instances=len({r["worker"] for r in done}),
-                   digest=digest, versions=_versions(), cpu_count=os.cpu_count(),
-                   platform=platform.platform(), finished=time.strftime("%Y-%m-%dT%H:%M:%S%z"))
+    summary.update(
+        wall_s=wall,
+        runs_per_s=len(done) / wall if wall > 0 else math.nan,
+        setup_s=setup_s,
+        close_s=close_s,
+        run_wall_sum_s=busy,
+        run_wall_mean_s=busy / len(done) if done else math.nan,
+        run_cpu_sum_s=cpu,
+        run_cpu_mean_s=cpu / len(done) if done else math.nan,
+        # busy share of the worker slots; and the rate if every slot had a free core
+        parallel_efficiency=busy / (wall * slots) if wall > 0 else math.nan,
+        cpu_bound_runs_per_s=slots * len(done) / cpu if cpu > 0 else math.nan,
+        n_failed=sum(1 for r in rows if r["error"]),
+        instances=len({r["worker"] for r in done}),
+        digest=digest,
+        versions=_versions(),
+        cpu_count=os.cpu_count(),
+        platform=platform.platform(),
+        finished=time.strftime("%Y-%m-%dT%H:%M:%S%z"),
+    )
     if info is not None:
         info.update(summary)
     if progress:
         reused = f" ({summary['n_reused']} more from the store)" if summary["n_reused"] else ""
-        print(f"{len(done)} runs{reused} in {wall:.1f} s: {summary['runs_per_s']:.2f} runs/s on "
-              f"{summary['n_workers']} x {summary['threads_per_worker']} "
-              f"(mean run {summary['run_wall_mean_s']:.3f} s wall, {summary['run_cpu_mean_s']:.3f} s "
-              f"CPU; parallel efficiency "
-              f"{summary['parallel_efficiency']:.2f}; setup {setup_s:.1f} s)", file=sys.stderr)
+        print(
+            f"{len(done)} runs{reused} in {wall:.1f} s: {summary['runs_per_s']:.2f} runs/s on "
+            f"{summary['n_workers']} x {summary['threads_per_worker']} "
+            f"(mean run {summary['run_wall_mean_s']:.3f} s wall, {summary['run_cpu_mean_s']:.3f} s "
+            f"CPU; parallel efficiency "
+            f"{summary['parallel_efficiency']:.2f}; setup {setup_s:.1f} s)",
+            file=sys.stderr,
+        )
     if out is not None or frame:
         df = to_frame(rows, runs)
         df.attrs["sweep"] = summary
@@ -422,12 +506,14 @@ def sweep(runs: list[dict], scheduler=None, *, plant_fmu=None, ctrl_fmu=None,
 
 def _is_local(client) -> bool:
     from distributed import LocalCluster
+
     return isinstance(getattr(client, "cluster", None), LocalCluster)
 
 
 def _open_store(store):
     """A Store for `store` (a path, closed on exit; a Store, left open)."""
     from .store import Store
+
     if isinstance(store, Store):
         return contextlib.nullcontext(store)
     return Store(store)
@@ -441,6 +527,7 @@ def _from_store(st, runs, summary, digest, resume, context):
     if st is None:
         return rows, list(runs), lambda run, row: None
     from .store import run_key
+
     session = f"{socket.gethostname()}:{os.getpid()}:{uuid.uuid4().hex[:12]}"
     fmus = {"plant": summary["plant_sha256"], "ctrl": summary["ctrl_sha256"]}
     keys = {r["run_index"]: run_key(r, fmus, digest, context) for r in runs}
@@ -456,13 +543,18 @@ def _from_store(st, runs, summary, digest, resume, context):
         if r.get("keep"):
             row["result"] = st.result(key)
         rows[r["run_index"]] = row
-    summary.update(n_reused=len(runs) - len(todo), n_computed=len(todo), store=str(st.path),
-                   session=session)
+    summary.update(n_reused=len(runs) - len(todo), n_computed=len(todo), store=str(st.path), session=session)
 
     def sink(run, row):
         key, spec = keys[run["run_index"]]
-        st.put(key, spec, {k: v for k, v in row.items() if k != "result"},
-               row.get("result") if run.get("keep") else None, session)
+        st.put(
+            key,
+            spec,
+            {k: v for k, v in row.items() if k != "result"},
+            row.get("result") if run.get("keep") else None,
+            session,
+        )
+
     return rows, todo, sink
 
 
@@ -472,6 +564,7 @@ def _collect(pairs, rows, progress, sink) -> list[dict]:
     bar = None
     if progress:
         from tqdm import tqdm
+
         bar = tqdm(total=sum(r is None for r in rows), unit="run", desc="sweep", smoothing=0.1)
     try:
         for run, row in pairs:
@@ -480,8 +573,9 @@ def _collect(pairs, rows, progress, sink) -> list[dict]:
             if bar is not None:
                 bar.update()
                 if row["error"]:
-                    bar.set_postfix_str(f"failed: case {run['case']} method {run['method']} "
-                                        f"seed {run['seed']}")
+                    bar.set_postfix_str(
+                        f"failed: case {run['case']} method {run['method']} seed {run['seed']}"
+                    )
     finally:
         if bar is not None:
             bar.close()
@@ -511,6 +605,7 @@ def to_frame(rows, runs):
     """The rows as a DataFrame; columns in row order, a completed run's first (a failed
     run's row has no metric keys)."""
     import pandas as pd
+
     flat = _flat_rows(rows, runs)
     first = sorted(flat, key=lambda r: bool(r.get("error")))
     return pd.DataFrame(flat, columns=list(dict.fromkeys(k for r in first for k in r)))
@@ -526,14 +621,16 @@ def write(df, out, summary) -> None:
     elif out.suffix in (".parquet", ".pq"):
         import pyarrow as pa
         import pyarrow.parquet as pq
+
         table = pa.Table.from_pandas(df, preserve_index=False)
         meta = dict(table.schema.metadata or {})
         meta[b"odin_sweep"] = json.dumps(summary, default=str).encode()
         pq.write_table(table.replace_schema_metadata(meta), out)
     else:
         raise ValueError(f"{out}: the output must end in .parquet or .csv")
-    out.with_suffix(".json").write_text(json.dumps({**summary, "table": str(out)}, indent=2,
-                                                   default=str) + "\n")
+    out.with_suffix(".json").write_text(
+        json.dumps({**summary, "table": str(out)}, indent=2, default=str) + "\n"
+    )
 
 
 def _versions() -> dict:
@@ -595,31 +692,59 @@ def _has(slave, name) -> bool:
 
 def add_arguments(ap: argparse.ArgumentParser) -> argparse.ArgumentParser:
     """The options of `odin-fmu sweep`."""
-    ap.add_argument("--seeds", type=_seeds, default=_seeds("10"),
-                    help="N (1..N), A-B or a,b,c (default 10)")
+    ap.add_argument("--seeds", type=_seeds, default=_seeds("10"), help="N (1..N), A-B or a,b,c (default 10)")
     ap.add_argument("--cases", type=int, nargs="+", default=[1, 2], choices=sorted(CASES))
-    ap.add_argument("--methods", type=int, nargs="+", default=None,
-                    help="controller methods (default: every one the FMU accepts)")
-    ap.add_argument("--grid", action="append", default=[], metavar="NAME=V1,V2,...",
-                    help="parameter grid (controller or plant, by name; ctrl./plant. prefix if both)")
-    ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
-                    help="parameter fixed in every run")
+    ap.add_argument(
+        "--methods",
+        type=int,
+        nargs="+",
+        default=None,
+        help="controller methods (default: every one the FMU accepts)",
+    )
+    ap.add_argument(
+        "--grid",
+        action="append",
+        default=[],
+        metavar="NAME=V1,V2,...",
+        help="parameter grid (controller or plant, by name; ctrl./plant. prefix if both)",
+    )
+    ap.add_argument(
+        "--set", action="append", default=[], metavar="NAME=VALUE", help="parameter fixed in every run"
+    )
     ap.add_argument("--stop", type=float, default=100.0)
     ap.add_argument("--step", type=float, default=0.01)
-    ap.add_argument("--scheduler", default=None,
-                    help="address of a running Dask scheduler, or 'inline' (default: LocalCluster)")
+    ap.add_argument(
+        "--scheduler",
+        default=None,
+        help="address of a running Dask scheduler, or 'inline' (default: LocalCluster)",
+    )
     ap.add_argument("--workers", type=int, default=None, help="LocalCluster workers (default: CPUs)")
-    ap.add_argument("--out", type=Path, default=None,
-                    help="output table, .parquet or .csv (default results/sweep.parquet)")
+    ap.add_argument(
+        "--out",
+        type=Path,
+        default=None,
+        help="output table, .parquet or .csv (default results/sweep.parquet)",
+    )
     ap.add_argument("--digest", action="store_true", help="add record_sha256 (bitwise checks)")
     ap.add_argument("--no-progress", action="store_true")
-    ap.add_argument("--dist", type=Path, default=None,
-                    help="directory of the two FMUs (default: ODIN_DIST, else the checkout's dist/)")
+    ap.add_argument(
+        "--dist",
+        type=Path,
+        default=None,
+        help="directory of the two FMUs (default: ODIN_DIST, else the checkout's dist/)",
+    )
     ap.add_argument("--no-build", action="store_true", help="do not rebuild stale FMUs")
-    ap.add_argument("--store", type=Path, default=None,
-                    help="SQLite store of finished runs (default: --out with suffix .sqlite)")
-    ap.add_argument("--no-resume", action="store_true",
-                    help="compute every run again (default: take the runs the store has)")
+    ap.add_argument(
+        "--store",
+        type=Path,
+        default=None,
+        help="SQLite store of finished runs (default: --out with suffix .sqlite)",
+    )
+    ap.add_argument(
+        "--no-resume",
+        action="store_true",
+        help="compute every run again (default: take the runs the store has)",
+    )
     return ap
 
 
@@ -654,21 +779,44 @@ def run_sweep(a: argparse.Namespace) -> int:
         print(f"methods {missing} are not in the FMU (it has {have}); skipped", file=sys.stderr)
     if not methods:
         raise SystemExit("no method to run")
-    runs = make_runs(seeds=a.seeds, methods=methods, cases=a.cases, grid=g_ctrl,
-                     plant_grid=g_plant, ctrl_params=f_ctrl, plant_params=f_plant,
-                     stop=a.stop, step=a.step)
+    runs = make_runs(
+        seeds=a.seeds,
+        methods=methods,
+        cases=a.cases,
+        grid=g_ctrl,
+        plant_grid=g_plant,
+        ctrl_params=f_ctrl,
+        plant_params=f_plant,
+        stop=a.stop,
+        step=a.step,
+    )
     n_points = math.prod(len(v) for v in grid.values()) if grid else 1
-    print(f"{len(runs)} runs: {len(a.cases)} cases x {len(methods)} methods {methods} x "
-          f"{n_points} grid points x {len(a.seeds)} seeds, {a.stop:g} s each", file=sys.stderr)
+    print(
+        f"{len(runs)} runs: {len(a.cases)} cases x {len(methods)} methods {methods} x "
+        f"{n_points} grid points x {len(a.seeds)} seeds, {a.stop:g} s each",
+        file=sys.stderr,
+    )
     summary: dict = {}
     store = a.store or a.out.with_suffix(".sqlite")
-    df = sweep(runs, a.scheduler, plant_fmu=plant_fmu, ctrl_fmu=ctrl_fmu, n_workers=a.workers,
-               progress=not a.no_progress, digest=a.digest, out=a.out, info=summary,
-               store=store, resume=not a.no_resume)
-    print(f"throughput {summary['runs_per_s']:.2f} runs/s ({summary['wall_s']:.1f} s for "
-          f"{summary['n_computed']} runs computed, {summary['n_reused']} from {store}; "
-          f"{summary['n_failed']} of {len(df)} failed); wrote {a.out} and "
-          f"{a.out.with_suffix('.json')}")
+    df = sweep(
+        runs,
+        a.scheduler,
+        plant_fmu=plant_fmu,
+        ctrl_fmu=ctrl_fmu,
+        n_workers=a.workers,
+        progress=not a.no_progress,
+        digest=a.digest,
+        out=a.out,
+        info=summary,
+        store=store,
+        resume=not a.no_resume,
+    )
+    print(
+        f"throughput {summary['runs_per_s']:.2f} runs/s ({summary['wall_s']:.1f} s for "
+        f"{summary['n_computed']} runs computed, {summary['n_reused']} from {store}; "
+        f"{summary['n_failed']} of {len(df)} failed); wrote {a.out} and "
+        f"{a.out.with_suffix('.json')}"
+    )
     return 0
 
 

@@ -12,6 +12,7 @@ The tiers: each test gets markers for what it needs, here by path and name (RULE
 test files. `scripts/test --quick` deselects `slow`, `rebuild` and `toolchain` (any test that
 needs a tool only `scripts/setup --all` installs); `scripts/test` runs everything.
 """
+
 import os
 from fnmatch import fnmatch
 from pathlib import Path
@@ -58,8 +59,12 @@ RULES = [
 
 def markers_for(rel: str, name: str) -> set[str]:
     """The tier markers RULES gives the test `name` in the file `rel` (relative to the checkout)."""
-    out = {m for pattern, part, marks in RULES
-           if fnmatch(rel, pattern) and (part is None or part in name) for m in marks}
+    out = {
+        m
+        for pattern, part, marks in RULES
+        if fnmatch(rel, pattern) and (part is None or part in name)
+        for m in marks
+    }
     if out & set(TOOLCHAIN):
         out.add("toolchain")
     return out
@@ -83,9 +88,15 @@ def dist() -> Path:
         paths.require_fmus(d)
         paths.guidance_path(d)
     except FileNotFoundError as e:
-        pytest.fail(f"{e}. The tests use the FMUs that are built and never build them: "
-                    f"run scripts/test (it builds first) or `{build}`", pytrace=False)
+        pytest.fail(
+            f"{e}. The tests use the FMUs that are built and never build them: "
+            f"run scripts/test (it builds first) or `{build}`",
+            pytrace=False,
+        )
     if paths.fmus_stale(d):
-        pytest.fail(f"the FMUs in {d} are older than the Rust sources: rebuild them with "
-                    f"`{build}` (scripts/test does) before pytest", pytrace=False)
+        pytest.fail(
+            f"the FMUs in {d} are older than the Rust sources: rebuild them with "
+            f"`{build}` (scripts/test does) before pytest",
+            pytrace=False,
+        )
     return d

@@ -12,6 +12,7 @@ same over the proposed method's 9 numbers. The ordering claims are those of
 `odin_fmu.claims.ordering_holds` (Case 1 only: Case 2 is held out). The targets are the
 study's (docs/identification.md).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -81,17 +82,28 @@ def assess(d: Path, case: int = 1) -> dict:
     cs = claims.evaluate(rows, cases=(case,))
     joint, prop = log_errors(rows, case), log_errors(rows, case, (1,))
     p1 = means(rows, case, 1)
-    out = dict(dir=str(d), name=d.name, seeds=len({r["seed"] for r in rows}),
-               joint=rms(joint) if joint else math.nan, proposed=rms(prop) if prop else math.nan,
-               ordering=claims.ordering_holds(cs), claims_hold=sum(c.holds for c in cs),
-               claims_run=sum(c.verdict != "not run" for c in cs), args=info.get("args", {}))
+    out = dict(
+        dir=str(d),
+        name=d.name,
+        seeds=len({r["seed"] for r in rows}),
+        joint=rms(joint) if joint else math.nan,
+        proposed=rms(prop) if prop else math.nan,
+        ordering=claims.ordering_holds(cs),
+        claims_hold=sum(c.holds for c in cs),
+        claims_run=sum(c.verdict != "not run" for c in cs),
+        args=info.get("args", {}),
+    )
     if p1:
         pp = paper.row(case, 1)
-        out.update(scis_total=p1["scis_total"], scis_total_off=p1["scis_total"] / pp.scis_total - 1,
-                   sscs=p1["sscs"], sscs_off=p1["sscs"] / pp.sscs - 1,
-                   thrusters_within_20=sum(abs(p1[f"scis_T{i + 1}"] / v - 1) <= 0.2
-                                           for i, v in enumerate(pp.scis)),
-                   pattern=pattern(p1), pattern_paper=(pp.scis[0] + pp.scis[2]) / (pp.scis[1] + pp.scis[3]))
+        out.update(
+            scis_total=p1["scis_total"],
+            scis_total_off=p1["scis_total"] / pp.scis_total - 1,
+            sscs=p1["sscs"],
+            sscs_off=p1["sscs"] / pp.sscs - 1,
+            thrusters_within_20=sum(abs(p1[f"scis_T{i + 1}"] / v - 1) <= 0.2 for i, v in enumerate(pp.scis)),
+            pattern=pattern(p1),
+            pattern_paper=(pp.scis[0] + pp.scis[2]) / (pp.scis[1] + pp.scis[3]),
+        )
         for m, name in ((2, "r28"), (3, "r31")):
             mm = means(rows, case, m)
             if mm:
@@ -101,18 +113,22 @@ def assess(d: Path, case: int = 1) -> dict:
 
 
 def markdown(results: list[dict]) -> str:
-    L = ["| candidate | seeds | joint fit (27) | proposed fit (9) | ordering claims | claims held | "
-         "proposed SCIS vs paper | SSCS vs paper | thrusters within 20 % | (T1+T3)/(T2+T4) | "
-         "R28 total vs paper | R31 total vs paper | R28/proposed | R31/proposed |",
-         "|---|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    L = [
+        "| candidate | seeds | joint fit (27) | proposed fit (9) | ordering claims | claims held | "
+        "proposed SCIS vs paper | SSCS vs paper | thrusters within 20 % | (T1+T3)/(T2+T4) | "
+        "R28 total vs paper | R31 total vs paper | R28/proposed | R31/proposed |",
+        "|---|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+    ]
     for r in results:
         pc = lambda k: f"{100 * r[k]:+.1f} %" if k in r else "–"  # noqa: E731
         num = lambda k, d=2: f"{r[k]:.{d}f}" if k in r else "–"  # noqa: E731
-        L.append(f"| {r['name']} | {r['seeds']} | {r['joint']:.3f} | {r['proposed']:.3f} | "
-                 f"{'hold' if r['ordering'] else 'FAIL'} | {r['claims_hold']} of {r['claims_run']} | "
-                 f"{pc('scis_total_off')} | {pc('sscs_off')} | {r.get('thrusters_within_20', '–')} of 8 | "
-                 f"{num('pattern')} | {pc('r28_total_off')} | {pc('r31_total_off')} | "
-                 f"{num('r28_ratio')} | {num('r31_ratio')} |")
+        L.append(
+            f"| {r['name']} | {r['seeds']} | {r['joint']:.3f} | {r['proposed']:.3f} | "
+            f"{'hold' if r['ordering'] else 'FAIL'} | {r['claims_hold']} of {r['claims_run']} | "
+            f"{pc('scis_total_off')} | {pc('sscs_off')} | {r.get('thrusters_within_20', '–')} of 8 | "
+            f"{num('pattern')} | {pc('r28_total_off')} | {pc('r31_total_off')} | "
+            f"{num('r28_ratio')} | {num('r31_ratio')} |"
+        )
     return "\n".join(L) + "\n"
 
 
@@ -129,6 +145,7 @@ def candidate_violations(args: dict) -> list[str]:
 
     from .. import presets
     from ..reproduce import _assignments
+
     plant, ctrl = {}, {}
     name = args.get("preset")
     if name and name != "None":
@@ -147,8 +164,11 @@ def main(argv=None) -> int:
     results = sorted((assess(d, a.case) for d in a.dirs), key=lambda r: r["joint"])
     print(markdown(results))
     best = choose(results)
-    print(f"chosen: {best['name']} (joint fit {best['joint']:.3f})" if best
-          else "no candidate keeps every ordering claim")
+    print(
+        f"chosen: {best['name']} (joint fit {best['joint']:.3f})"
+        if best
+        else "no candidate keeps every ordering claim"
+    )
     for r in results:
         bad = candidate_violations(r["args"])
         if bad:

@@ -26,6 +26,7 @@ beside the paper -> `<out>/comparison.md` (`odin_fmu.identify.report`).
 Both studies live in SQLite (`--storage`, default `<out>/study.db`); an interrupted stage
 resumes where it stopped.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -44,35 +45,55 @@ ALL_STAGES = (*STAGES, "report")
 def add_arguments(ap: argparse.ArgumentParser) -> argparse.ArgumentParser:
     ap.add_argument("--stages", nargs="+", choices=ALL_STAGES, default=list(STAGES))
     ap.add_argument("--s1-dir", type=Path, default=None, help="report: reproduce output of S1")
-    ap.add_argument("--identified-dir", type=Path, default=None,
-                    help="report: reproduce output of the identified preset")
+    ap.add_argument(
+        "--identified-dir", type=Path, default=None, help="report: reproduce output of the identified preset"
+    )
     ap.add_argument("--out", type=Path, default=None, help="output directory (default results/identify)")
     ap.add_argument("--seeds", type=int, default=5, help="seeds per point in search and profile (default 5)")
-    ap.add_argument("--trials", type=int, default=1500,
-                    help="complete trials of the final study (default 1500)")
-    ap.add_argument("--global-trials", type=int, default=200,
-                    help="complete trials of the first study (default 200)")
+    ap.add_argument(
+        "--trials", type=int, default=1500, help="complete trials of the final study (default 1500)"
+    )
+    ap.add_argument(
+        "--global-trials", type=int, default=200, help="complete trials of the first study (default 200)"
+    )
     ap.add_argument("--batch", type=int, default=8, help="trials per sweep batch (default 8)")
     ap.add_argument("--storage", default=None, help="Optuna RDB URL (default sqlite:///<out>/study.db)")
     ap.add_argument("--study", default="case1", help="study name in the storage (default case1)")
     ap.add_argument("--sampler-seed", type=int, default=1)
-    ap.add_argument("--factors", nargs="+", default=None, metavar="FACTOR",
-                    help="factors to search (default: the screening's --top): open settings "
-                         "and our substitutes only (odin_fmu.identify.settings); one of "
-                         + ", ".join(space.FACTORS))
+    ap.add_argument(
+        "--factors",
+        nargs="+",
+        default=None,
+        metavar="FACTOR",
+        help="factors to search (default: the screening's --top): open settings "
+        "and our substitutes only (odin_fmu.identify.settings); one of " + ", ".join(space.FACTORS),
+    )
     ap.add_argument("--top", type=int, default=6, help="factors kept by the screening (default 6)")
-    ap.add_argument("--fix", action="append", default=[], metavar="FACTOR=VALUE",
-                    help="hold a factor at a value in every stage (it is then not screened or searched)")
+    ap.add_argument(
+        "--fix",
+        action="append",
+        default=[],
+        metavar="FACTOR=VALUE",
+        help="hold a factor at a value in every stage (it is then not screened or searched)",
+    )
     ap.add_argument("--trajectories", type=int, default=10, help="Morris trajectories (default 10)")
     ap.add_argument("--screen-seeds", type=int, default=2, help="seeds per screening point (default 2)")
-    ap.add_argument("--reuse", action="store_true",
-                    help="screen: analyse the saved screening_points.json again if its design is the same")
+    ap.add_argument(
+        "--reuse",
+        action="store_true",
+        help="screen: analyse the saved screening_points.json again if its design is the same",
+    )
     ap.add_argument("--profile-points", type=int, default=7)
-    ap.add_argument("--reconstruction-weight", type=float, default=0.0,
-                    help="weight of R28's and R31's Table 1 errors (default 0: fit the proposed method only)")
+    ap.add_argument(
+        "--reconstruction-weight",
+        type=float,
+        default=0.0,
+        help="weight of R28's and R31's Table 1 errors (default 0: fit the proposed method only)",
+    )
     ap.add_argument("--stop", type=float, default=100.0)
-    ap.add_argument("--scheduler", default=None,
-                    help="Dask scheduler address or 'inline' (default LocalCluster)")
+    ap.add_argument(
+        "--scheduler", default=None, help="Dask scheduler address or 'inline' (default LocalCluster)"
+    )
     ap.add_argument("--workers", type=int, default=None)
     ap.add_argument("--dist", type=Path, default=None)
     ap.add_argument("--presets", type=Path, default=None, help="preset directory (default presets/)")
@@ -97,8 +118,9 @@ def fixed_factors(items: list[str]) -> dict:
         settings.refuse_stated([name])
         f = space.FACTORS.get(name)
         if not sep or f is None:
-            raise SystemExit(f"--fix {item!r}: expected FACTOR=VALUE, FACTOR one of "
-                             f"{', '.join(space.FACTORS)}")
+            raise SystemExit(
+                f"--fix {item!r}: expected FACTOR=VALUE, FACTOR one of {', '.join(space.FACTORS)}"
+            )
         if f.kind == "choice":
             match = [c for c in f.choices if str(c) == text]
             if not match:
@@ -124,12 +146,25 @@ def _search(a, storage, name, factors, n_trials, seeds, kw, dest: Path, log: dic
         print(f"{stage}: no trial held the funnel on every seed", file=sys.stderr)
         return False
     params, attrs, value = found
-    _write(dest, dict(factors=factors, params=params, fixed=kw["fixed"], value=value, attrs=attrs,
-                      trials=study.n_complete(st), seeds=list(seeds), storage=storage, study=name,
-                      told_this_run=told, runs_this_run=runs, wall_s_this_run=wall,
-                      evaluations_per_s=told / wall if wall > 0 and told else None))
-    print(f"{stage}: {told} trials ({runs} runs) in {wall:.0f} s; best {value:.4f} {params}",
-          file=sys.stderr)
+    _write(
+        dest,
+        dict(
+            factors=factors,
+            params=params,
+            fixed=kw["fixed"],
+            value=value,
+            attrs=attrs,
+            trials=study.n_complete(st),
+            seeds=list(seeds),
+            storage=storage,
+            study=name,
+            told_this_run=told,
+            runs_this_run=runs,
+            wall_s_this_run=wall,
+            evaluations_per_s=told / wall if wall > 0 and told else None,
+        ),
+    )
+    print(f"{stage}: {told} trials ({runs} runs) in {wall:.0f} s; best {value:.4f} {params}", file=sys.stderr)
     log[stage] = dict(trials=told, runs=runs, wall_s=wall)
     return True
 
@@ -149,8 +184,13 @@ def identify(a: argparse.Namespace) -> int:
         paths.build_fmus(dist=a.dist)
     seeds = tuple(range(1, a.seeds + 1))
     log = {}
-    kw = dict(stop=a.stop, scheduler=a.scheduler, n_workers=a.workers, dist=a.dist,
-              reconstruction_weight=a.reconstruction_weight)
+    kw = dict(
+        stop=a.stop,
+        scheduler=a.scheduler,
+        n_workers=a.workers,
+        dist=a.dist,
+        reconstruction_weight=a.reconstruction_weight,
+    )
     fixed = fixed_factors(a.fix)
     kw["fixed"] = fixed
     free = [f for f in space.FACTOR_LIST if f.name not in fixed]
@@ -170,18 +210,33 @@ def identify(a: argparse.Namespace) -> int:
         rows = screen.analyze(x, results, factors=free)
         feas = screen.feasibility(points, results, free)
         wall = time.perf_counter() - t0
-        _write(out / "screening.json", dict(rows=rows, feasibility=feas, fixed=fixed,
-                                            points=len(points), runs=runs, wall_s=wall,
-                                            trajectories=a.trajectories, seeds=a.screen_seeds))
+        _write(
+            out / "screening.json",
+            dict(
+                rows=rows,
+                feasibility=feas,
+                fixed=fixed,
+                points=len(points),
+                runs=runs,
+                wall_s=wall,
+                trajectories=a.trajectories,
+                seeds=a.screen_seeds,
+            ),
+        )
         (out / "screening.md").write_text(
             (f"Held: {fixed}\n\n" if fixed else "") + screen.markdown(rows) + "\nShare of points that "
-            "held the funnel, per reading:\n\n" + "\n".join(
-                f"- `{k}`: " + ", ".join(f"{c}: {v:.2f}" for c, v in d.items()) for k, d in feas.items())
-            + "\n")
+            "held the funnel, per reading:\n\n"
+            + "\n".join(
+                f"- `{k}`: " + ", ".join(f"{c}: {v:.2f}" for c, v in d.items()) for k, d in feas.items()
+            )
+            + "\n"
+        )
         rate = runs / max(wall, 1e-9)
-        print(f"screen: {len(points)} points, {runs} runs in {wall:.0f} s ({rate:.1f} runs/s)",
-              file=sys.stderr)
+        print(
+            f"screen: {len(points)} points, {runs} runs in {wall:.0f} s ({rate:.1f} runs/s)", file=sys.stderr
+        )
         log["screen"] = dict(points=len(points), runs=runs, wall_s=wall)
+
     def top(source: str) -> list[str] | None:
         f = out / source
         if not f.is_file():
@@ -193,8 +248,18 @@ def identify(a: argparse.Namespace) -> int:
         if chosen is None:
             print("identify: no screening.json; run the screen stage first", file=sys.stderr)
             return 2
-        if not _search(a, storage, f"{a.study}-global", chosen, a.global_trials, seeds, kw,
-                       out / "global_best.json", log, "search"):
+        if not _search(
+            a,
+            storage,
+            f"{a.study}-global",
+            chosen,
+            a.global_trials,
+            seeds,
+            kw,
+            out / "global_best.json",
+            log,
+            "search",
+        ):
             return 1
     if "local" in a.stages:
         gb = out / "global_best.json"
@@ -208,8 +273,17 @@ def identify(a: argparse.Namespace) -> int:
             prof = profile.profiles(ev, incumbent, a.profile_points)
             runs = ev.runs_done
         rows = profile.ranking(prof)
-        _write(out / "local.json", dict(rows=rows, incumbent=incumbent, profiles=prof, runs=runs,
-                                        wall_s=time.perf_counter() - t0, seeds=a.screen_seeds))
+        _write(
+            out / "local.json",
+            dict(
+                rows=rows,
+                incumbent=incumbent,
+                profiles=prof,
+                runs=runs,
+                wall_s=time.perf_counter() - t0,
+                seeds=a.screen_seeds,
+            ),
+        )
         (out / "local.md").write_text(profile.ranking_markdown(rows))
     if "refine" in a.stages:
         chosen = factors or top("local.json")
@@ -232,17 +306,22 @@ def identify(a: argparse.Namespace) -> int:
     if "export" in a.stages:
         b = json.loads(best_file.read_text())
         params = space.to_params({**b.get("fixed", {}), **b["params"]})
-        desc = (f"identified from Table 1 of doi 10.3390/jmse11112119 (Case 1, proposed method, "
-                f"{len(b['seeds'])} seeds); objective {b['value']:.4f}")
+        desc = (
+            f"identified from Table 1 of doi 10.3390/jmse11112119 (Case 1, proposed method, "
+            f"{len(b['seeds'])} seeds); objective {b['value']:.4f}"
+        )
         files = presets.write("identified", params["plant"], params["ctrl"], desc, a.presets, a.dist)
         print("export: " + ", ".join(str(f) for f in files), file=sys.stderr)
     if "report" in a.stages:
-        text = report.compare(a.s1_dir or paths.results_dir() / "s1",
-                              a.identified_dir or paths.results_dir() / "identified")
+        text = report.compare(
+            a.s1_dir or paths.results_dir() / "s1", a.identified_dir or paths.results_dir() / "identified"
+        )
         (out / "comparison.md").write_text(text)
         print(text)
-    _write(out / "run_info.json", dict(stages=a.stages, factors=factors, log=log,
-                                       args={k: str(v) for k, v in vars(a).items()}))
+    _write(
+        out / "run_info.json",
+        dict(stages=a.stages, factors=factors, log=log, args={k: str(v) for k, v in vars(a).items()}),
+    )
     return 0
 
 

@@ -4,6 +4,7 @@ One `Evaluator` holds a Dask client (a LocalCluster of its own, an address, or "
 private copy of the FMUs for the whole study, so every worker keeps its reused CoSim between
 batches. `evaluate(points)` returns one `objective.evaluate` dict per point, in order.
 """
+
 from __future__ import annotations
 
 import contextlib
@@ -16,9 +17,17 @@ from . import objective, space
 class Evaluator:
     """Runs points on the sweep. seeds: the seeds of every point; case: 1 (the fitted case)."""
 
-    def __init__(self, seeds=(1, 2, 3, 4, 5), case: int = 1, stop: float = 100.0,
-                 reconstruction_weight: float = 0.0, scheduler=None, n_workers: int | None = None,
-                 dist=None, fixed: dict | None = None):
+    def __init__(
+        self,
+        seeds=(1, 2, 3, 4, 5),
+        case: int = 1,
+        stop: float = 100.0,
+        reconstruction_weight: float = 0.0,
+        scheduler=None,
+        n_workers: int | None = None,
+        dist=None,
+        fixed: dict | None = None,
+    ):
         self.seeds, self.case, self.stop = tuple(seeds), case, stop
         self.reconstruction_weight = reconstruction_weight
         self.methods = (1, 2, 3) if reconstruction_weight > 0 else (1,)
@@ -47,18 +56,34 @@ class Evaluator:
     def runs(self, point: dict, label: int) -> list[dict]:
         """The sweep runs of one point (every method x seed), tagged with `point_index`."""
         params = space.to_params({**self.fixed, **point})
-        return [dict(case=self.case, method=m, seed=s, stop=self.stop, point_index=label,
-                     plant_params=params["plant"], ctrl_params=params["ctrl"])
-                for m in self.methods for s in self.seeds]
+        return [
+            dict(
+                case=self.case,
+                method=m,
+                seed=s,
+                stop=self.stop,
+                point_index=label,
+                plant_params=params["plant"],
+                ctrl_params=params["ctrl"],
+            )
+            for m in self.methods
+            for s in self.seeds
+        ]
 
     def evaluate(self, points: list[dict]) -> list[dict]:
         """Objective dicts of `points`, in order."""
         runs = [r for i, p in enumerate(points) for r in self.runs(p, i)]
         if not runs:
             return []
-        rows = sweep.sweep(runs, self.client if self.client is not None else "inline",
-                           plant_fmu=self.plant_fmu, ctrl_fmu=self.ctrl_fmu, progress=False,
-                           frame=False, snapshot=False)
+        rows = sweep.sweep(
+            runs,
+            self.client if self.client is not None else "inline",
+            plant_fmu=self.plant_fmu,
+            ctrl_fmu=self.ctrl_fmu,
+            progress=False,
+            frame=False,
+            snapshot=False,
+        )
         self.runs_done += len(rows)
         grouped: list[dict[int, list]] = [{m: [] for m in self.methods} for _ in points]
         for r in rows:

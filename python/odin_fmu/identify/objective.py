@@ -10,6 +10,7 @@ Optionally the reconstructed comparison methods R28 and R31 add a secondary term
 Table 1 log-ratio errors, times `reconstruction_weight`, default 0: they are reconstructions,
 docs/controller.md).
 """
+
 from __future__ import annotations
 
 import math
@@ -47,8 +48,9 @@ def log_ratio_error(means: dict, case: int = 1, method: int = 1) -> float:
     return math.sqrt(sum(v * v for v in lr.values()) / len(lr))
 
 
-def evaluate(rows_by_method: dict[int, list[dict]], reconstruction_weight: float = 0.0,
-             case: int = 1) -> dict:
+def evaluate(
+    rows_by_method: dict[int, list[dict]], reconstruction_weight: float = 0.0, case: int = 1
+) -> dict:
     """Objective, violation and the numbers behind them for one point.
 
     rows_by_method: method -> the sweep rows of its seeds (method 1 required; 2 and 3 only
@@ -56,17 +58,22 @@ def evaluate(rows_by_method: dict[int, list[dict]], reconstruction_weight: float
     m1 = mean_metrics(rows_by_method.get(1, []))
     if m1 is None:
         errors = [r.get("error") for r in rows_by_method.get(1, []) if r.get("error")]
-        return dict(value=math.inf, violation=FAILED_VIOLATION, failed=True,
-                    error=(errors or ["no runs"])[0])
+        return dict(value=math.inf, violation=FAILED_VIOLATION, failed=True, error=(errors or ["no runs"])[0])
     value = log_ratio_error(m1, case, 1)
-    out = dict(value=value, fit=value, violation=m1["funnel_margin"] - 1.0, failed=False,
-               **{f"ours_{k}": v for k, v in m1.items()})
+    out = dict(
+        value=value,
+        fit=value,
+        violation=m1["funnel_margin"] - 1.0,
+        failed=False,
+        **{f"ours_{k}": v for k, v in m1.items()},
+    )
     if reconstruction_weight > 0:
         for method in (2, 3):
             mm = mean_metrics(rows_by_method.get(method, []))
             if mm is None:
-                out.update(value=math.inf, violation=FAILED_VIOLATION, failed=True,
-                           error=f"method {method} failed")
+                out.update(
+                    value=math.inf, violation=FAILED_VIOLATION, failed=True, error=f"method {method} failed"
+                )
                 return out
             e = log_ratio_error(mm, case, method)
             out[f"fit_method{method}"] = e

@@ -15,6 +15,7 @@ sampler (multi-objective, with the constraint), batches evaluated on the Dask sw
 storage (a killed study resumes). Writes `pareto.json`, `pareto.md` and `pareto.png` into
 `--out` (default results/identify/pareto). Case 2 is never run here.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -42,15 +43,31 @@ class JointEvaluator(evaluate.Evaluator):
         bad = settings.preset_violations(plant, ctrl)
         if bad:
             raise ValueError("; ".join(bad))
-        return [dict(case=self.case, method=m, seed=s, stop=self.stop, point_index=label,
-                     plant_params=plant, ctrl_params=ctrl)
-                for m in self.methods for s in self.seeds]
+        return [
+            dict(
+                case=self.case,
+                method=m,
+                seed=s,
+                stop=self.stop,
+                point_index=label,
+                plant_params=plant,
+                ctrl_params=ctrl,
+            )
+            for m in self.methods
+            for s in self.seeds
+        ]
 
     def evaluate(self, points: list[dict]) -> list[dict]:
         runs = [r for i, p in enumerate(points) for r in self.runs(p, i)]
-        rows = sweep.sweep(runs, self.client if self.client is not None else "inline",
-                           plant_fmu=self.plant_fmu, ctrl_fmu=self.ctrl_fmu, progress=False,
-                           frame=False, snapshot=False)
+        rows = sweep.sweep(
+            runs,
+            self.client if self.client is not None else "inline",
+            plant_fmu=self.plant_fmu,
+            ctrl_fmu=self.ctrl_fmu,
+            progress=False,
+            frame=False,
+            snapshot=False,
+        )
         self.runs_done += len(rows)
         grouped: list[list] = [[] for _ in points]
         for r in rows:
@@ -70,8 +87,15 @@ def score(rows: list[dict], case: int = 1) -> dict:
         out[f"scis_total_{m}"], out[f"sscs_{m}"] = mm["scis_total"], mm["sscs"]
         out[f"pattern_{m}"] = (mm["scis_T1"] + mm["scis_T3"]) / (mm["scis_T2"] + mm["scis_T4"])
     cs = claims.evaluate([{**r, "error": r.get("error") or ""} for r in rows], cases=(case,))
-    return dict(proposed=fits[1], joint=math.sqrt(sum(v * v for v in fits.values()) / 3),
-                fit_r28=fits[2], fit_r31=fits[3], ordering=claims.ordering_holds(cs), failed=False, **out)
+    return dict(
+        proposed=fits[1],
+        joint=math.sqrt(sum(v * v for v in fits.values()) / 3),
+        fit_r28=fits[2],
+        fit_r31=fits[3],
+        ordering=claims.ordering_holds(cs),
+        failed=False,
+        **out,
+    )
 
 
 def pareto_front(points: list[tuple[float, float]]) -> list[int]:
@@ -90,10 +114,16 @@ def run_study(storage, name, factors, evaluator, n_trials, batch, seed=1, enqueu
     def constraint(t):
         return [0.0 if t.user_attrs.get("ordering") else 1.0]
 
-    sampler = optuna.samplers.TPESampler(seed=seed, multivariate=True, constraints_func=constraint,
-                                         n_startup_trials=16)
-    st = optuna.create_study(storage=storage, study_name=name, directions=["minimize", "minimize"],
-                             sampler=sampler, load_if_exists=True)
+    sampler = optuna.samplers.TPESampler(
+        seed=seed, multivariate=True, constraints_func=constraint, n_startup_trials=16
+    )
+    st = optuna.create_study(
+        storage=storage,
+        study_name=name,
+        directions=["minimize", "minimize"],
+        sampler=sampler,
+        load_if_exists=True,
+    )
     have = st.user_attrs.get(study.SEARCH_ATTR)
     if have is None:
         st.set_user_attr(study.SEARCH_ATTR, list(factors))
@@ -120,17 +150,25 @@ def run_study(storage, name, factors, evaluator, n_trials, batch, seed=1, enqueu
 
 def figure(trials: list[dict], path: Path) -> None:
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
     ok = [t for t in trials if t["ordering"]]
     bad = [t for t in trials if not t["ordering"]]
     fig, ax = plt.subplots(figsize=(6, 4.5))
     if bad:
-        ax.scatter([t["proposed"] for t in bad], [t["joint"] for t in bad], s=10, c="0.75",
-                   label="an ordering claim fails")
+        ax.scatter(
+            [t["proposed"] for t in bad],
+            [t["joint"] for t in bad],
+            s=10,
+            c="0.75",
+            label="an ordering claim fails",
+        )
     if ok:
-        ax.scatter([t["proposed"] for t in ok], [t["joint"] for t in ok], s=14, c="C0",
-                   label="ordering claims hold")
+        ax.scatter(
+            [t["proposed"] for t in ok], [t["joint"] for t in ok], s=14, c="C0", label="ordering claims hold"
+        )
         front = [ok[i] for i in pareto_front([(t["proposed"], t["joint"]) for t in ok])]
         ax.plot([t["proposed"] for t in front], [t["joint"] for t in front], "C3o-", label="Pareto front")
     ax.set_xlabel("fit of the proposed method (RMS log ratio, 9 numbers)")
@@ -156,8 +194,12 @@ def main(argv=None) -> int:
     ap.add_argument("--out", type=Path, default=None)
     ap.add_argument("--study", default="pareto")
     ap.add_argument("--dist", type=Path, default=None)
-    ap.add_argument("--enqueue", type=Path, default=None,
-                    help="JSON list of factor points to evaluate first (a fresh study only)")
+    ap.add_argument(
+        "--enqueue",
+        type=Path,
+        default=None,
+        help="JSON list of factor points to evaluate first (a fresh study only)",
+    )
     a = ap.parse_args(argv)
     settings.refuse_stated(a.factors)
     unknown = [f for f in a.factors if f not in space.FACTORS]
@@ -168,36 +210,85 @@ def main(argv=None) -> int:
     base = presets.load(a.base)
     storage = f"sqlite:///{(out / 'study.db').resolve()}"
     t0 = time.perf_counter()
-    with JointEvaluator(base.plant, base.ctrl, seeds=tuple(range(1, a.seeds + 1)), stop=a.stop,
-                        scheduler=a.scheduler, n_workers=a.workers, dist=a.dist) as ev:
+    with JointEvaluator(
+        base.plant,
+        base.ctrl,
+        seeds=tuple(range(1, a.seeds + 1)),
+        stop=a.stop,
+        scheduler=a.scheduler,
+        n_workers=a.workers,
+        dist=a.dist,
+    ) as ev:
         first = json.loads(a.enqueue.read_text()) if a.enqueue else []
         st = run_study(storage, a.study, a.factors, ev, a.trials, a.batch, enqueue=first)
         runs = ev.runs_done
     wall = time.perf_counter() - t0
     from optuna.trial import TrialState
-    trials = [dict(number=t.number, params=t.params, **{k: t.user_attrs.get(k) for k in (
-        "proposed", "joint", "fit_r28", "fit_r31", "ordering", "scis_total_1", "scis_total_2",
-        "scis_total_3", "sscs_1", "sscs_2", "sscs_3", "pattern_1")})
-        for t in st.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))]
+
+    trials = [
+        dict(
+            number=t.number,
+            params=t.params,
+            **{
+                k: t.user_attrs.get(k)
+                for k in (
+                    "proposed",
+                    "joint",
+                    "fit_r28",
+                    "fit_r31",
+                    "ordering",
+                    "scis_total_1",
+                    "scis_total_2",
+                    "scis_total_3",
+                    "sscs_1",
+                    "sscs_2",
+                    "sscs_3",
+                    "pattern_1",
+                )
+            },
+        )
+        for t in st.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
+    ]
     trials = [t for t in trials if t["proposed"] is not None]
     ok = [t for t in trials if t["ordering"]]
     front = [ok[i] for i in pareto_front([(t["proposed"], t["joint"]) for t in ok])]
-    (out / "pareto.json").write_text(json.dumps(dict(
-        base=a.base, factors=a.factors, seeds=a.seeds, trials=len(trials), runs_this_call=runs,
-        wall_s_this_call=wall, front=front, all=trials), indent=2, default=str) + "\n")
-    L = [f"Base preset `{a.base}`; factors {', '.join(a.factors)}; {len(trials)} trials of "
-         f"{a.seeds} seeds x 3 methods (Case 1); {runs} runs in {wall:.0f} s this call; "
-         f"{len(ok)} trials keep every ordering claim.", "",
-         "| trial | proposed fit | joint fit | R28 fit | R31 fit | proposed SCIS | R28/proposed | "
-         "R31/proposed | (T1+T3)/(T2+T4) | parameters |",
-         "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|"]
+    (out / "pareto.json").write_text(
+        json.dumps(
+            dict(
+                base=a.base,
+                factors=a.factors,
+                seeds=a.seeds,
+                trials=len(trials),
+                runs_this_call=runs,
+                wall_s_this_call=wall,
+                front=front,
+                all=trials,
+            ),
+            indent=2,
+            default=str,
+        )
+        + "\n"
+    )
+    L = [
+        f"Base preset `{a.base}`; factors {', '.join(a.factors)}; {len(trials)} trials of "
+        f"{a.seeds} seeds x 3 methods (Case 1); {runs} runs in {wall:.0f} s this call; "
+        f"{len(ok)} trials keep every ordering claim.",
+        "",
+        "| trial | proposed fit | joint fit | R28 fit | R31 fit | proposed SCIS | R28/proposed | "
+        "R31/proposed | (T1+T3)/(T2+T4) | parameters |",
+        "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|",
+    ]
     for t in front:
         p1 = t["scis_total_1"]
-        L.append(f"| {t['number']} | {t['proposed']:.3f} | {t['joint']:.3f} | {t['fit_r28']:.3f} | "
-                 f"{t['fit_r31']:.3f} | {p1:,.0f} | {t['scis_total_2'] / p1:.2f} | "
-                 f"{t['scis_total_3'] / p1:.2f} | {t['pattern_1']:.2f} | "
-                 + ", ".join(f"{k} = {v:.4g}" if isinstance(v, float) else f"{k} = {v}"
-                             for k, v in t["params"].items()) + " |")
+        L.append(
+            f"| {t['number']} | {t['proposed']:.3f} | {t['joint']:.3f} | {t['fit_r28']:.3f} | "
+            f"{t['fit_r31']:.3f} | {p1:,.0f} | {t['scis_total_2'] / p1:.2f} | "
+            f"{t['scis_total_3'] / p1:.2f} | {t['pattern_1']:.2f} | "
+            + ", ".join(
+                f"{k} = {v:.4g}" if isinstance(v, float) else f"{k} = {v}" for k, v in t["params"].items()
+            )
+            + " |"
+        )
     (out / "pareto.md").write_text("\n".join(L) + "\n")
     figure(trials, out / "pareto.png")
     print("\n".join(L))

@@ -5,6 +5,7 @@ with the other factors held at the optimum. A factor is determined by the tables
 objective rises steeply away from the optimum; `interval` reports the part of the range
 where it stays within `tolerance` of the best value (the whole range: not determined).
 """
+
 from __future__ import annotations
 
 import math
@@ -47,29 +48,44 @@ def ranking(prof: dict) -> list[dict]:
         feasible = len(fits) / len(pts) if pts else 0.0
         spread = max(fits) - min(fits) if fits else math.inf
         at = min((p for p in pts if p[2] <= 0), key=lambda p: p[1], default=(None,))[0]
-        rows.append(dict(factor=name, spread=spread, best_fit=min(fits) if fits else math.inf,
-                         best_at=at, feasible_share=feasible, range=space.FACTORS[name].describe()))
+        rows.append(
+            dict(
+                factor=name,
+                spread=spread,
+                best_fit=min(fits) if fits else math.inf,
+                best_at=at,
+                feasible_share=feasible,
+                range=space.FACTORS[name].describe(),
+            )
+        )
     rows.sort(key=lambda r: -r["spread"])
     return rows
 
 
 def ranking_markdown(rows: list[dict]) -> str:
-    lines = ["| factor | range | spread of the objective | best along the range (at) | "
-             "share holding the funnel |",
-             "|---|---|---:|---|---:|"]
+    lines = [
+        "| factor | range | spread of the objective | best along the range (at) | share holding the funnel |",
+        "|---|---|---:|---|---:|",
+    ]
     for r in rows:
-        lines.append(f"| `{r['factor']}` | {r['range']} | {r['spread']:.3f} | {r['best_fit']:.3f} "
-                     f"({_fmt(r['best_at'])}) | {r['feasible_share']:.2f} |")
+        lines.append(
+            f"| `{r['factor']}` | {r['range']} | {r['spread']:.3f} | {r['best_fit']:.3f} "
+            f"({_fmt(r['best_at'])}) | {r['feasible_share']:.2f} |"
+        )
     return "\n".join(lines) + "\n"
 
 
 def markdown(prof: dict, best: dict, best_value: float, tolerance: float = 0.02) -> str:
-    lines = ["| factor | identified | range | fit along the range (value: objective) | within "
-             f"+{tolerance} of the best |", "|---|---|---|---|---|"]
+    lines = [
+        "| factor | identified | range | fit along the range (value: objective) | within "
+        f"+{tolerance} of the best |",
+        "|---|---|---|---|---|",
+    ]
     for name, rows in prof.items():
         f = space.FACTORS[name]
-        along = ", ".join(f"{_fmt(v)}: {fit:.3f}" + ("" if viol <= 0 else " (funnel left)")
-                          for v, fit, viol in rows)
+        along = ", ".join(
+            f"{_fmt(v)}: {fit:.3f}" + ("" if viol <= 0 else " (funnel left)") for v, fit, viol in rows
+        )
         ok = interval(rows, best_value, tolerance)
         if f.kind == "choice":
             within = "{" + ", ".join(str(v) for v in ok) + "}"

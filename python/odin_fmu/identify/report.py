@@ -5,6 +5,7 @@ method) and writes per case the SCIS of T1..T8, the total, the SSCS and the hori
 (T1 + T3)/(T2 + T4) of the proposed method, the ratios of R28 and R31 to it, the funnel over
 the seeds, and the targets of the study as met or missed. Nothing here is fitted.
 """
+
 from __future__ import annotations
 
 import csv
@@ -12,17 +13,19 @@ from pathlib import Path
 
 from .. import paper
 
-TARGETS = {1: dict(total=0.10, sscs=0.10, per_thruster=0.20, n_thrusters=6),
-           2: dict(total=0.25, sscs=0.25, pattern=0.20)}
+TARGETS = {
+    1: dict(total=0.10, sscs=0.10, per_thruster=0.20, n_thrusters=6),
+    2: dict(total=0.25, sscs=0.25, pattern=0.20),
+}
 """Case 1 (fitted): SCIS total and SSCS within 10 %, at least 6 of 8 thrusters within 20 %.
 Case 2 (held out): SCIS total and SSCS within 25 %, (T1 + T3)/(T2 + T4) within 20 %."""
 
 
 def _read(d: Path) -> tuple[dict, dict]:
-    summary = {(int(r["case"]), int(r["method"]), r["metric"]): r
-               for r in csv.DictReader((d / "summary.csv").open())}
-    ratios = {(int(r["case"]), r["ratio"], r["metric"]): r
-              for r in csv.DictReader((d / "ratios.csv").open())}
+    summary = {
+        (int(r["case"]), int(r["method"]), r["metric"]): r for r in csv.DictReader((d / "summary.csv").open())
+    }
+    ratios = {(int(r["case"]), r["ratio"], r["metric"]): r for r in csv.DictReader((d / "ratios.csv").open())}
     return summary, ratios
 
 
@@ -46,24 +49,35 @@ def compare(s1_dir: Path, identified_dir: Path) -> str:
     for case in (1, 2):
         role = "fitted" if case == 1 else "held out: a prediction"
         p = paper.row(case, 1)
-        L += [f"### Case {case} ({role}), proposed method, 20 seeds", "",
-              "| | paper | S1 | S1 vs paper | identified | identified vs paper |",
-              "|---|---:|---:|---:|---:|---:|"]
+        L += [
+            f"### Case {case} ({role}), proposed method, 20 seeds",
+            "",
+            "| | paper | S1 | S1 vs paper | identified | identified vs paper |",
+            "|---|---:|---:|---:|---:|---:|",
+        ]
         vals = {k: [_mean(s, case, 1, f"scis_T{i}") for i in range(1, 9)] for k, (s, _) in runs.items()}
         for i in range(8):
             s1, ident = vals["S1"][i], vals["identified"][i]
-            L.append(f"| SCIS T{i + 1} | {p.scis[i]:,} | {s1:,.0f} | {_off(s1, p.scis[i])} | "
-                     f"{ident:,.0f} | {_off(ident, p.scis[i])} |")
+            L.append(
+                f"| SCIS T{i + 1} | {p.scis[i]:,} | {s1:,.0f} | {_off(s1, p.scis[i])} | "
+                f"{ident:,.0f} | {_off(ident, p.scis[i])} |"
+            )
         tot = {k: _mean(s, case, 1, "scis_total") for k, (s, _) in runs.items()}
         ss = {k: _mean(s, case, 1, "sscs") for k, (s, _) in runs.items()}
         pat = {k: pattern(v) for k, v in vals.items()}
         pp = pattern(list(p.scis))
-        L.append(f"| SCIS total | {p.scis_total:,} | {tot['S1']:,.0f} | {_off(tot['S1'], p.scis_total)} | "
-                 f"{tot['identified']:,.0f} | {_off(tot['identified'], p.scis_total)} |")
-        L.append(f"| SSCS (1e7 N^2) | {p.sscs:.2f} | {ss['S1']:.2f} | {_off(ss['S1'], p.sscs)} | "
-                 f"{ss['identified']:.2f} | {_off(ss['identified'], p.sscs)} |")
-        L.append(f"| (T1+T3)/(T2+T4) | {pp:.2f} | {pat['S1']:.2f} | {_off(pat['S1'], pp)} | "
-                 f"{pat['identified']:.2f} | {_off(pat['identified'], pp)} |")
+        L.append(
+            f"| SCIS total | {p.scis_total:,} | {tot['S1']:,.0f} | {_off(tot['S1'], p.scis_total)} | "
+            f"{tot['identified']:,.0f} | {_off(tot['identified'], p.scis_total)} |"
+        )
+        L.append(
+            f"| SSCS (1e7 N^2) | {p.sscs:.2f} | {ss['S1']:.2f} | {_off(ss['S1'], p.sscs)} | "
+            f"{ss['identified']:.2f} | {_off(ss['identified'], p.sscs)} |"
+        )
+        L.append(
+            f"| (T1+T3)/(T2+T4) | {pp:.2f} | {pat['S1']:.2f} | {_off(pat['S1'], pp)} | "
+            f"{pat['identified']:.2f} | {_off(pat['identified'], pp)} |"
+        )
         L += ["", "| ratio | paper | S1 | identified |", "|---|---:|---:|---:|"]
         for num in ("R28", "R31"):
             for metric in ("scis_total", "sscs"):
@@ -83,14 +97,18 @@ def compare(s1_dir: Path, identified_dir: Path) -> str:
         if "per_thruster" in t:
             n = sum(abs(v / ref - 1) <= t["per_thruster"] for v, ref in zip(vals["identified"], p.scis))
             ok = "met" if n >= t["n_thrusters"] else "missed"
-            L.append(f"- at least {t['n_thrusters']} of 8 thrusters within {t['per_thruster']:.0%}: "
-                     f"{n} of 8, {ok}")
+            L.append(
+                f"- at least {t['n_thrusters']} of 8 thrusters within {t['per_thruster']:.0%}: {n} of 8, {ok}"
+            )
         if "pattern" in t:
-            L.append(f"- (T1+T3)/(T2+T4) within {t['pattern']:.0%} of {pp:.2f}: "
-                     f"{_verdict(pat['identified'], pp, t['pattern'])}")
+            L.append(
+                f"- (T1+T3)/(T2+T4) within {t['pattern']:.0%} of {pp:.2f}: "
+                f"{_verdict(pat['identified'], pp, t['pattern'])}"
+            )
         held = [_mean(runs["identified"][0], case, m, "funnel_margin_max") < 1 for m in (1, 3)]
-        L.append(f"- funnel held on every seed by the proposed method and R31: "
-                 f"{'met' if all(held) else 'missed'}")
+        L.append(
+            f"- funnel held on every seed by the proposed method and R31: {'met' if all(held) else 'missed'}"
+        )
         L.append("")
     return "\n".join(L)
 

@@ -11,6 +11,7 @@ horizontal pattern (T1 + T3)/(T2 + T4), each over the seeds' mean. `feasibility`
 reading of every choice factor, the share of the design's points that held the funnel on every
 seed.
 """
+
 from __future__ import annotations
 
 import math
@@ -27,8 +28,11 @@ OUTPUTS = ("value", "log_scis_total", "log_sscs", "log_horizontal_share", "log_p
 
 
 def problem(factors=space.FACTOR_LIST) -> dict:
-    return {"num_vars": len(factors), "names": [f.name for f in factors],
-            "bounds": [[0.0, 1.0]] * len(factors)}
+    return {
+        "num_vars": len(factors),
+        "names": [f.name for f in factors],
+        "bounds": [[0.0, 1.0]] * len(factors),
+    }
 
 
 def outputs(res: dict) -> dict:
@@ -39,11 +43,15 @@ def outputs(res: dict) -> dict:
     t = [max(res[f"ours_scis_T{i}"], 1e-9) for i in range(1, 9)]
     p = paper.row(1, 1)
     total = max(res["ours_scis_total"], 1e-9)
-    return _clip(value=res["fit"], log_scis_total=math.log(total / p.scis_total),
-                 log_sscs=math.log(max(res["ours_sscs"], 1e-9) / p.sscs),
-                 log_horizontal_share=math.log(sum(t[:4]) / total / (sum(p.scis[:4]) / p.scis_total)),
-                 log_pattern=math.log((t[0] + t[2]) / (t[1] + t[3])
-                                      / ((p.scis[0] + p.scis[2]) / (p.scis[1] + p.scis[3]))))
+    return _clip(
+        value=res["fit"],
+        log_scis_total=math.log(total / p.scis_total),
+        log_sscs=math.log(max(res["ours_sscs"], 1e-9) / p.sscs),
+        log_horizontal_share=math.log(sum(t[:4]) / total / (sum(p.scis[:4]) / p.scis_total)),
+        log_pattern=math.log(
+            (t[0] + t[2]) / (t[1] + t[3]) / ((p.scis[0] + p.scis[2]) / (p.scis[1] + p.scis[3]))
+        ),
+    )
 
 
 def _clip(**values) -> dict:
@@ -57,17 +65,20 @@ LEVELS = 6
 def design(trajectories: int = 10, levels: int = LEVELS, seed: int = 1, factors=space.FACTOR_LIST):
     """The Morris sample in [0, 1]^k and the points (factor dicts) it stands for."""
     from SALib.sample import morris as morris_sample
+
     x = morris_sample.sample(problem(factors), trajectories, num_levels=levels, seed=seed)
     points = [{f.name: f.from_unit(v) for f, v in zip(factors, row)} for row in x]
     return x, points
 
 
-def analyze(x: np.ndarray, results: list[dict], levels: int = LEVELS,
-            factors=space.FACTOR_LIST) -> list[dict]:
+def analyze(
+    x: np.ndarray, results: list[dict], levels: int = LEVELS, factors=space.FACTOR_LIST
+) -> list[dict]:
     """One row per factor: `mu_star_<output>`, `sigma_<output>` for every screened output.
     A failed point's outputs are replaced by the worst finite value of that output (so a
     factor that makes runs fail shows as important, not as missing)."""
     from SALib.analyze import morris as morris_analyze
+
     rows = [{"factor": f.name, "group": f.group, "range": f.describe()} for f in factors]
     ys = np.array([[outputs(r)[k] for k in OUTPUTS] for r in results], float)
     for j, name in enumerate(OUTPUTS):

@@ -10,6 +10,7 @@ commits every tell, so a killed study (even `kill -9`) keeps every finished tria
 killed process as FAIL, enqueues their parameters again (as many as the budget has room for),
 and runs until `n_trials` trials are COMPLETE. The sampler's seed makes a fresh study repeatable.
 """
+
 from __future__ import annotations
 
 import math
@@ -30,16 +31,21 @@ def open_study(storage: str, name: str, factors: list[str], seed: int = 1):
     """The study `name` in `storage` (created if absent). The factors of an existing study must
     be the ones asked for: a different set is a different study."""
     import optuna
-    sampler = optuna.samplers.TPESampler(seed=seed, multivariate=True, constant_liar=True,
-                                         n_startup_trials=24)
-    study = optuna.create_study(storage=storage, study_name=name, direction="minimize",
-                                sampler=sampler, load_if_exists=True)
+
+    sampler = optuna.samplers.TPESampler(
+        seed=seed, multivariate=True, constant_liar=True, n_startup_trials=24
+    )
+    study = optuna.create_study(
+        storage=storage, study_name=name, direction="minimize", sampler=sampler, load_if_exists=True
+    )
     have = study.user_attrs.get(SEARCH_ATTR)
     if have is None:
         study.set_user_attr(SEARCH_ATTR, list(factors))
     elif list(have) != list(factors):
-        raise ValueError(f"study {name!r} in {storage} searches {have}, not {list(factors)}; "
-                         f"choose another --study name or storage")
+        raise ValueError(
+            f"study {name!r} in {storage} searches {have}, not {list(factors)}; "
+            f"choose another --study name or storage"
+        )
     return study
 
 
@@ -48,6 +54,7 @@ def recover(study, budget: int | None = None) -> int:
     (the first `budget` of those that had drawn parameters; all if None). Returns how many
     were marked."""
     from optuna.trial import TrialState
+
     stale = study.get_trials(deepcopy=False, states=(TrialState.RUNNING,))
     left = len(stale) if budget is None else max(budget, 0)
     for t in stale:
@@ -60,20 +67,27 @@ def recover(study, budget: int | None = None) -> int:
 
 def n_complete(study) -> int:
     from optuna.trial import TrialState
+
     return len(study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,)))
 
 
-def run(study, evaluator, factors: list[str], n_trials: int, batch: int = 8,
-        progress: bool = True) -> int:
+def run(study, evaluator, factors: list[str], n_trials: int, batch: int = 8, progress: bool = True) -> int:
     """Ask, evaluate and tell until the study has `n_trials` COMPLETE trials. Returns the
     number of trials told in this call."""
     from tqdm import tqdm
+
     fs = [space.FACTORS[n] for n in factors]
     recover(study, n_trials - n_complete(study))
     done = n_complete(study)
     told = 0
-    bar = tqdm(total=n_trials, initial=min(done, n_trials), desc="identify", unit="trial",
-               disable=not progress, dynamic_ncols=True)
+    bar = tqdm(
+        total=n_trials,
+        initial=min(done, n_trials),
+        desc="identify",
+        unit="trial",
+        disable=not progress,
+        dynamic_ncols=True,
+    )
     try:
         while done < n_trials:
             trials = [study.ask() for _ in range(min(batch, n_trials - done))]
@@ -100,8 +114,12 @@ def run(study, evaluator, factors: list[str], n_trials: int, batch: int = 8,
 
 def _best_feasible(study):
     from optuna.trial import TrialState
-    ok = [t for t in study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
-          if t.user_attrs.get("violation", math.inf) <= 0 and t.value is not None]
+
+    ok = [
+        t
+        for t in study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
+        if t.user_attrs.get("violation", math.inf) <= 0 and t.value is not None
+    ]
     return min(ok, key=lambda t: t.value) if ok else None
 
 

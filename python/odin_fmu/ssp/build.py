@@ -5,6 +5,7 @@ the connectors' types are the FMU variables' own type names, which are SSP 1.0's
 (Real, Integer, ...) and SSP 2.0's for FMI 3.0 (Float64, Int32, ...); an FMI 3.0 array
 variable is one array connector with its dimensions.
 """
+
 from __future__ import annotations
 
 import tempfile
@@ -67,8 +68,11 @@ def _sub(parent, prefix: str, tag: str, **attrib) -> ET.Element:
 
 def _xml(root: ET.Element) -> bytes:
     ET.indent(root, space="  ")
-    return b'<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="utf-8",
-                                                                    xml_declaration=False) + b"\n"
+    return (
+        b'<?xml version="1.0" encoding="UTF-8"?>\n'
+        + ET.tostring(root, encoding="utf-8", xml_declaration=False)
+        + b"\n"
+    )
 
 
 def _md_names(md, base: str) -> list:
@@ -76,8 +80,10 @@ def _md_names(md, base: str) -> list:
     vs = [v for v in md.modelVariables if v.name == base]
     if vs:
         return vs
-    vs = sorted((v for v in md.modelVariables if split_name(v.name)[0] == base and
-                 split_name(v.name)[1]), key=lambda v: split_name(v.name)[1])
+    vs = sorted(
+        (v for v in md.modelVariables if split_name(v.name)[0] == base and split_name(v.name)[1]),
+        key=lambda v: split_name(v.name)[1],
+    )
     if not vs:
         raise KeyError(f"{md.modelName} has no variable {base!r}")
     return vs
@@ -118,8 +124,15 @@ def _connector_type(parent, v, units: set, enums: dict) -> None:
 
 
 def _component(parent, case, name: str, fmu: Path, md, connectors, units: set, enums: dict) -> None:
-    comp = _sub(parent, "ssd", "Component", name=name, type=FMU_MIME, source=fmu_entry(fmu),
-                implementation="CoSimulation")
+    comp = _sub(
+        parent,
+        "ssd",
+        "Component",
+        name=name,
+        type=FMU_MIME,
+        source=fmu_entry(fmu),
+        implementation="CoSimulation",
+    )
     cons = _sub(comp, "ssd", "Connectors")
     # The case's values are bound on each component (bare names), not on the system with
     # hierarchical names: libcosim, for one, applies only component bindings.
@@ -128,8 +141,9 @@ def _component(parent, case, name: str, fmu: Path, md, connectors, units: set, e
     for base, kind in connectors:
         for v in _md_names(md, base):
             if v.causality != kind:
-                raise ValueError(f"{md.modelName}.{v.name}: causality {v.causality}, "
-                                 f"docs/interface.md says {kind}")
+                raise ValueError(
+                    f"{md.modelName}.{v.name}: causality {v.causality}, docs/interface.md says {kind}"
+                )
             c = _sub(cons, "ssd", "Connector", name=v.name, kind=kind)
             _connector_type(c, v, units, enums)
 
@@ -158,9 +172,14 @@ def _units(parent, mds, used: set) -> None:
     for md in mds:
         for u in md.unitDefinitions:
             b = u.baseUnit
-            attrs = {} if b is None else {k: getattr(b, k) for k in
-                                          ("kg", "m", "s", "A", "K", "mol", "cd", "rad", "factor",
-                                           "offset")}
+            attrs = (
+                {}
+                if b is None
+                else {
+                    k: getattr(b, k)
+                    for k in ("kg", "m", "s", "A", "K", "mol", "cd", "rad", "factor", "offset")
+                }
+            )
             if u.name in defs and defs[u.name] != attrs:
                 raise ValueError(f"unit {u.name!r} defined differently by the two FMUs")
             defs[u.name] = attrs
@@ -172,14 +191,17 @@ def _units(parent, mds, used: set) -> None:
             raise ValueError(f"unit {name!r} used but defined by neither FMU")
         u = _sub(units, "ssc", "Unit", name=name)
         attrs = defs[name]
-        base = {k: (repr(float(x)) if k in ("factor", "offset") else str(int(x)))
-                for k, x in attrs.items()
-                if x != ({"factor": 1.0, "offset": 0.0}.get(k, 0))}
+        base = {
+            k: (repr(float(x)) if k in ("factor", "offset") else str(int(x)))
+            for k, x in attrs.items()
+            if x != ({"factor": 1.0, "offset": 0.0}.get(k, 0))
+        }
         _sub(u, "ssc", "BaseUnit", **base)
 
 
-def ssd_xml(case, plant_fmu: Path, ctrl_fmu: Path, plant_md, ctrl_md, guidance_fmu=None,
-            guidance_md=None) -> bytes:
+def ssd_xml(
+    case, plant_fmu: Path, ctrl_fmu: Path, plant_md, ctrl_md, guidance_fmu=None, guidance_md=None
+) -> bytes:
     """SystemStructure.ssd (case 1) or the variant of another case, or of GUIDED (which needs
     the guidance FMU and its model description)."""
     guided = case == GUIDED
@@ -187,29 +209,53 @@ def ssd_xml(case, plant_fmu: Path, ctrl_fmu: Path, plant_md, ctrl_md, guidance_f
         raise ValueError("the guided variant needs the guidance FMU")
     name = SYSTEM if case == 1 else f"{SYSTEM}_{label(case)}"
     mds = (plant_md, ctrl_md) + ((guidance_md,) if guided else ())
-    root = ET.Element(_q("ssd", "SystemStructureDescription"), {
-        "version": ssp_version(*mds), "name": name,
-        "description": ("ODIN AUV plant, region-tracking controller and guidance in closed loop, Case 1 "
-                        "with the reference from the guidance component (reference = 2)" if guided
-                        else f"ODIN AUV plant and region-tracking controller in closed loop, "
-                             f"Case {case} (docs/interface.md wiring)"),
-        "generationTool": GENERATION_TOOL})
-    system = _sub(root, "ssd", "System", name=SYSTEM, description=(
-        "plant.eta_meas -> ctrl.eta_meas, plant.nu_meas -> ctrl.nu_meas, ctrl.u -> plant.u"
-        + ("; guidance.eta_d, eta_d_dot, eta_d_ddot -> ctrl.eta_d_in, eta_d_dot_in, eta_d_ddot_in"
-           if guided else "")))
+    root = ET.Element(
+        _q("ssd", "SystemStructureDescription"),
+        {
+            "version": ssp_version(*mds),
+            "name": name,
+            "description": (
+                "ODIN AUV plant, region-tracking controller and guidance in closed loop, Case 1 "
+                "with the reference from the guidance component (reference = 2)"
+                if guided
+                else f"ODIN AUV plant and region-tracking controller in closed loop, "
+                f"Case {case} (docs/interface.md wiring)"
+            ),
+            "generationTool": GENERATION_TOOL,
+        },
+    )
+    system = _sub(
+        root,
+        "ssd",
+        "System",
+        name=SYSTEM,
+        description=(
+            "plant.eta_meas -> ctrl.eta_meas, plant.nu_meas -> ctrl.nu_meas, ctrl.u -> plant.u"
+            + (
+                "; guidance.eta_d, eta_d_dot, eta_d_ddot -> ctrl.eta_d_in, eta_d_dot_in, eta_d_ddot_in"
+                if guided
+                else ""
+            )
+        ),
+    )
     elements = _sub(system, "ssd", "Elements")
     units, enums = set(), {}
     _component(elements, case, PLANT, plant_fmu, plant_md, PLANT_CONNECTORS, units, enums)
-    _component(elements, case, CTRL, ctrl_fmu, ctrl_md,
-               GUIDED_CTRL_CONNECTORS if guided else CTRL_CONNECTORS, units, enums)
+    _component(
+        elements,
+        case,
+        CTRL,
+        ctrl_fmu,
+        ctrl_md,
+        GUIDED_CTRL_CONNECTORS if guided else CTRL_CONNECTORS,
+        units,
+        enums,
+    )
     if guided:
-        _component(elements, case, GUIDANCE, guidance_fmu, guidance_md, GUIDANCE_CONNECTORS,
-                   units, enums)
+        _component(elements, case, GUIDANCE, guidance_fmu, guidance_md, GUIDANCE_CONNECTORS, units, enums)
     conns = _sub(system, "ssd", "Connections")
     for se, sc, ee, ec in wiring_names(plant_md, ctrl_md, guidance_md if guided else None):
-        _sub(conns, "ssd", "Connection", startElement=se, startConnector=sc, endElement=ee,
-             endConnector=ec)
+        _sub(conns, "ssd", "Connection", startElement=se, startConnector=sc, endElement=ee, endConnector=ec)
     if enums:
         en = _sub(root, "ssd", "Enumerations")
         for name in sorted(enums):
@@ -219,16 +265,24 @@ def ssd_xml(case, plant_fmu: Path, ctrl_fmu: Path, plant_md, ctrl_md, guidance_f
     _units(root, mds, units)
     exp = _sub(root, "ssd", "DefaultExperiment", startTime=repr(START), stopTime=repr(STOP))
     ann = _sub(_sub(exp, "ssd", "Annotations"), "ssc", "Annotation", type=MASTER_ANNOTATION)
-    _sub(ann, "odin", "Master", stepSize=repr(STEP), algorithm=(
-        "docs/interface.md: for k = 0..N, t_k = start + k h (computed): "
-        + ("guidance eta_d, eta_d_dot, eta_d_ddot -> ctrl; " if guided else "")
-        + "plant eta_meas, nu_meas -> ctrl; ctrl u -> plant; doStep(t_k, h) on plant, then on ctrl"
-        + (", then on guidance" if guided else "")))
+    _sub(
+        ann,
+        "odin",
+        "Master",
+        stepSize=repr(STEP),
+        algorithm=(
+            "docs/interface.md: for k = 0..N, t_k = start + k h (computed): "
+            + ("guidance eta_d, eta_d_dot, eta_d_ddot -> ctrl; " if guided else "")
+            + "plant eta_meas, nu_meas -> ctrl; ctrl u -> plant; doStep(t_k, h) on plant, then on ctrl"
+            + (", then on guidance" if guided else "")
+        ),
+    )
     return _xml(root)
 
 
-def case_parameters(case, plant_md, ctrl_md, seed: int = 1,
-                    guidance_md=None) -> list[tuple[str, object, str]]:
+def case_parameters(
+    case, plant_md, ctrl_md, seed: int = 1, guidance_md=None
+) -> list[tuple[str, object, str]]:
     """(hierarchical name, value, FMU variable) of a variant's parameter set, in file order.
     GUIDED: Case 1, `reference = 2`, and the guidance's start values (the paper's helix)."""
     ctrl = {v.name: v for v in ctrl_md.modelVariables}
@@ -253,17 +307,26 @@ def case_parameters(case, plant_md, ctrl_md, seed: int = 1,
 def ssv_xml(case, component: str, plant_md, ctrl_md, guidance_md=None) -> bytes:
     """One component's parameter set of a variant, with the FMU's own variable names."""
     if case == GUIDED:
-        description = ("Guided: paper Case 1 (the controller's defaults) with reference = 2, the "
-                       "reference from the guidance component (the paper's helix, its defaults)")
+        description = (
+            "Guided: paper Case 1 (the controller's defaults) with reference = 2, the "
+            "reference from the guidance component (the paper's helix, its defaults)"
+        )
     elif case == 1:
         description = "paper Case 1 (the controller's defaults)"
     else:
         description = f"paper Case {case}: Case 1 with " + ", ".join(
-            f"{k} = {v:g}" for k, v in CASES[case].items())
+            f"{k} = {v:g}" for k, v in CASES[case].items()
+        )
     mds = (plant_md, ctrl_md) + ((guidance_md,) if guidance_md is not None else ())
-    root = ET.Element(_q("ssv", "ParameterSet"), {
-        "version": ssp_version(*mds), "name": f"{label(case)}_{component}", "description": description,
-        "generationTool": GENERATION_TOOL})
+    root = ET.Element(
+        _q("ssv", "ParameterSet"),
+        {
+            "version": ssp_version(*mds),
+            "name": f"{label(case)}_{component}",
+            "description": description,
+            "generationTool": GENERATION_TOOL,
+        },
+    )
     params = _sub(root, "ssv", "Parameters")
     for name, value, v in case_parameters(case, plant_md, ctrl_md, guidance_md=guidance_md):
         owner, _, bare = name.partition(".")
@@ -288,8 +351,10 @@ def ssp_version(*mds) -> str:
     all be of one FMI version."""
     fmis = {fmi_of(md) for md in mds}
     if len(fmis) != 1:
-        raise ValueError(f"FMUs of FMI {sorted(fmis)} in one package: "
-                         + ", ".join(f"{md.modelName} {md.fmiVersion}" for md in mds))
+        raise ValueError(
+            f"FMUs of FMI {sorted(fmis)} in one package: "
+            + ", ".join(f"{md.modelName} {md.fmiVersion}" for md in mds)
+        )
     return SSP_VERSION[fmis.pop()]
 
 
@@ -312,10 +377,10 @@ def build(out=None, plant_fmu=None, ctrl_fmu=None, guidance_fmu=None, fmi: int =
     pmd, cmd, gmd = mds
     if ssp_version(*mds) != SSP_VERSION[fmi]:
         raise ValueError(f"fmi={fmi}, but the FMUs are FMI {pmd.fmiVersion}")
-    entries = [(variant(c), ssd_xml(c, plant_fmu, ctrl_fmu, pmd, cmd, guidance_fmu, gmd))
-               for c in VARIANTS]
-    entries += [(ssv_entry(c, comp), ssv_xml(c, comp, pmd, cmd, gmd))
-                for c in VARIANTS for comp in components(c)]
+    entries = [(variant(c), ssd_xml(c, plant_fmu, ctrl_fmu, pmd, cmd, guidance_fmu, gmd)) for c in VARIANTS]
+    entries += [
+        (ssv_entry(c, comp), ssv_xml(c, comp, pmd, cmd, gmd)) for c in VARIANTS for comp in components(c)
+    ]
     entries += [(fmu_entry(f), b) for f, b in zip(fmus, data)]
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_name(out.name + ".tmp")

@@ -6,6 +6,7 @@ A variant of the package is a case number (1, 2: the paper's cases, plant and co
 `GUIDED` (Case 1 with a third component, the guidance FMU, supplying the controller's
 reference, `reference = 2`).
 """
+
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
@@ -35,20 +36,31 @@ GENERATION_TOOL = "odin-fmu (odin_fmu.ssp)"
 ZIP_DATE = (1980, 1, 1, 0, 0, 0)
 
 # The public interface (docs/interface.md) as SSD connectors: base name -> expected causality.
-PLANT_CONNECTORS = [("u", "input"), ("eta", "output"), ("nu", "output"), ("eta_meas", "output"),
-                    ("nu_meas", "output"), ("u_s", "output"), ("noise_seed", "parameter")]
-CTRL_PARAMETERS = ["rho_init", "rho_final", "t_converge", "theta_t", "epsilon", "k1", "k2",
-                   "method"]
-CTRL_CONNECTORS = ([("eta_meas", "input"), ("nu_meas", "input"), ("u", "output")]
-                   + [(p, "parameter") for p in CTRL_PARAMETERS])
+PLANT_CONNECTORS = [
+    ("u", "input"),
+    ("eta", "output"),
+    ("nu", "output"),
+    ("eta_meas", "output"),
+    ("nu_meas", "output"),
+    ("u_s", "output"),
+    ("noise_seed", "parameter"),
+]
+CTRL_PARAMETERS = ["rho_init", "rho_final", "t_converge", "theta_t", "epsilon", "k1", "k2", "method"]
+CTRL_CONNECTORS = [("eta_meas", "input"), ("nu_meas", "input"), ("u", "output")] + [
+    (p, "parameter") for p in CTRL_PARAMETERS
+]
 # Guided: the controller also takes the reference inputs and `reference`; the guidance
 # component publishes the reference (docs/interface.md, the guidance FMU).
 REFERENCE_WIRING = [("eta_d", "eta_d_in"), ("eta_d_dot", "eta_d_dot_in"), ("eta_d_ddot", "eta_d_ddot_in")]
-GUIDED_CTRL_CONNECTORS = (CTRL_CONNECTORS[:3] + [(i, "input") for _, i in REFERENCE_WIRING]
-                          + [(p, "parameter") for p in CTRL_PARAMETERS + ["reference"]])
+GUIDED_CTRL_CONNECTORS = (
+    CTRL_CONNECTORS[:3]
+    + [(i, "input") for _, i in REFERENCE_WIRING]
+    + [(p, "parameter") for p in CTRL_PARAMETERS + ["reference"]]
+)
 GUIDANCE_PARAMETERS = ["radius", "omega", "heave_rate"]
-GUIDANCE_CONNECTORS = ([(o, "output") for o, _ in REFERENCE_WIRING]
-                       + [(p, "parameter") for p in GUIDANCE_PARAMETERS])
+GUIDANCE_CONNECTORS = [(o, "output") for o, _ in REFERENCE_WIRING] + [
+    (p, "parameter") for p in GUIDANCE_PARAMETERS
+]
 VARIANTS = (1, 2, GUIDED)
 """Every variant the package holds, in archive order."""
 

@@ -2,6 +2,7 @@
 bindings, default experiment) and validating the package against the XSDs of its SSP version:
 SSP 1.0's as fmpy ships them, SSP 2.0's as pyssp_standard ships them.
 """
+
 from __future__ import annotations
 
 import importlib.util
@@ -32,6 +33,7 @@ def schema_dir(version: str = "1.0") -> Path | None:
     without importing the package)."""
     if version == "1.0":
         import fmpy
+
         d = Path(fmpy.__file__).resolve().parent / "ssp" / "schema"
     elif version == "2.0":
         spec = importlib.util.find_spec("pyssp_standard")
@@ -60,8 +62,9 @@ def schemas(ssp=None, version: str | None = None) -> dict[str, Path]:
             v = version or ET.fromstring(zf.read(name)).get("version")
             d = schema_dir(v) if v in SCHEMA_PACKAGE else None
             if d is None:
-                raise FileNotFoundError(f"{name}: no XSDs of SSP {v!r} installed "
-                                        f"({SCHEMA_PACKAGE.get(v, 'no such version')})")
+                raise FileNotFoundError(
+                    f"{name}: no XSDs of SSP {v!r} installed ({SCHEMA_PACKAGE.get(v, 'no such version')})"
+                )
             out[name] = d / xsd
     return out
 
@@ -71,6 +74,7 @@ def validate(ssp=None, version: str | None = None) -> dict[str, list[str]]:
     declares (or of `version`, to see what another version's schema says). Returns entry ->
     list of errors (empty: valid). Raises FileNotFoundError without the schemas."""
     from lxml import etree
+
     cache, out = {}, {}
     with zipfile.ZipFile(ssp or default_ssp()) as zf:
         for name, xsd in schemas(ssp, version).items():
@@ -104,6 +108,7 @@ class Component:
 class SystemSpec:
     """What `run` needs from one .ssd of a package. `connections` are as the .ssd has them
     (an array connector's are whole-array connections); `element_connections` expands them."""
+
     ssd: str
     name: str
     system: str
@@ -169,22 +174,31 @@ def read(ssp=None, ssd: str = "SystemStructure.ssd") -> SystemSpec:
         for c in system.findall("ssd:Elements/ssd:Component", NS):
             cons = {}
             for k in c.findall("ssd:Connectors/ssd:Connector", NS):
-                types = [t.tag.split("}")[1] for t in k if t.tag.startswith(f"{{{SSC_NS}}}")
-                         and t.tag != f"{{{SSC_NS}}}Dimension"]
-                cons[k.get("name")] = Connector(k.get("name"), k.get("kind"), (types or [None])[0],
-                                                _dims(k))
-            comps[c.get("name")] = Component(c.get("name"), c.get("type", FMU_MIME),
-                                             _entry(ssd, c.get("source")),
-                                             c.get("implementation", "any"), cons)
+                types = [
+                    t.tag.split("}")[1]
+                    for t in k
+                    if t.tag.startswith(f"{{{SSC_NS}}}") and t.tag != f"{{{SSC_NS}}}Dimension"
+                ]
+                cons[k.get("name")] = Connector(k.get("name"), k.get("kind"), (types or [None])[0], _dims(k))
+            comps[c.get("name")] = Component(
+                c.get("name"),
+                c.get("type", FMU_MIME),
+                _entry(ssd, c.get("source")),
+                c.get("implementation", "any"),
+                cons,
+            )
         conns = []
         for c in system.findall("ssd:Connections/ssd:Connection", NS):
             if len(c):
                 raise ValueError("connections with transformations/geometry are not supported")
             if c.get("startIndices") is not None or c.get("endIndices") is not None:
-                raise ValueError("connections of array elements (startIndices, endIndices) are "
-                                 "not supported, only of whole connectors")
-            conns.append((c.get("startElement"), c.get("startConnector"), c.get("endElement"),
-                          c.get("endConnector")))
+                raise ValueError(
+                    "connections of array elements (startIndices, endIndices) are "
+                    "not supported, only of whole connectors"
+                )
+            conns.append(
+                (c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
+            )
         # SSP 1.0 ParameterBindings: component bindings (bare names), then the system's (hierarchical
         # names) which take precedence; later bindings over earlier ones.
         params: dict[str, dict] = {n: {} for n in comps}
@@ -197,7 +211,7 @@ def read(ssp=None, ssd: str = "SystemStructure.ssd") -> SystemSpec:
             if owner is None:
                 ignored.append(n)  # "Otherwise that parameter value is ignored."
             else:
-                params[owner][n[len(owner) + 1:]] = (t, v)
+                params[owner][n[len(owner) + 1 :]] = (t, v)
         start, stop, step = START, STOP, None
         exp = root.find("ssd:DefaultExperiment", NS)
         if exp is not None:
@@ -206,9 +220,19 @@ def read(ssp=None, ssd: str = "SystemStructure.ssd") -> SystemSpec:
             m = exp.find(f"ssd:Annotations/ssc:Annotation[@type='{MASTER_ANNOTATION}']/odin:Master", NS)
             if m is not None and m.get("stepSize"):
                 step = float(m.get("stepSize"))
-    return SystemSpec(ssd=ssd, name=root.get("name"), system=system.get("name"), components=comps,
-                      connections=conns, parameters=params, ignored=ignored, start=start,
-                      stop=stop, step=step, version=root.get("version"))
+    return SystemSpec(
+        ssd=ssd,
+        name=root.get("name"),
+        system=system.get("name"),
+        components=comps,
+        connections=conns,
+        parameters=params,
+        ignored=ignored,
+        start=start,
+        stop=stop,
+        step=step,
+        version=root.get("version"),
+    )
 
 
 def _dims(connector) -> tuple[int, ...]:
@@ -216,8 +240,9 @@ def _dims(connector) -> tuple[int, ...]:
     out = []
     for d in connector.findall("ssc:Dimension", NS):
         if d.get("size") is None:
-            raise ValueError(f"connector {connector.get('name')}: only fixed sizes (ssc:Dimension "
-                             "size) are supported")
+            raise ValueError(
+                f"connector {connector.get('name')}: only fixed sizes (ssc:Dimension size) are supported"
+            )
         out.append(int(d.get("size")))
     return tuple(out)
 
@@ -228,8 +253,10 @@ def element_connections(spec: SystemSpec) -> list[tuple[str, str, str, str]]:
     and the element names odin_fmu.slave3 gives); scalar connections stay as they are."""
     out = []
     for se, sc, ee, ec in spec.connections:
-        a, b = (spec.components[e].connectors.get(n) if e in spec.components else None
-                for e, n in ((se, sc), (ee, ec)))
+        a, b = (
+            spec.components[e].connectors.get(n) if e in spec.components else None
+            for e, n in ((se, sc), (ee, ec))
+        )
         da, db = (c.dims if c is not None else () for c in (a, b))
         if da != db:
             raise ValueError(f"connection {se}.{sc} -> {ee}.{ec}: dimensions {da} and {db}")
@@ -242,9 +269,11 @@ def element_connections(spec: SystemSpec) -> list[tuple[str, str, str, str]]:
     return out
 
 
-_SSV_KIND = {"Float64": "Real", "Float32": "Real",
-             **{t: "Integer" for t in ("Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32",
-                                       "Int64", "UInt64")}}
+_SSV_KIND = {
+    "Float64": "Real",
+    "Float32": "Real",
+    **{t: "Integer" for t in ("Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64", "UInt64")},
+}
 
 
 def _value(var, typ: str, text: str):

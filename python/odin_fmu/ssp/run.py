@@ -30,6 +30,7 @@ measures how far apart the two are). Read from fmpy/ssp/simulation.py:
   doStep(t, h) with t. (Its set_value also turns every Boolean parameter into true,
   `value != 0.0` on the string; no .ssv here has one.)
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -67,9 +68,9 @@ def cosim_wiring(cs: CoSim, plant: str = PLANT, ctrl: str = CTRL, guidance: str 
     p_name = {v.valueReference: v.name for v in cs.plant.vars.values()}
     c_name = {v.valueReference: v.name for v in cs.ctrl.vars.values()}
     out = set()
-    for v, vr in zip(cs.p_meas.vars[:cs.n_meas], cs.c_meas_vr):
+    for v, vr in zip(cs.p_meas.vars[: cs.n_meas], cs.c_meas_vr):
         out.add((plant, v.name, ctrl, c_name[vr]))
-    for v, vr in zip(cs.c_real.vars[:cs.n_u], cs.p_u_vr):
+    for v, vr in zip(cs.c_real.vars[: cs.n_u], cs.p_u_vr):
         out.add((ctrl, v.name, plant, p_name[vr]))
     if cs.guidance is not None:
         for v, vr in zip(cs.g_ref.vars, cs.c_ref_vr):
@@ -93,8 +94,10 @@ def _roles(spec: SystemSpec) -> tuple[str, str, str | None]:
         raise ValueError(f"{spec.ssd}: cannot tell the guidance (reference inputs fed by {sorted(g)})")
     guidance = next(iter(g), None)
     if set(spec.components) != {plant, ctrl} | ({guidance} if guidance else set()):
-        raise ValueError(f"{spec.ssd}: components {sorted(spec.components)} are not plant "
-                         f"{plant!r}, controller {ctrl!r} and guidance {guidance!r}")
+        raise ValueError(
+            f"{spec.ssd}: components {sorted(spec.components)} are not plant "
+            f"{plant!r}, controller {ctrl!r} and guidance {guidance!r}"
+        )
     return plant, ctrl, guidance
 
 
@@ -126,15 +129,22 @@ def _check(spec: SystemSpec, cs: CoSim, plant: str, ctrl: str, guidance: str | N
     elements = element_connections(spec)
     want, have = cosim_wiring(cs, plant, ctrl, guidance or GUIDANCE), set(elements)
     if len(elements) != len(have) or want != have:
-        raise ValueError(f"{spec.ssd}: the connections are not the master's wiring: "
-                         f"missing {sorted(want - have)}, extra {sorted(have - want)}")
+        raise ValueError(
+            f"{spec.ssd}: the connections are not the master's wiring: "
+            f"missing {sorted(want - have)}, extra {sorted(have - want)}"
+        )
 
 
 def _arguments(spec: SystemSpec, cs: CoSim, plant: str, ctrl: str, guidance: str | None = None) -> dict:
     """The bound parameter values as CoSim.run arguments."""
+
     def bound(slave, role):
-        return {n: _value(slave.vars[n], t, v) for n, (t, v) in spec.parameters[role].items()
-                if _known(slave, n, role)}
+        return {
+            n: _value(slave.vars[n], t, v)
+            for n, (t, v) in spec.parameters[role].items()
+            if _known(slave, n, role)
+        }
+
     pp, cp = bound(cs.plant, plant), bound(cs.ctrl, ctrl)
     out = dict(plant_params=pp, ctrl_params=cp)
     if guidance is not None:
@@ -167,23 +177,28 @@ class SspSim:
         self.spec = read(self.ssp, variant(case) if case is not None else ssd)
         self.case = case
         self.plant_name, self.ctrl_name, self.guidance_name = _roles(self.spec)
-        comps = [self.spec.components[n] for n in (self.plant_name, self.ctrl_name, self.guidance_name)
-                 if n is not None]
+        comps = [
+            self.spec.components[n]
+            for n in (self.plant_name, self.ctrl_name, self.guidance_name)
+            if n is not None
+        ]
         with tempfile.TemporaryDirectory(prefix="odin_ssp_") as d, zipfile.ZipFile(self.ssp) as zf:
             files = []
             for comp in comps:
                 f = Path(d) / f"{comp.name}_{posixpath.basename(comp.source)}"
                 f.write_bytes(zf.read(comp.source))
                 files.append(f)
-            self.fmu_sha256 = {c.source: hashlib.sha256(f.read_bytes()).hexdigest()
-                               for c, f in zip(comps, files)}
+            self.fmu_sha256 = {
+                c.source: hashlib.sha256(f.read_bytes()).hexdigest() for c, f in zip(comps, files)
+            }
             fmis = {fmi_of(read_model_description(str(f), validate=False)) for f in files}
             if len(fmis) != 1:
                 raise ValueError(f"{self.spec.ssd}: FMUs of FMI {sorted(fmis)}; the master runs one")
             self.fmi = fmis.pop()
             # Slave extracts each FMU right away
-            self.cosim = CoSim(files[0], files[1], guidance_fmu=files[2] if len(files) > 2 else None,
-                               fmi=self.fmi)
+            self.cosim = CoSim(
+                files[0], files[1], guidance_fmu=files[2] if len(files) > 2 else None, fmi=self.fmi
+            )
         try:
             names = (self.plant_name, self.ctrl_name, self.guidance_name)
             _check(self.spec, self.cosim, *names)
@@ -201,8 +216,14 @@ class SspSim:
     def close(self) -> None:
         self.cosim.close()
 
-    def run(self, seed: int | None = None, stop: float | None = None, step: float | None = None,
-            start: float | None = None, **kw) -> Result:
+    def run(
+        self,
+        seed: int | None = None,
+        stop: float | None = None,
+        step: float | None = None,
+        start: float | None = None,
+        **kw,
+    ) -> Result:
         """CoSim.run with the package's parameters and experiment; arguments override them."""
         a = dict(self.arguments)
         a["plant_params"] = {**a["plant_params"], **kw.pop("plant_params", {})}
@@ -211,9 +232,14 @@ class SspSim:
             a["guidance_params"] = {**a.get("guidance_params", {}), **kw.pop("guidance_params", {})}
         if seed is not None:
             a["seed"] = seed
-        res = self.cosim.run(case=None, start=self.spec.start if start is None else start,
-                             stop=self.spec.stop if stop is None else stop,
-                             step=step or self.spec.step or STEP, **a, **kw)
+        res = self.cosim.run(
+            case=None,
+            start=self.spec.start if start is None else start,
+            stop=self.spec.stop if stop is None else stop,
+            step=step or self.spec.step or STEP,
+            **a,
+            **kw,
+        )
         res.case = self.case
         return res
 
@@ -239,8 +265,7 @@ def bitwise_equal(a: Result, b: Result) -> list[str]:
 
 
 # ============================================================================ fmpy.ssp
-def fmpy_run(ssp=None, case: int = 1, stop: float = 10.0, step: float = STEP,
-             bindings: bool = True):
+def fmpy_run(ssp=None, case: int = 1, stop: float = 10.0, step: float = STEP, bindings: bool = True):
     """fmpy's own SSP simulation (fmpy.ssp.simulation.simulate_ssp). It reads only
     SystemStructure.ssd and ignores its ParameterBindings, so with `bindings` the case's two
     .ssv files are read with fmpy's read_ssv and passed as one `parameter_set` with
@@ -249,6 +274,7 @@ def fmpy_run(ssp=None, case: int = 1, stop: float = 10.0, step: float = STEP,
     `plant.eta[1]`, ...)."""
     from fmpy.ssp.simulation import simulate_ssp
     from fmpy.ssp.ssd import read_ssv
+
     ssp = str(ssp or default_ssp())
     _ssp1(ssp)
     if not bindings:
@@ -266,8 +292,7 @@ def _ssp1(ssp, ssd: str = "SystemStructure.ssd") -> SystemSpec:
     """The .ssd, which must be SSP 1.0's: fmpy.ssp reads SSP 1.0 with FMI 2.0 FMUs only."""
     spec = read(ssp, ssd)
     if spec.version != "1.0":
-        raise ValueError(f"{ssp}:{ssd} is SSP {spec.version}; fmpy's SSP master reads SSP 1.0 "
-                         "(FMI 2.0) only")
+        raise ValueError(f"{ssp}:{ssd} is SSP {spec.version}; fmpy's SSP master reads SSP 1.0 (FMI 2.0) only")
     return spec
 
 
@@ -280,8 +305,9 @@ def fmpy_steps(start: float, stop: float, step: float) -> list[float]:
     return out
 
 
-def fmpy_scheme(ssp=None, case=1, stop: float = 10.0, step: float = STEP, times: str = "computed",
-                start: str = "zero") -> np.ndarray:
+def fmpy_scheme(
+    ssp=None, case=1, stop: float = 10.0, step: float = STEP, times: str = "computed", start: str = "zero"
+) -> np.ndarray:
     """fmpy.ssp's coupling scheme (see the module doc) written out on odin_fmu's Slaves, for
     one variant of a package, with no parameter bindings (as fmpy): as many steps as fmpy takes
     (`fmpy_steps`), at fmpy's summed times (`times="summed"`) or at t_k = k h ("computed").
@@ -292,6 +318,7 @@ def fmpy_scheme(ssp=None, case=1, stop: float = 10.0, step: float = STEP, times:
     if times not in ("computed", "summed") or start not in ("zero", "outputs"):
         raise ValueError(f"times = {times!r}, start = {start!r}")
     from ..slave import Slave
+
     spec = _ssp1(ssp or default_ssp(), variant(case))
     summed = fmpy_steps(spec.start, stop, step)
     ts = summed if times == "summed" else [spec.start + k * step for k in range(len(summed))]
@@ -302,11 +329,18 @@ def fmpy_scheme(ssp=None, case=1, stop: float = 10.0, step: float = STEP, times:
                 f = Path(d) / f"{n}_{posixpath.basename(spec.components[n].source)}"
                 f.write_bytes(zf.read(spec.components[n].source))
                 slaves[n] = Slave(f, n)  # extracts the FMU right away
-        ports = {n: {k: [c.name for c in spec.components[n].connectors.values()
-                         if c.kind == k and c.type == "Real"] for k in ("input", "output")}
-                 for n in names}
-        vrs = {n: {k: [slaves[n].vars[c].valueReference for c in ports[n][k]] for k in ports[n]}
-               for n in names}
+        ports = {
+            n: {
+                k: [
+                    c.name for c in spec.components[n].connectors.values() if c.kind == k and c.type == "Real"
+                ]
+                for k in ("input", "output")
+            }
+            for n in names
+        }
+        vrs = {
+            n: {k: [slaves[n].vars[c].valueReference for c in ports[n][k]] for k in ports[n]} for n in names
+        }
         value = {(n, c): 0.0 for n in names for k in ports[n] for c in ports[n][k]}
         for n in names:
             slaves[n].initialize({}, spec.start, None)  # setupExperiment without a stop time
@@ -351,15 +385,22 @@ def fmpy_compare(fm, ref: Result) -> dict:
     the outputs read after doStep(t_k, h): `eta` at t_{k+1} (compared with the master's
     eta[k+1]) and `u_s`, the thrust of the input applied over [t_k, t_k + h) (compared with
     the master's u_s[k]); its `time` column is its summed time."""
+
     def cols(base, n):
         return np.stack([fm[f"{PLANT}.{base}[{i}]"] for i in range(1, n + 1)], axis=1)
+
     eta, us = cols("eta", 6), cols("u_s", 8)
     n = min(len(fm), len(ref.t) - 1)
-    d_eta, d_us = np.abs(eta[:n] - ref.eta[1:n + 1]), np.abs(us[:n] - ref.u_s[:n])
-    return dict(rows=len(fm), master_steps=len(ref.t) - 1, time_last=float(fm["time"][-1]),
-                time_equal_kh=bool(np.array_equal(fm["time"][:n], ref.t[:n])),
-                u_s_step0_fmpy=us[0].tolist(), u_s_step0_master=ref.u_s[0].tolist(),
-                eta_step0_max_abs_diff=float(d_eta[0].max()),
-                eta_max_abs_diff=float(d_eta.max()), u_s_max_abs_diff=float(d_us.max()),
-                bitwise=bool(np.array_equal(eta[:n], ref.eta[1:n + 1])
-                             and np.array_equal(us[:n], ref.u_s[:n])))
+    d_eta, d_us = np.abs(eta[:n] - ref.eta[1 : n + 1]), np.abs(us[:n] - ref.u_s[:n])
+    return dict(
+        rows=len(fm),
+        master_steps=len(ref.t) - 1,
+        time_last=float(fm["time"][-1]),
+        time_equal_kh=bool(np.array_equal(fm["time"][:n], ref.t[:n])),
+        u_s_step0_fmpy=us[0].tolist(),
+        u_s_step0_master=ref.u_s[0].tolist(),
+        eta_step0_max_abs_diff=float(d_eta[0].max()),
+        eta_max_abs_diff=float(d_eta.max()),
+        u_s_max_abs_diff=float(d_us.max()),
+        bitwise=bool(np.array_equal(eta[:n], ref.eta[1 : n + 1]) and np.array_equal(us[:n], ref.u_s[:n])),
+    )

@@ -106,6 +106,7 @@ def test_the_guided_loop_through_fmi3_equals_fmi2_bitwise(dist):
     against the same through FMI 2.0, 10 s; and a guidance of the other standard is refused."""
     from odin_fmu import paths
     from odin_fmu.ssp import bitwise_equal
+
     with CoSim(dist=dist, fmi=2, guidance_fmu=paths.guidance_path(dist)) as c2:
         r2 = c2.run(case=1, stop=10.0)
     with CoSim(dist=dist, fmi=3, guidance_fmu=paths.guidance_path(dist / "fmi3")) as c3:

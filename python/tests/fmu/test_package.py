@@ -27,10 +27,13 @@ FMI2_FUNCTIONS = sorted(
 # One library serves both standards (src/lib.rs): the FMI 3.0 functions are every function that
 # fmpy's copy of the standard's fmi3Functions.h declares.
 FMI3_FUNCTIONS = sorted(
-    set(__import__("re").findall(
-        r"^#define (fmi3\w+) +fmi3FullName",
-        (Path(fmpy.__file__).parent / "c-code" / "fmi3Functions.h").read_text(), __import__("re").M,
-    ))
+    set(
+        __import__("re").findall(
+            r"^#define (fmi3\w+) +fmi3FullName",
+            (Path(fmpy.__file__).parent / "c-code" / "fmi3Functions.h").read_text(),
+            __import__("re").M,
+        )
+    )
 )
 FUNCTIONS = sorted(FMI2_FUNCTIONS + FMI3_FUNCTIONS)
 

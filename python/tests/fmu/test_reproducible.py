@@ -26,8 +26,13 @@ FILES = [f"{m}.fmu" for m in FMUS] + [f"fmi3/{m}.fmu" for m in FMUS]
 # What the FMUs are built from (odin_fmu.paths.fmu_sources, as git pathspecs).
 SOURCES = ["Cargo.toml", "Cargo.lock", "build.rs", "src", "fmu-build", "modelDescription"]
 # The release build directories whose dependencies the clone reuses (those that exist).
-RELEASE_DIRS = ["release", *(f"{t}/release" for t in (
-    "x86_64-unknown-linux-gnu", "x86_64-pc-windows-gnu", "aarch64-unknown-linux-gnu"))]
+RELEASE_DIRS = [
+    "release",
+    *(
+        f"{t}/release"
+        for t in ("x86_64-unknown-linux-gnu", "x86_64-pc-windows-gnu", "aarch64-unknown-linux-gnu")
+    ),
+]
 # What the release directories hold that the FMU build does not need.
 SKIP = shutil.ignore_patterns("examples", "incremental")
 
@@ -45,18 +50,26 @@ def seeded_target(tmp: Path) -> Path:
 def test_a_second_build_in_another_directory_is_byte_identical(dist, tmp_path):
     fmu_build = ROOT / "target" / "debug" / "fmu-build"
     if not fmu_build.is_file():
-        pytest.fail(f"no {fmu_build}: scripts/test builds it before pytest "
-                    "(cargo build --locked -p fmu-build)", pytrace=False)
+        pytest.fail(
+            f"no {fmu_build}: scripts/test builds it before pytest (cargo build --locked -p fmu-build)",
+            pytrace=False,
+        )
     # Uncommitted changes to what the FMUs are built from (other files do not matter here).
     dirty = subprocess.run(
         ["git", "status", "--porcelain", "--untracked-files=no", "--", *SOURCES],
-        cwd=ROOT, capture_output=True, text=True, check=True,
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=True,
     ).stdout
     clone = tmp_path / "clone"
     subprocess.run(["git", "clone", "-q", str(ROOT), str(clone)], check=True)
     # cargo-zigbuild and zig are in this checkout's .venv (the clone has none).
-    env = dict(os.environ, CARGO_TARGET_DIR=str(seeded_target(tmp_path)),
-               PATH=os.pathsep.join([str(ROOT / ".venv" / "bin"), os.environ.get("PATH", "")]))
+    env = dict(
+        os.environ,
+        CARGO_TARGET_DIR=str(seeded_target(tmp_path)),
+        PATH=os.pathsep.join([str(ROOT / ".venv" / "bin"), os.environ.get("PATH", "")]),
+    )
     build = [str(fmu_build), "--root", str(clone)]
     r = subprocess.run(build, cwd=clone, env=env, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr[-3000:]

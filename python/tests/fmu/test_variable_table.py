@@ -85,9 +85,11 @@ def test_every_variable_is_a_legal_fmi2_combination(dist, model):
 
 
 # The guidance FMU has no inputs: its outputs are functions of time alone.
-CAUSALITIES = {"OdinAuv": {"parameter", "input", "output"},
-               "RegionTrackingController": {"parameter", "input", "output"},
-               "OdinGuidance": {"parameter", "output"}}
+CAUSALITIES = {
+    "OdinAuv": {"parameter", "input", "output"},
+    "RegionTrackingController": {"parameter", "input", "output"},
+    "OdinGuidance": {"parameter", "output"},
+}
 
 
 @pytest.mark.parametrize("model", FMUS)
@@ -101,6 +103,7 @@ def test_each_causality_the_fmus_use_is_walked(dist, model):
 def test_the_walk_catches_what_the_standard_forbids():
     """The checker itself: an input with initial="exact" (the defect fixed in the generator),
     an output with a start value, a parameter without one, and a continuous parameter."""
+
     def sv(attributes, real):
         return ET.fromstring(f'<ScalarVariable name="v" {attributes}><Real {real}/></ScalarVariable>')
 

@@ -28,8 +28,11 @@ def release_test_binary(name):
     try:
         exe = json.loads(BINARIES.read_text())[name]
     except (OSError, ValueError, KeyError):
-        pytest.fail(f"no release test binary {name!r} recorded in {BINARIES}: scripts/test builds "
-                    f"it before pytest ({BUILD})", pytrace=False)
+        pytest.fail(
+            f"no release test binary {name!r} recorded in {BINARIES}: scripts/test builds "
+            f"it before pytest ({BUILD})",
+            pytrace=False,
+        )
     if not Path(exe).is_file():
         pytest.fail(f"{exe} (from {BINARIES}) is gone: rerun scripts/test", pytrace=False)
     return exe

@@ -67,8 +67,7 @@ def win64_dll(dist, model, tmp):
         if name not in z.namelist():
             why = (
                 why_no_win64_build()
-                or "dist/ was built before fmu-build made win64 binaries "
-                "(rebuild: cargo run -p fmu-build)"
+                or "dist/ was built before fmu-build made win64 binaries (rebuild: cargo run -p fmu-build)"
             )
             pytest.fail(f"{model}.fmu has no {name}: fmu-build builds linux64 only when {why}", pytrace=False)
         dll = tmp / f"{model}.dll"

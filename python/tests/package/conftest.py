@@ -1,5 +1,6 @@
 """Fixtures of the co-simulation tests, derived from the session fixture `dist`
 (python/tests/conftest.py): the two FMU paths, and one CoSim shared by the tests that only run it."""
+
 import pytest
 
 from odin_fmu import paths

@@ -1,6 +1,7 @@
 """The claims table (odin_fmu.claims) is computed from the run rows: synthetic runs built from
 the paper's own tables give the paper's figures, and changing the runs changes the figures and
 the verdicts."""
+
 import math
 
 import pytest
@@ -14,8 +15,13 @@ def _run(case, method, seed, scale=1.0, margin=0.5, err=0.05):
     """A run whose metrics are the paper's row times `scale` times a small per-seed jitter."""
     r = paper.row(case, method)
     j = scale * (1.0 + 0.002 * ((seed * 7 + method * 3) % 5 - 2))
-    row = dict(case=case, method=method, seed=seed, error="",
-               **{f"scis_T{i + 1}": v * j for i, v in enumerate(r.scis)})
+    row = dict(
+        case=case,
+        method=method,
+        seed=seed,
+        error="",
+        **{f"scis_T{i + 1}": v * j for i, v in enumerate(r.scis)},
+    )
     row["scis_total"] = sum(row[f"scis_T{i}"] for i in range(1, 9))
     row["sscs"] = r.sscs * j
     row["funnel_margin"] = margin
@@ -36,8 +42,13 @@ def _find(cs, *key):
 
 def test_runs_equal_to_the_tables_give_the_papers_figures_and_every_claim_holds():
     cs = claims.evaluate(_rows())
-    for case, other, metric in [(1, 2, "scis_T1"), (1, 2, "scis_total"), (1, 3, "sscs"),
-                                (2, 3, "scis_T7"), (2, 2, "sscs")]:
+    for case, other, metric in [
+        (1, 2, "scis_T1"),
+        (1, 2, "scis_total"),
+        (1, 3, "sscs"),
+        (2, 3, "scis_T7"),
+        (2, 2, "sscs"),
+    ]:
         c = _find(cs, "pct", case, other, metric)
         assert c.ours[0] == pytest.approx(paper.derived(case, other, metric), abs=0.5)
         assert c.ours[2] == len(SEEDS) and math.isfinite(c.ours[1])
@@ -115,10 +126,10 @@ def test_the_horizontal_claim_follows_the_thruster_groups():
 
 def test_the_papers_inconsistencies_are_computed_not_typed():
     text = "\n".join(claims.inconsistencies())
-    assert "-50.81 %" in text and "-49.78 %" in text       # conclusion vs its tables
+    assert "-50.81 %" in text and "-49.78 %" in text  # conclusion vs its tables
     assert "38,483" in text and "3,848" in text and "92.74 %" in text
-    assert "71.17 %" in text and "73.17 %" in text          # Case 1, T5 against [28]
-    assert "84.50" not in text.split("names [28]")[0]       # a rounding difference is not flagged
+    assert "71.17 %" in text and "73.17 %" in text  # Case 1, T5 against [28]
+    assert "84.50" not in text.split("names [28]")[0]  # a rounding difference is not flagged
     md = claims.markdown(claims.evaluate(_rows()))
     assert "| Case 1: SCIS reduction vs R28 | total |" in md and "**holds**" in md
 
@@ -133,15 +144,36 @@ def test_write_puts_claims_md_and_csv_in_the_results_folder(tmp_path, capsys):
 
 def test_reproduce_writes_and_prints_the_claims_table_from_its_runs(tmp_path, dist, capsys):
     from odin_fmu import reproduce
+
     out = tmp_path / "out"
-    assert reproduce.main(["--seeds", "2", "--stop", "2", "--methods", "1", "2", "3", "--no-build",
-                           "--no-figures", "--scheduler", "inline", "--out", str(out)]) == 0
+    assert (
+        reproduce.main(
+            [
+                "--seeds",
+                "2",
+                "--stop",
+                "2",
+                "--methods",
+                "1",
+                "2",
+                "3",
+                "--no-build",
+                "--no-figures",
+                "--scheduler",
+                "inline",
+                "--out",
+                str(out),
+            ]
+        )
+        == 0
+    )
     printed = capsys.readouterr().out
     tables, table = (out / "tables.md").read_text(), (out / "claims.md").read_text()
     assert "## The paper's claims against ours" in tables and "| claim |" in table
     assert "| claim |" in printed and "claims:" in printed
     # the table's numbers are those of the runs: recompute one from runs.csv
     from odin_fmu.identify import choose
+
     rows = choose.read_runs(out)
     c = _find(claims.evaluate(rows), "pct", 2, 3, "scis_total")
     assert f"{c.ours[0]:,.2f} ± {c.ours[1]:,.2f} (n=2)" in table

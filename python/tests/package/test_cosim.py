@@ -1,4 +1,5 @@
 """End to end: the master on the real FMUs (built by the `fmus` fixture if needed)."""
+
 import math
 
 import numpy as np
@@ -22,18 +23,36 @@ def eta_d(t):
 
 def rho(t, rho_init, rho_final, T=40.0):
     """Eq. 3 of the paper in closed form with q1/q2 = 1/2 (docs/controller.md)."""
-    return np.where(t < T, (rho_init - rho_final) * np.clip(1 - t / T, 0, None) ** 2 + rho_final,
-                    rho_final)
+    return np.where(t < T, (rho_init - rho_final) * np.clip(1 - t / T, 0, None) ** 2 + rho_final, rho_final)
 
 
 def test_interface_variables(cosim):
     for base, n in [("u", 8), ("eta", 6), ("nu", 6), ("eta_meas", 6), ("nu_meas", 6), ("u_s", 8)]:
         assert cosim.plant.names(base) == [f"{base}[{i}]" for i in range(1, n + 1)]
-    for base, n in [("eta_meas", 6), ("nu_meas", 6), ("u", 8), ("eta_d", 6), ("e", 6),
-                    ("sigma_r", 6), ("tau_c", 6), ("tau_ac", 6), ("d_hat", 6)]:
+    for base, n in [
+        ("eta_meas", 6),
+        ("nu_meas", 6),
+        ("u", 8),
+        ("eta_d", 6),
+        ("e", 6),
+        ("sigma_r", 6),
+        ("tau_c", 6),
+        ("tau_ac", 6),
+        ("d_hat", 6),
+    ]:
         assert cosim.ctrl.names(base) == [f"{base}[{i}]" for i in range(1, n + 1)]
-    for name in ("rho", "constraint_violated", "rho_init", "rho_final", "t_converge", "theta_t",
-                 "epsilon", "k1", "k2", "method"):
+    for name in (
+        "rho",
+        "constraint_violated",
+        "rho_init",
+        "rho_final",
+        "t_converge",
+        "theta_t",
+        "epsilon",
+        "k1",
+        "k2",
+        "method",
+    ):
         assert name in cosim.ctrl.vars, name
     for name in ("noise_seed", "noise_enabled", "current_enabled", "fault_enabled"):
         assert name in cosim.plant.vars, name
@@ -112,15 +131,29 @@ def test_case1_100s_region_tracking(cosim):
     assert np.all(mae[:3] > 0.2 * theta_t * rho_T), mae[:3]
     sc, ss = metrics.scis(r.u_s), metrics.sscs(r.u_s)
     assert np.all(np.isfinite(sc)) and math.isfinite(ss) and sc.sum() > 0 and ss > 0
-    print(f"\nCase 1, proposed, seed 1: SCIS {sc.sum():.0f} N (paper 14,621), "
-          f"SSCS {ss:.2f} 1e7 N^2 (paper 6.41), margin {margin:.3f}, wall {r.wall_s:.2f} s")
+    print(
+        f"\nCase 1, proposed, seed 1: SCIS {sc.sum():.0f} N (paper 14,621), "
+        f"SSCS {ss:.2f} 1e7 N^2 (paper 6.41), margin {margin:.3f}, wall {r.wall_s:.2f} s"
+    )
 
 
 def test_reproduce_cli_quick(cosim, tmp_path):
-    assert reproduce.main(["--quick", "--seeds", "2", "--stop", "5", "--jobs", "1",
-                           "--no-build", "--out", str(tmp_path)]) == 0
-    for name in ("tables.md", "summary.csv", "ratios.csv", "runs.csv", "run_info.json",
-                 "fig_compare.png", "fig_case1_proposed_errors.png", "fig_case2_proposed_thrust.png"):
+    assert (
+        reproduce.main(
+            ["--quick", "--seeds", "2", "--stop", "5", "--jobs", "1", "--no-build", "--out", str(tmp_path)]
+        )
+        == 0
+    )
+    for name in (
+        "tables.md",
+        "summary.csv",
+        "ratios.csv",
+        "runs.csv",
+        "run_info.json",
+        "fig_compare.png",
+        "fig_case1_proposed_errors.png",
+        "fig_case2_proposed_thrust.png",
+    ):
         assert (tmp_path / name).stat().st_size > 0, name
     runs = (tmp_path / "runs.csv").read_text().splitlines()
     assert len(runs) == 1 + 2 * 2 * len(cosim.methods())  # header + case x seed x method
@@ -152,6 +185,7 @@ def test_timed_run_records_the_same_and_times_every_group(cosim):
 
 def test_cli_lists_the_subcommands(capsys):
     from odin_fmu import cli
+
     with pytest.raises(SystemExit):
         cli.main(["--help"])
     out = capsys.readouterr().out
@@ -161,8 +195,10 @@ def test_cli_lists_the_subcommands(capsys):
 
 def test_cli_simulate(cosim, capsys):
     from odin_fmu import cli
+
     dist = str(cosim.plant.path.parent)
-    assert cli.main(["simulate", "--stop", "1", "--repeat", "1", "--timing", "--no-build",
-                     "--dist", dist]) == 0
+    assert (
+        cli.main(["simulate", "--stop", "1", "--repeat", "1", "--timing", "--no-build", "--dist", dist]) == 0
+    )
     out = capsys.readouterr().out
     assert "instrumented run" in out and "SCIS total" in out

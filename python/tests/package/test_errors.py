@@ -11,6 +11,7 @@ on: the FMI 3.0 slave instantiates with logging on and asks for the warning and 
 categories only (odin_fmu.slave3), after instantiation and after every reset; what the FMU
 logs then is its warnings and errors, and a failing call raises with the FMU's own words.
 """
+
 import fmpy
 import fmpy.fmi3
 import pytest
@@ -65,10 +66,23 @@ def test_messages_stay_with_their_instance(fmus):
 
 @pytest.mark.parametrize("scheduler", ["inline", None])
 def test_sweep_row_carries_its_runs_message(fmus, scheduler):
-    runs = [dict(stop=1.5), dict(stop=1.5, plant_params=PLANT_BAD), dict(stop=1.5),
-            dict(stop=1.5, ctrl_params=CTRL_BAD), dict(stop=1.5)]
-    rows = sweep.sweep(runs, scheduler, plant_fmu=fmus[0], ctrl_fmu=fmus[1], n_workers=1,
-                       threads_per_worker=2, progress=False, frame=False)
+    runs = [
+        dict(stop=1.5),
+        dict(stop=1.5, plant_params=PLANT_BAD),
+        dict(stop=1.5),
+        dict(stop=1.5, ctrl_params=CTRL_BAD),
+        dict(stop=1.5),
+    ]
+    rows = sweep.sweep(
+        runs,
+        scheduler,
+        plant_fmu=fmus[0],
+        ctrl_fmu=fmus[1],
+        n_workers=1,
+        threads_per_worker=2,
+        progress=False,
+        frame=False,
+    )
     assert [bool(r["error"]) for r in rows] == [False, True, False, True, False]
     assert PLANT_MSG in rows[1]["error"] and "saturation_neg" not in rows[3]["error"]
     assert CTRL_MSG in rows[3]["error"] and "k1" not in rows[1]["error"]
@@ -78,8 +92,11 @@ def test_sweep_row_carries_its_runs_message(fmus, scheduler):
 @pytest.mark.parametrize("logging_on", [False, True])
 @pytest.mark.parametrize("which", ["plant", "controller"])
 def test_fmi3_message_in_the_exception(dist, which, logging_on):
-    bad, msg, model = ((dict(plant_params=PLANT_BAD), PLANT_MSG, "OdinAuv") if which == "plant"
-                       else (dict(ctrl_params=CTRL_BAD), CTRL_MSG, "RegionTrackingController"))
+    bad, msg, model = (
+        (dict(plant_params=PLANT_BAD), PLANT_MSG, "OdinAuv")
+        if which == "plant"
+        else (dict(ctrl_params=CTRL_BAD), CTRL_MSG, "RegionTrackingController")
+    )
     with CoSim(dist=dist, fmi=3, logging_on=logging_on) as cs:
         with pytest.raises(CoSimError) as exc:
             cs.run(stop=0.1, **bad)
@@ -124,8 +141,10 @@ def test_fmi3_asks_for_warnings_and_errors_only(dist, monkeypatch):
 
     monkeypatch.setattr(fmpy.fmi3.FMU3Slave, "instantiate", instantiate)
     monkeypatch.setattr(fmpy.fmi3.FMU3Slave, "setDebugLogging", set_debug_logging)
-    narrowed = [("setDebugLogging", False, []),
-                ("setDebugLogging", True, ["logStatusWarning", "logStatusError", "logStatusFatal"])]
+    narrowed = [
+        ("setDebugLogging", False, []),
+        ("setDebugLogging", True, ["logStatusWarning", "logStatusError", "logStatusFatal"]),
+    ]
     with CoSim(dist=dist, fmi=3) as cs:
         assert calls == [("instantiate", True), *narrowed] * 2  # plant, controller
         for s in (cs.plant, cs.ctrl):

@@ -1,4 +1,5 @@
 """Each script of examples/ runs (quick settings), imported from its file as a user runs it."""
+
 import importlib.util
 from pathlib import Path
 
@@ -39,7 +40,6 @@ def test_run_sweep(fmus, monkeypatch, tmp_path, inline):
 @pytest.mark.parametrize("fmi", [2, 3])
 def test_ssp_package(fmus, monkeypatch, tmp_path, capsys, fmi):
     monkeypatch.setenv("ODIN_DIST", str(Path(fmus[0]).parent))
-    res, diff = load("ssp_package").main(["--out", str(tmp_path / "p.ssp"), "--stop", "1",
-                                          "--fmi", str(fmi)])
+    res, diff = load("ssp_package").main(["--out", str(tmp_path / "p.ssp"), "--stop", "1", "--fmi", str(fmi)])
     out = capsys.readouterr().out
     assert diff == [] and res.t[-1] == 1.0 and "valid" in out and f"(SSP {fmi - 1}.0)" in out

@@ -1,5 +1,6 @@
 """odin_fmu.gain_study (the r5 x r6 study on the sweep) and reproduce.py's `--preset printed`:
 the paper's printed second-filter gains leave the funnel (within 2 s), the defaults do not."""
+
 import csv
 import math
 
@@ -26,9 +27,30 @@ def test_cells_snap_to_printed_and_default_and_dedupe():
 
 def test_tiny_grid_printed_cell_leaves_the_funnel(fmus, tmp_path):
     out = tmp_path / "gs"
-    assert gain_study.main(["--r5", "1", "58.09", "--r6", "10", "1500", "--ratios",
-                            "--seeds", "1", "--stop", "10", "--workers", "2", "--no-build",
-                            "--no-progress", "--out", str(out)]) == 0
+    assert (
+        gain_study.main(
+            [
+                "--r5",
+                "1",
+                "58.09",
+                "--r6",
+                "10",
+                "1500",
+                "--ratios",
+                "--seeds",
+                "1",
+                "--stop",
+                "10",
+                "--workers",
+                "2",
+                "--no-build",
+                "--no-progress",
+                "--out",
+                str(out),
+            ]
+        )
+        == 0
+    )
     for name in ("gain_study.csv", "summary.md", "runs.csv", "gain_case1.png", "gain_case2.png"):
         assert (out / name).stat().st_size > 0, name
     for case in (1, 2):
@@ -49,8 +71,15 @@ def test_tiny_grid_printed_cell_leaves_the_funnel(fmus, tmp_path):
 
 
 def test_reproduce_preset_changes_only_the_proposed_method():
-    runs = reproduce.make_runs([1], [1, 4], [1, 2], 5.0, fig_seed=1, ctrl_set={"theta_t": 0.25},
-                               method_params={1: dict(reproduce.PRESETS["printed"]["ctrl"])})
+    runs = reproduce.make_runs(
+        [1],
+        [1, 4],
+        [1, 2],
+        5.0,
+        fig_seed=1,
+        ctrl_set={"theta_t": 0.25},
+        method_params={1: dict(reproduce.PRESETS["printed"]["ctrl"])},
+    )
     by = {(r["method"], r["seed"]): r for r in runs}
     assert by[(1, 1)]["ctrl_params"] == {"r5": 1.0, "r6": 10.0, "theta_t": 0.25}
     assert by[(4, 2)]["ctrl_params"] == {"theta_t": 0.25}
@@ -58,14 +87,33 @@ def test_reproduce_preset_changes_only_the_proposed_method():
 
 
 def test_reproduce_preset_printed_shows_the_funnel_failure(fmus, tmp_path):
-    assert reproduce.main(["--preset", "printed", "--seeds", "1", "--stop", "5", "--methods", "1",
-                           "--jobs", "1", "--no-build", "--no-figures", "--out", str(tmp_path)]) == 0
+    assert (
+        reproduce.main(
+            [
+                "--preset",
+                "printed",
+                "--seeds",
+                "1",
+                "--stop",
+                "5",
+                "--methods",
+                "1",
+                "--jobs",
+                "1",
+                "--no-build",
+                "--no-figures",
+                "--out",
+                str(tmp_path),
+            ]
+        )
+        == 0
+    )
     md = (tmp_path / "tables.md").read_text()
     assert "Preset `printed`" in md and "r5 = 1, r6 = 10" in md
     for case in (1, 2):
         section = md.split(f"## Case {case}")[1].split("## Case")[0]
         line = next(line for line in section.splitlines() if line.startswith("| proposed | 0 of 1"))
         cells = [c.strip() for c in line.strip("|").split("|")]
-        assert float(cells[3].replace(",", "")) > 1.0   # worst seed: outside the funnel
-        assert cells[5] == "1"                           # seeds out
+        assert float(cells[3].replace(",", "")) > 1.0  # worst seed: outside the funnel
+        assert cells[5] == "1"  # seeds out
         assert f"Case {case} proposed: 1 of 1 completed runs left the funnel" in md

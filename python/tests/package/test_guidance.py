@@ -14,6 +14,7 @@ controller's internal reference (`reference = 1`), Case 1, seed 1, all disturban
 
 The guidance FMU's own values are the formula at t_k bitwise (tests/c_api_guidance.rs, and
 below against the controller's `eta_d` output with `reference = 1`)."""
+
 import fmpy
 import numpy as np
 import pytest
@@ -63,8 +64,12 @@ def test_at_10_ms_the_first_order_hold_leaves_a_measured_difference(fmus, guidan
 
 
 def test_fmpy_simulates_the_guidance_fmu_alone(guidance):
-    res = fmpy.simulate_fmu(str(guidance), stop_time=10.0, output_interval=0.01,
-                            output=["eta_d[1]", "eta_d[2]", "eta_d[3]", "eta_d_dot[2]", "eta_d_ddot[1]"])
+    res = fmpy.simulate_fmu(
+        str(guidance),
+        stop_time=10.0,
+        output_interval=0.01,
+        output=["eta_d[1]", "eta_d[2]", "eta_d[3]", "eta_d_dot[2]", "eta_d_ddot[1]"],
+    )
     t = res["time"]
     np.testing.assert_allclose(res["eta_d[1]"], 3.0 * (1.0 - np.cos(0.15 * t)), rtol=0, atol=1e-14)
     np.testing.assert_allclose(res["eta_d[2]"], 3.0 * np.sin(0.15 * t), rtol=0, atol=1e-14)

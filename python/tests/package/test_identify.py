@@ -1,6 +1,7 @@
 """The identification study (odin_fmu.identify): its space, objective, presets and a study that
 survives kill -9. Short runs (a few seconds of simulated time) keep it fast; the study itself is
 `odin-fmu identify` (docs/identification.md)."""
+
 import json
 import math
 import os
@@ -20,8 +21,9 @@ ENV = {**os.environ, "PYTHONUNBUFFERED": "1"}
 
 
 def _starts(fmu) -> dict:
-    return {v.name: v.start for v in read_model_description(str(fmu)).modelVariables
-            if v.causality == "parameter"}
+    return {
+        v.name: v.start for v in read_model_description(str(fmu)).modelVariables if v.causality == "parameter"
+    }
 
 
 def test_the_s1_point_is_the_fmus_defaults(fmus):
@@ -48,8 +50,15 @@ def test_every_range_holds_its_s1_value_and_out_of_range_is_refused():
 
 
 def test_readings_map_to_the_parameters_they_name():
-    p = space.to_params({"current_phase_unit": "rad", "noise_channels": "xyz+velocity",
-                         "w_minus_b": 10.0, "damping_quadratic": 2.0, "observer_l": 3.0})
+    p = space.to_params(
+        {
+            "current_phase_unit": "rad",
+            "noise_channels": "xyz+velocity",
+            "w_minus_b": 10.0,
+            "damping_quadratic": 2.0,
+            "observer_l": 3.0,
+        }
+    )
     assert p["plant"]["current_phase_variance"] == pytest.approx(50.0 * (180 / math.pi) ** 2)
     assert p["plant"]["noise_channels"] == 4039  # x, y, z (bits 0-2) and all of nu (bits 6-11)
     assert p["plant"]["B"] == p["ctrl"]["B"] == pytest.approx(125.0 * 9.81 - 10.0)
@@ -60,8 +69,13 @@ def test_readings_map_to_the_parameters_they_name():
 def _rows(scale: float, margin: float = 0.5):
     r = paper.row(1, 1)
     row = {f"scis_T{i + 1}": v * scale for i, v in enumerate(r.scis)}
-    row.update(scis_total=r.scis_total * scale, sscs=r.sscs * scale, funnel_margin=margin,
-               funnel_margin_true=margin, error="")
+    row.update(
+        scis_total=r.scis_total * scale,
+        sscs=r.sscs * scale,
+        funnel_margin=margin,
+        funnel_margin_true=margin,
+        error="",
+    )
     return row
 
 
@@ -91,6 +105,7 @@ def test_preset_files_agree_and_the_ssv_passes_the_ssp_schema(tmp_path, dist):
     import importlib
 
     from lxml import etree
+
     ssp_read = importlib.import_module("odin_fmu.ssp.read")
     pts = space.to_params({"damping_linear": 1.5, "noise_channels": "pose+uvw", "observer_l": 1.0})
     files = presets.write("trial", pts["plant"], pts["ctrl"], "test preset", tmp_path, dist)
@@ -118,12 +133,38 @@ def test_committed_presets_name_only_fmu_parameters(fmus):
 
 def test_reproduce_with_a_preset_sets_both_fmus(tmp_path, dist, monkeypatch):
     from odin_fmu import reproduce
+
     monkeypatch.setattr(presets, "preset_dir", lambda: tmp_path / "presets")
-    presets.write("probe", {"noise_enabled": False, "current_psi0": 0.5}, {"observer_L": 1.5},
-                  "probe", tmp_path / "presets", dist)
+    presets.write(
+        "probe",
+        {"noise_enabled": False, "current_psi0": 0.5},
+        {"observer_L": 1.5},
+        "probe",
+        tmp_path / "presets",
+        dist,
+    )
     out = tmp_path / "out"
-    assert reproduce.main(["--preset", "probe", "--seeds", "1", "--stop", "1", "--methods", "1",
-                           "--no-build", "--no-figures", "--scheduler", "inline", "--out", str(out)]) == 0
+    assert (
+        reproduce.main(
+            [
+                "--preset",
+                "probe",
+                "--seeds",
+                "1",
+                "--stop",
+                "1",
+                "--methods",
+                "1",
+                "--no-build",
+                "--no-figures",
+                "--scheduler",
+                "inline",
+                "--out",
+                str(out),
+            ]
+        )
+        == 0
+    )
     text = (out / "tables.md").read_text()
     assert "Preset `probe`" in text and "observer_L = 1.5" in text and "noise_enabled = False" in text
     # the preset reached the runs: without noise, the measured error is the true error
@@ -136,6 +177,7 @@ def test_reproduce_with_a_preset_sets_both_fmus(tmp_path, dist, monkeypatch):
 
 def test_a_file_preset_may_not_set_the_cases_gains(tmp_path, monkeypatch):
     from odin_fmu import reproduce
+
     monkeypatch.setattr(presets, "preset_dir", lambda: tmp_path)
     (tmp_path / "bad.json").write_text(json.dumps({"OdinAuv": {}, "RegionTrackingController": {"k1": 2.0}}))
     with pytest.raises(SystemExit, match="k1"):
@@ -145,14 +187,18 @@ def test_a_file_preset_may_not_set_the_cases_gains(tmp_path, monkeypatch):
 def _complete(db: str) -> list[tuple]:
     import optuna
     from optuna.trial import TrialState
+
     st = optuna.load_study(study_name="t", storage=db)
-    return [(t.number, tuple(sorted(t.params.items())), t.value) for t in st.get_trials(
-        deepcopy=False, states=(TrialState.COMPLETE,))]
+    return [
+        (t.number, tuple(sorted(t.params.items())), t.value)
+        for t in st.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
+    ]
 
 
 def _count_complete(path) -> int:
     """COMPLETE trials in an Optuna SQLite file, read-only (0 while it has no schema yet)."""
     import sqlite3
+
     if not path.exists():
         return 0
     try:
@@ -170,12 +216,38 @@ def test_a_killed_study_resumes_and_loses_no_finished_trial(tmp_path, dist):
     trials left RUNNING are evaluated again, and the study ends with exactly --trials complete."""
     import optuna
     from optuna.trial import TrialState
+
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     db = f"sqlite:///{tmp_path / 'study.db'}"
-    cmd = [sys.executable, "-m", "odin_fmu", "identify", "--stages", "refine", "--no-build",
-           "--factors", "current_psi0", "observer_l", "--trials", "12", "--batch", "2",
-           "--seeds", "1", "--stop", "10", "--scheduler", "inline", "--quiet",
-           "--storage", db, "--study", "t", "--out", str(tmp_path)]
+    cmd = [
+        sys.executable,
+        "-m",
+        "odin_fmu",
+        "identify",
+        "--stages",
+        "refine",
+        "--no-build",
+        "--factors",
+        "current_psi0",
+        "observer_l",
+        "--trials",
+        "12",
+        "--batch",
+        "2",
+        "--seeds",
+        "1",
+        "--stop",
+        "10",
+        "--scheduler",
+        "inline",
+        "--quiet",
+        "--storage",
+        db,
+        "--study",
+        "t",
+        "--out",
+        str(tmp_path),
+    ]
     proc = subprocess.Popen(cmd, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
     deadline = time.time() + 120
     # Poll with read-only SQL, not Optuna: Optuna would create the schema itself, racing the
@@ -217,21 +289,29 @@ def test_a_study_refuses_another_set_of_factors(tmp_path):
 # ---------------------------------------------------------------- the settings table
 def test_the_four_noise_readings_are_the_masks_of_the_plants_bit_layout():
     """bit i-1 for eta[i] (x, y, z, phi, theta, psi), bit i+5 for nu[i] (docs/model.md)."""
-    assert settings.NOISE_READINGS == {"pose+velocity": 4095, "xyz+velocity": 4039,
-                                       "pose+uvw": 511, "xyz+uvw": 455}
+    assert settings.NOISE_READINGS == {
+        "pose+velocity": 4095,
+        "xyz+velocity": 4039,
+        "pose+uvw": 511,
+        "xyz+uvw": 455,
+    }
     assert space.FACTORS["noise_channels"].choices == tuple(settings.NOISE_READINGS)
     for mask in settings.NOISE_READINGS.values():  # noise on both the position and the velocity
         assert mask & 0b111 == 0b111 and mask & (0b111 << 6) == 0b111 << 6
 
 
-@pytest.mark.parametrize("argv, where", [
-    (["--factors", "k1", "current_mu"], "Section 4.2 (1), (2)"),
-    (["--factors", "r5"], "Section 4.2 (1): r5 = 1"),
-    (["--fix", "noise_eta_variance=0.1"], "Section 4.1 (4)"),
-    (["--factors", "fault_k_final"], "Section 4.1 (5)"),
-])
+@pytest.mark.parametrize(
+    "argv, where",
+    [
+        (["--factors", "k1", "current_mu"], "Section 4.2 (1), (2)"),
+        (["--factors", "r5"], "Section 4.2 (1): r5 = 1"),
+        (["--fix", "noise_eta_variance=0.1"], "Section 4.1 (4)"),
+        (["--factors", "fault_k_final"], "Section 4.1 (5)"),
+    ],
+)
 def test_identify_refuses_a_stated_factor_naming_the_papers_place(argv, where, tmp_path):
     from odin_fmu.identify import cli
+
     with pytest.raises(SystemExit, match="is stated by the paper") as e:
         cli.main(["--stages", "refine", "--out", str(tmp_path), *argv])
     assert where in str(e.value)
@@ -250,8 +330,14 @@ def test_every_factor_is_an_open_setting_or_ours_and_no_stated_parameter_is_a_fa
     by_factor = {s.factor: s for s in settings.SETTINGS_LIST if s.factor}
     for f in space.FACTOR_LIST:
         s = by_factor.get(f.name) or next(
-            (s for s in settings.SETTINGS_LIST if {k for side in space.to_params({f.name: f.default}).values()
-                                                  for k in side} & set(s.parameters)), None)
+            (
+                s
+                for s in settings.SETTINGS_LIST
+                if {k for side in space.to_params({f.name: f.default}).values() for k in side}
+                & set(s.parameters)
+            ),
+            None,
+        )
         assert s is not None, f"factor {f.name} has no row in the settings table"
         assert s.status in ("open", "ours"), (f.name, s.name)
         assert settings.stated_setting(f.name) is None
@@ -291,6 +377,7 @@ def test_the_fmus_defaults_are_the_stated_values(fmus):
 
 def test_docs_carry_the_settings_table_verbatim():
     from odin_fmu import paths
+
     doc = (paths.repo_root() / "docs" / "identification.md").read_text()
     assert settings.markdown() in doc, "docs/identification.md: regenerate the settings table"
     assert space.markdown_table() in doc, "docs/identification.md: regenerate the factor table"
@@ -308,14 +395,24 @@ def test_the_shipped_identified_preset_and_its_ssv_files_agree():
 
 def test_pareto_front_and_score_of_synthetic_runs():
     from odin_fmu.identify import pareto
+
     assert pareto.pareto_front([(1, 3), (2, 2), (3, 1), (2.5, 2.5), (1, 3.5)]) == [0, 1, 2]
 
     def run(method, seed, scale, sscs_scale=1.0):
         r = paper.row(1, method)
         row = {f"scis_T{i + 1}": v * scale for i, v in enumerate(r.scis)}
-        row.update(case=1, method=method, seed=seed, error="", scis_total=r.scis_total * scale,
-                   sscs=r.sscs * scale * sscs_scale, funnel_margin=0.5, funnel_margin_true=0.5)
+        row.update(
+            case=1,
+            method=method,
+            seed=seed,
+            error="",
+            scis_total=r.scis_total * scale,
+            sscs=r.sscs * scale * sscs_scale,
+            funnel_margin=0.5,
+            funnel_margin_true=0.5,
+        )
         return row
+
     exact = pareto.score([run(m, s, 1.0) for m in (1, 2, 3) for s in (1, 2)])
     assert exact["proposed"] == pytest.approx(0.0, abs=1e-12)
     assert exact["joint"] == pytest.approx(0.0, abs=1e-12)
@@ -329,13 +426,20 @@ def test_pareto_front_and_score_of_synthetic_runs():
 def test_sources_table_reads_reproduce_outputs(tmp_path):
     from odin_fmu import tables
     from odin_fmu.identify import sources
+
     for name, scale in (("noise", 2.0), ("none", 0.5)):
         rows = []
         for m in (1, 2, 3):
             r = paper.row(1, m)
             for seed in (1, 2):
-                row = dict(case=1, method=m, seed=seed, wall_s=1.0, error="",
-                           **{f"scis_T{i + 1}": v * scale for i, v in enumerate(r.scis)})
+                row = dict(
+                    case=1,
+                    method=m,
+                    seed=seed,
+                    wall_s=1.0,
+                    error="",
+                    **{f"scis_T{i + 1}": v * scale for i, v in enumerate(r.scis)},
+                )
                 row.update(scis_total=r.scis_total * scale, sscs=r.sscs)
                 rows.append(row)
         (tmp_path / name).mkdir()

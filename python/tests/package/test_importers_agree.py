@@ -13,21 +13,28 @@ ROOT = Path(__file__).resolve().parents[3]
 # scripts/test runs importers/tests/closed_loop.rs with ODIN_TRAJECTORY_DIR set to this directory
 # (its Rust test phase, before pytest: pytest never calls cargo).
 TRAJECTORIES = ROOT / "target" / "test-artifacts" / "importer-trajectories"
-RUN = ("ODIN_TRAJECTORY_DIR=target/test-artifacts/importer-trajectories ODIN_REQUIRE_CONTROLLER=1 "
-       "cargo test --locked --workspace --test closed_loop")
+RUN = (
+    "ODIN_TRAJECTORY_DIR=target/test-artifacts/importer-trajectories ODIN_REQUIRE_CONTROLLER=1 "
+    "cargo test --locked --workspace --test closed_loop"
+)
 
 
 @pytest.fixture(scope="module")
 def rust_runs(fmus):
     files = sorted(TRAJECTORIES.glob("closed_loop*_fmi*.csv"))
     if not files:
-        pytest.fail(f"no trajectories of the Rust importers in {TRAJECTORIES}: scripts/test writes "
-                    f"them before pytest (or: {RUN})", pytrace=False)
+        pytest.fail(
+            f"no trajectories of the Rust importers in {TRAJECTORIES}: scripts/test writes "
+            f"them before pytest (or: {RUN})",
+            pytrace=False,
+        )
     built = min(Path(f).stat().st_mtime for f in fmus)
     old = [f.name for f in files if f.stat().st_mtime < built]
     if old:
-        pytest.fail(f"{', '.join(old)} in {TRAJECTORIES} are older than the FMUs: rerun scripts/test "
-                    f"(or: {RUN})", pytrace=False)
+        pytest.fail(
+            f"{', '.join(old)} in {TRAJECTORIES} are older than the FMUs: rerun scripts/test (or: {RUN})",
+            pytrace=False,
+        )
     return TRAJECTORIES
 
 

@@ -1,4 +1,5 @@
 """Metrics on synthetic signals against hand-computed values (odin_fmu.metrics)."""
+
 import math
 from types import SimpleNamespace
 
@@ -13,18 +14,18 @@ T = np.arange(10001) * H  # 0..100 s inclusive, as a co-simulation records it
 
 def test_scis_ramp_and_square_wave():
     u = np.zeros((11, 8))
-    u[:, 0] = np.arange(11)                   # ramp 0..10 N: 10 steps of 1 N
-    u[:, 1] = [0, 5] * 5 + [0]                # square wave: 10 jumps of 5 N
-    u[:, 2] = 150.0                           # constant: 0
-    u[:, 7] = -np.arange(11) * 2.5            # falling ramp: 25 N
+    u[:, 0] = np.arange(11)  # ramp 0..10 N: 10 steps of 1 N
+    u[:, 1] = [0, 5] * 5 + [0]  # square wave: 10 jumps of 5 N
+    u[:, 2] = 150.0  # constant: 0
+    u[:, 7] = -np.arange(11) * 2.5  # falling ramp: 25 N
     s = metrics.scis(u)
     assert s.tolist() == [10.0, 50.0, 0, 0, 0, 0, 0, 25.0]
 
 
 def test_sscs_constant_thrust():
-    u = np.full((10001, 8), 100.0)            # 8 thrusters x 10001 samples x 1e4 N^2
+    u = np.full((10001, 8), 100.0)  # 8 thrusters x 10001 samples x 1e4 N^2
     assert metrics.sscs(u) == pytest.approx(8 * 10001 * 1e4 / 1e7)  # 80.008
-    u[:, 4:] = -50.0                          # half of them at 2500 N^2
+    u[:, 4:] = -50.0  # half of them at 2500 N^2
     assert metrics.sscs(u) == pytest.approx(10001 * (4e4 + 4 * 2500) / 1e7)
 
 
@@ -43,7 +44,7 @@ def test_funnel_margin_ignores_first_second():
     assert metrics.funnel_margin_axes(T, e, rho)[1:].tolist() == [0.0] * 5
     assert metrics.first_exit(T, e, rho) == 0.0
     e2, _ = _funnel(0.5, 0.5)
-    e2[7000, 3] = -0.6                       # one sample of roll at -1.2 rho, at t = 70 s
+    e2[7000, 3] = -0.6  # one sample of roll at -1.2 rho, at t = 70 s
     assert metrics.funnel_margin(T, e2, rho) == pytest.approx(1.2)
     assert metrics.first_exit(T, e2, rho) == pytest.approx(70.0)
     assert math.isnan(metrics.first_exit(T, e, rho, t_from=1.0))
@@ -52,16 +53,16 @@ def test_funnel_margin_ignores_first_second():
 def test_funnel_margin_with_shrinking_rho():
     rho = np.where(T < 40, 1.0 * (1 - T / 40) ** 2 + 0.5, 0.5)  # Case 1's rho(t)
     e = np.zeros((T.size, 6))
-    e[:, 2] = 0.3 * rho                                         # z at 0.3 rho throughout
+    e[:, 2] = 0.3 * rho  # z at 0.3 rho throughout
     assert metrics.funnel_margin(T, e, rho) == pytest.approx(0.3)
 
 
 def test_band_share():
     rho = np.full(T.size, 0.5)
     e = np.zeros((T.size, 6))
-    e[::2, 0] = 0.5 * 0.3                    # every other sample outside a 0.2 band
-    e[:, 1] = 0.5 * 0.2                      # exactly on the band edge counts as inside
-    e[:, 2] = 0.5 * 0.25                     # always outside
+    e[::2, 0] = 0.5 * 0.3  # every other sample outside a 0.2 band
+    e[:, 1] = 0.5 * 0.2  # exactly on the band edge counts as inside
+    e[:, 2] = 0.5 * 0.25  # always outside
     share = metrics.band_share(T, e, rho, theta_t=0.2)
     assert share[0] == pytest.approx(5000 / 10001)
     assert share[1] == 1.0 and share[2] == 0.0 and share[3:].tolist() == [1.0] * 3
@@ -70,17 +71,29 @@ def test_band_share():
 
 def test_mean_abs_error_last_40s():
     e = np.zeros((T.size, 6))
-    e[:, 0] = np.where(T < 60 - 1e-9, 1.0, -0.3)          # only |e| = 0.3 counts
-    e[:, 1] = np.sin(2 * np.pi * T)                        # whole periods on [60, 100]
+    e[:, 0] = np.where(T < 60 - 1e-9, 1.0, -0.3)  # only |e| = 0.3 counts
+    e[:, 1] = np.sin(2 * np.pi * T)  # whole periods on [60, 100]
     m = metrics.mean_abs_error(T, e, window=40.0)
     assert m[0] == pytest.approx(0.3)
-    assert m[1] == pytest.approx(2 / np.pi, rel=1e-3)      # mean |sin| = 2/pi
+    assert m[1] == pytest.approx(2 / np.pi, rel=1e-3)  # mean |sin| = 2/pi
     assert m[2] == 0.0
 
 
 # t_{0.975, df} from a printed table (e.g. NIST/SEMATECH e-Handbook, Table 1.3.6.7.2)
-T975 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 9: 2.262, 10: 2.228, 19: 2.093,
-        20: 2.086, 30: 2.042, 60: 2.000, 100: 1.984}
+T975 = {
+    1: 12.706,
+    2: 4.303,
+    3: 3.182,
+    4: 2.776,
+    5: 2.571,
+    9: 2.262,
+    10: 2.228,
+    19: 2.093,
+    20: 2.086,
+    30: 2.042,
+    60: 2.000,
+    100: 1.984,
+}
 
 
 @pytest.mark.parametrize("df, q", sorted(T975.items()))
@@ -112,11 +125,12 @@ def test_mean_ci():
 def test_summarize_on_synthetic_result():
     rho = np.full(T.size, 0.5)
     e = np.zeros((T.size, 6))
-    e[:, 0] = 0.2                            # x at 0.4 rho: outside a 0.2 band, inside the funnel
+    e[:, 0] = 0.2  # x at 0.4 rho: outside a 0.2 band, inside the funnel
     u_s = np.zeros((T.size, 8))
     u_s[:, 0] = np.where(np.arange(T.size) % 2, 10.0, 0.0)
-    res = SimpleNamespace(t=T, e=e, rho=rho, u_s=u_s, params={"theta_t": 0.2},
-                          constraint_violated=np.zeros(T.size, bool))
+    res = SimpleNamespace(
+        t=T, e=e, rho=rho, u_s=u_s, params={"theta_t": 0.2}, constraint_violated=np.zeros(T.size, bool)
+    )
     m = metrics.summarize(res)
     assert m["scis_T1"] == 10.0 * 10000 and m["scis_total"] == 1e5
     assert m["sscs"] == pytest.approx(5000 * 100 / 1e7)

@@ -183,8 +183,12 @@ def unpacked_variant(dist, tmp_path, case):
     Guided.ssd) is put in that place in a copy."""
     from odin_fmu import ssp
 
-    package = ssp.build(tmp_path / "OdinClosedLoop.ssp", dist / "OdinAuv.fmu",
-                        dist / "RegionTrackingController.fmu", paths.guidance_path(dist))
+    package = ssp.build(
+        tmp_path / "OdinClosedLoop.ssp",
+        dist / "OdinAuv.fmu",
+        dist / "RegionTrackingController.fmu",
+        paths.guidance_path(dist),
+    )
     unpacked = tmp_path / "unpacked"
     with zipfile.ZipFile(package) as zf:
         zf.extractall(unpacked)

@@ -1,4 +1,5 @@
 """The paper's Tables 1 and 2 as data (odin_fmu.paper)."""
+
 import pytest
 
 from odin_fmu import paper
@@ -8,15 +9,30 @@ def test_rows_sum_to_printed_totals():
     paper.check()
 
 
-@pytest.mark.parametrize("case, method, metric, expected", [
-    (1, 1, "scis_total", 14621), (1, 1, "sscs", 6.41), (1, 1, "scis_T1", 2546),
-    (1, 2, "scis_total", 95976), (1, 2, "scis_T1", 30522), (1, 2, "sscs", 12.92),
-    (1, 3, "scis_total", 26871), (1, 3, "scis_T5", 1877), (1, 3, "sscs", 6.13),
-    (2, 1, "scis_total", 26839), (2, 1, "scis_T7", 2794), (2, 1, "sscs", 7.05),
-    (2, 2, "scis_total", 170434), (2, 2, "scis_T3", 38130), (2, 2, "sscs", 13.87),
-    (2, 3, "scis_T7", 3848), (2, 3, "scis_total", 55025), (2, 3, "sscs", 7.15),
-    (2, 3, "scis_T8", 3794),
-])
+@pytest.mark.parametrize(
+    "case, method, metric, expected",
+    [
+        (1, 1, "scis_total", 14621),
+        (1, 1, "sscs", 6.41),
+        (1, 1, "scis_T1", 2546),
+        (1, 2, "scis_total", 95976),
+        (1, 2, "scis_T1", 30522),
+        (1, 2, "sscs", 12.92),
+        (1, 3, "scis_total", 26871),
+        (1, 3, "scis_T5", 1877),
+        (1, 3, "sscs", 6.13),
+        (2, 1, "scis_total", 26839),
+        (2, 1, "scis_T7", 2794),
+        (2, 1, "sscs", 7.05),
+        (2, 2, "scis_total", 170434),
+        (2, 2, "scis_T3", 38130),
+        (2, 2, "sscs", 13.87),
+        (2, 3, "scis_T7", 3848),
+        (2, 3, "scis_total", 55025),
+        (2, 3, "sscs", 7.15),
+        (2, 3, "scis_T8", 3794),
+    ],
+)
 def test_cells(case, method, metric, expected):
     assert paper.value(case, method, metric) == expected
 
@@ -64,4 +80,5 @@ def test_the_conclusions_sscs_average_does_not_follow_from_the_tables():
     for key, other in ((("scis_total", 2), 2), (("scis_total", 3), 3), (("sscs", 3), 3)):
         metric = key[0]
         assert (paper.derived(1, other, metric) + paper.derived(2, other, metric)) / 2 == pytest.approx(
-            paper.CONCLUSION[key], abs=0.05)
+            paper.CONCLUSION[key], abs=0.05
+        )

@@ -1,5 +1,6 @@
 """Where the package finds the FMUs (odin_fmu.paths): explicit directory, ODIN_DIST, the
 checkout's dist/; a clear error when they are not there."""
+
 from pathlib import Path
 
 import pytest

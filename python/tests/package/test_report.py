@@ -1,6 +1,7 @@
 """report.html (odin_fmu.report): one self-contained page per reproduction, built from the results
 folder; a reproduction writes it beside tables.md; Debian's headless chromium loads it with no
 console error and draws every figure."""
+
 import base64
 import html
 import json
@@ -41,9 +42,18 @@ def results(folder: Path, pngs=("fig_case1_proposed_errors.png", "fig_compare.pn
     (folder / "claims.md").write_text(CLAIMS)
     for name in pngs:
         (folder / name).write_bytes(png)
-    info = dict(args={"cases": "[1]", "stop": "100.0", "fig_seed": "1", "dist": "None"},
-                seeds=[1, 2, 3], methods=[1, 3], preset="identified", fmus={"OdinAuv.fmu": "ab" * 32},
-                python="3.11.7", numpy="2.4.6", fmpy="0.3.32", failed_runs=0, wall_s=12.5)
+    info = dict(
+        args={"cases": "[1]", "stop": "100.0", "fig_seed": "1", "dist": "None"},
+        seeds=[1, 2, 3],
+        methods=[1, 3],
+        preset="identified",
+        fmus={"OdinAuv.fmu": "ab" * 32},
+        python="3.11.7",
+        numpy="2.4.6",
+        fmpy="0.3.32",
+        failed_runs=0,
+        wall_s=12.5,
+    )
     (folder / "run_info.json").write_text(json.dumps(info))
     return folder
 
@@ -74,8 +84,23 @@ def test_a_folder_without_run_info_or_figures_still_gives_a_page(tmp_path):
 
 def test_a_reproduction_writes_the_report_beside_tables_md(dist, tmp_path):
     out = tmp_path / "out"
-    code = reproduce.main(["--seeds", "1", "--cases", "1", "--methods", "1", "--stop", "5",
-                           "--scheduler", "inline", "--out", str(out), "--no-build"])
+    code = reproduce.main(
+        [
+            "--seeds",
+            "1",
+            "--cases",
+            "1",
+            "--methods",
+            "1",
+            "--stop",
+            "5",
+            "--scheduler",
+            "inline",
+            "--out",
+            str(out),
+            "--no-build",
+        ]
+    )
     assert code == 0
     text = (out / "report.html").read_text()
     pngs = sorted(out.glob("*.png"))
@@ -119,11 +144,20 @@ def open_in_chromium(page: Path, tmp: Path) -> dict:
     text = page.read_text()
     probe = tmp / "probe.html"
     probe.write_text(text.replace("<head>", "<head>" + CHECK, 1))
-    cmd = [chromium(), "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
-           f"--user-data-dir={tmp / 'profile'}", "--enable-logging=stderr", "--v=0",
-           "--virtual-time-budget=10000", "--dump-dom", probe.as_uri()]
-    r = subprocess.run(cmd, capture_output=True, text=True, timeout=120,
-                       env=dict(os.environ, HOME=str(tmp)))
+    cmd = [
+        chromium(),
+        "--headless",
+        "--no-sandbox",
+        "--disable-gpu",
+        "--no-first-run",
+        f"--user-data-dir={tmp / 'profile'}",
+        "--enable-logging=stderr",
+        "--v=0",
+        "--virtual-time-budget=10000",
+        "--dump-dom",
+        probe.as_uri(),
+    ]
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=120, env=dict(os.environ, HOME=str(tmp)))
     assert r.returncode == 0, r.stderr[-3000:]
     m = re.search(r'<pre id="odin-check">(.*?)</pre>', r.stdout, re.S)
     assert m, f"the check did not run: {r.stdout[-1000:]}\n{r.stderr[-2000:]}"

@@ -9,6 +9,7 @@ bytes), only the others are computed, and the final table is that of an undistur
 for bit (the columns that measure an execution, wall_s, cpu_s, worker and instance_runs,
 aside: they differ between any two executions).
 """
+
 import csv
 import json
 import os
@@ -124,13 +125,22 @@ def test_key_is_everything_that_decides_a_run():
     key, spec = store.run_key(run, fmus, digest=False)
     assert store.run_key({**run, "run_index": 7, "keep": True}, fmus, False)[0] == key
     assert json.loads(spec)["ctrl_params"] == {"r5": 3.0} and json.loads(spec)["_fmus"] == fmus
-    changed = [dict(run, seed=4), dict(run, stop=5.000000000000001), dict(run, step=0.02),
-               dict(run, ctrl_params={"r5": 3.5}), dict(run, plant_params={"current_enabled": False}),
-               dict(run, method=4), dict(run, case=1), dict(run, label="x")]
+    changed = [
+        dict(run, seed=4),
+        dict(run, stop=5.000000000000001),
+        dict(run, step=0.02),
+        dict(run, ctrl_params={"r5": 3.5}),
+        dict(run, plant_params={"current_enabled": False}),
+        dict(run, method=4),
+        dict(run, case=1),
+        dict(run, label="x"),
+    ]
     keys = {store.run_key(r, fmus, False)[0] for r in changed}
-    keys |= {store.run_key(run, {**fmus, "ctrl": "c" * 64}, False)[0],
-             store.run_key(run, fmus, True)[0],
-             store.run_key(run, fmus, False, {"preset": "printed"})[0]}
+    keys |= {
+        store.run_key(run, {**fmus, "ctrl": "c" * 64}, False)[0],
+        store.run_key(run, fmus, True)[0],
+        store.run_key(run, fmus, False, {"preset": "printed"})[0],
+    }
     assert key not in keys and len(keys) == len(changed) + 3
 
 
@@ -140,8 +150,7 @@ def test_inline_resume_takes_stored_runs_and_records(fmus, tmp_path):
     path = tmp_path / "s.sqlite"
     runs = sweep.make_runs(seeds=[1, 2], methods=[1], cases=[2], stop=1.0)
     runs[0]["keep"] = True
-    kw = dict(plant_fmu=fmus[0], ctrl_fmu=fmus[1], digest=True, progress=False, frame=False,
-              store=path)
+    kw = dict(plant_fmu=fmus[0], ctrl_fmu=fmus[1], digest=True, progress=False, frame=False, store=path)
     info1, info2, info3, info4 = {}, {}, {}, {}
     first = sweep.sweep(runs, "inline", info=info1, **kw)
     assert (info1["n_computed"], info1["n_reused"]) == (2, 0) and stored(path) == 2
@@ -150,8 +159,8 @@ def test_inline_resume_takes_stored_runs_and_records(fmus, tmp_path):
     for a, b in zip(first, again):
         ra, rb = a.pop("result", None), b.pop("result", None)
         assert a.keys() == b.keys() and all(
-            (float(a[k]).hex() == float(b[k]).hex()) if isinstance(a[k], float) else a[k] == b[k]
-            for k in a)
+            (float(a[k]).hex() == float(b[k]).hex()) if isinstance(a[k], float) else a[k] == b[k] for k in a
+        )
         if ra is not None:
             assert sweep.record_digest(ra) == sweep.record_digest(rb) == a["record_sha256"]
     more = sweep.make_runs(seeds=[1, 2, 3], methods=[1], cases=[2], stop=1.0)
@@ -164,8 +173,20 @@ def test_inline_resume_takes_stored_runs_and_records(fmus, tmp_path):
 
 
 # ---------------------------------------------------------------------------- kill -9
-SWEEP_ARGS = ["--seeds", "4", "--cases", "1", "2", "--methods", "1", "--stop", "60",
-              "--digest", "--no-build", "--no-progress"]
+SWEEP_ARGS = [
+    "--seeds",
+    "4",
+    "--cases",
+    "1",
+    "2",
+    "--methods",
+    "1",
+    "--stop",
+    "60",
+    "--digest",
+    "--no-build",
+    "--no-progress",
+]
 N_SWEEP = 8
 
 
@@ -174,8 +195,7 @@ def test_sweep_client_killed_then_resumed(fmu_dir, tmp_path, monkeypatch):
     after its third stored run; the same command again computes only the missing runs, keeps
     the stored ones untouched, and writes the undisturbed table."""
     out = tmp_path / "killed" / "sweep.parquet"
-    cmd = [sys.executable, "-m", "odin_fmu", "sweep", *SWEEP_ARGS, "--workers", "2",
-           "--out", str(out)]
+    cmd = [sys.executable, "-m", "odin_fmu", "sweep", *SWEEP_ARGS, "--workers", "2", "--out", str(out)]
     k = kill_when_stored(cmd, out.with_suffix(".sqlite"), 3, env_for(fmu_dir))
     assert 3 <= k < N_SWEEP and not out.exists()
     before = snapshot(out.with_suffix(".sqlite"))
@@ -200,8 +220,21 @@ def test_sweep_client_killed_then_resumed(fmu_dir, tmp_path, monkeypatch):
     same_bits(got, ref)
 
 
-REPRO_ARGS = ["--seeds", "2", "--cases", "1", "--methods", "1", "2", "--stop", "60",
-              "--no-figures", "--no-build", "--scheduler", "inline"]
+REPRO_ARGS = [
+    "--seeds",
+    "2",
+    "--cases",
+    "1",
+    "--methods",
+    "1",
+    "2",
+    "--stop",
+    "60",
+    "--no-figures",
+    "--no-build",
+    "--scheduler",
+    "inline",
+]
 N_REPRO = 4
 
 
@@ -230,15 +263,34 @@ def test_reproduce_killed_then_resumed(fmu_dir, tmp_path, monkeypatch):
 
 def read_csv(path) -> list[dict]:
     with path.open(newline="") as f:
-        return [{k: v for k, v in r.items() if k != "wall_s"} for r in csv.DictReader(f)
-                if r.get("metric") != "wall_s"]
+        return [
+            {k: v for k, v in r.items() if k != "wall_s"}
+            for r in csv.DictReader(f)
+            if r.get("metric") != "wall_s"
+        ]
 
 
 def test_cli_resumes_by_default_and_no_resume_recomputes(fmu_dir, tmp_path, monkeypatch, capsys):
     monkeypatch.setenv("ODIN_DIST", str(fmu_dir))
     out, st = tmp_path / "s.csv", tmp_path / "elsewhere" / "store.sqlite"
-    args = ["--seeds", "2", "--cases", "1", "--methods", "1", "--stop", "1", "--scheduler",
-            "inline", "--out", str(out), "--store", str(st), "--no-build", "--no-progress"]
+    args = [
+        "--seeds",
+        "2",
+        "--cases",
+        "1",
+        "--methods",
+        "1",
+        "--stop",
+        "1",
+        "--scheduler",
+        "inline",
+        "--out",
+        str(out),
+        "--store",
+        str(st),
+        "--no-build",
+        "--no-progress",
+    ]
     counts = []
     for extra in ([], [], ["--no-resume"]):
         assert sweep.main(args + extra) == 0

@@ -3,6 +3,7 @@ of the FMI 3.0 FMUs (`fmi` 2 and 3 below): build, schema, layout, wiring, and ru
 package bitwise equal to the master's own runs, Cases 1 and 2 and the guided variant (the
 reference from the guidance FMU), and the two packages' runs bitwise equal to each other;
 fmpy's simulate_ssp on the SSP 1.0 package."""
+
 import shutil
 import subprocess
 import zipfile
@@ -15,19 +16,34 @@ from odin_fmu import master, paths, ssp
 STOP = 10.0
 
 # docs/interface.md, "Wiring": the 20 connections, written out here independently of ssp.py
-WIRING = ({("plant", f"eta_meas[{i}]", "ctrl", f"eta_meas[{i}]") for i in range(1, 7)}
-          | {("plant", f"nu_meas[{i}]", "ctrl", f"nu_meas[{i}]") for i in range(1, 7)}
-          | {("ctrl", f"u[{j}]", "plant", f"u[{j}]") for j in range(1, 9)})
+WIRING = (
+    {("plant", f"eta_meas[{i}]", "ctrl", f"eta_meas[{i}]") for i in range(1, 7)}
+    | {("plant", f"nu_meas[{i}]", "ctrl", f"nu_meas[{i}]") for i in range(1, 7)}
+    | {("ctrl", f"u[{j}]", "plant", f"u[{j}]") for j in range(1, 9)}
+)
 
 # ... and, in the guided variant, the guidance's 18 outputs to the controller's reference inputs
-GUIDED_WIRING = WIRING | {("guidance", f"{o}[{i}]", "ctrl", f"{o}_in[{i}]")
-                          for o in ("eta_d", "eta_d_dot", "eta_d_ddot") for i in range(1, 7)}
+GUIDED_WIRING = WIRING | {
+    ("guidance", f"{o}[{i}]", "ctrl", f"{o}_in[{i}]")
+    for o in ("eta_d", "eta_d_dot", "eta_d_ddot")
+    for i in range(1, 7)
+}
 
-LAYOUT = ["SystemStructure.ssd", "Case2.ssd", "Guided.ssd",
-          "resources/Case1_plant.ssv", "resources/Case1_ctrl.ssv",
-          "resources/Case2_plant.ssv", "resources/Case2_ctrl.ssv",
-          "resources/Guided_plant.ssv", "resources/Guided_ctrl.ssv", "resources/Guided_guidance.ssv",
-          "resources/OdinAuv.fmu", "resources/RegionTrackingController.fmu", "resources/OdinGuidance.fmu"]
+LAYOUT = [
+    "SystemStructure.ssd",
+    "Case2.ssd",
+    "Guided.ssd",
+    "resources/Case1_plant.ssv",
+    "resources/Case1_ctrl.ssv",
+    "resources/Case2_plant.ssv",
+    "resources/Case2_ctrl.ssv",
+    "resources/Guided_plant.ssv",
+    "resources/Guided_ctrl.ssv",
+    "resources/Guided_guidance.ssv",
+    "resources/OdinAuv.fmu",
+    "resources/RegionTrackingController.fmu",
+    "resources/OdinGuidance.fmu",
+]
 
 
 # Per FMI version of the FMUs: the package's SSP version, its float and integer types, and the
@@ -46,9 +62,15 @@ def fmu_dir(dist, fmi):
 def packages(dist, tmp_path_factory):
     """fmi -> the package of the FMUs in dist/ (2: SSP 1.0) or dist/fmi3/ (3: SSP 2.0)."""
     d = tmp_path_factory.mktemp("ssp")
-    return {fmi: ssp.build(d / f"OdinClosedLoop_fmi{fmi}.ssp", *paths.require_fmus(fmu_dir(dist, fmi)),
-                           paths.guidance_path(fmu_dir(dist, fmi)), fmi=fmi)
-            for fmi in (2, 3)}
+    return {
+        fmi: ssp.build(
+            d / f"OdinClosedLoop_fmi{fmi}.ssp",
+            *paths.require_fmus(fmu_dir(dist, fmi)),
+            paths.guidance_path(fmu_dir(dist, fmi)),
+            fmi=fmi,
+        )
+        for fmi in (2, 3)
+    }
 
 
 @pytest.fixture(scope="module")
@@ -102,8 +124,11 @@ def test_schema_valid(packages, fmi, tmp_path):
         with zipfile.ZipFile(package) as zf:
             zf.extractall(tmp_path)
         for name in result:
-            p = subprocess.run(["xmllint", "--noout", "--schema", str(xsds[name]), str(tmp_path / name)],
-                               capture_output=True, text=True)
+            p = subprocess.run(
+                ["xmllint", "--noout", "--schema", str(xsds[name]), str(tmp_path / name)],
+                capture_output=True,
+                text=True,
+            )
             assert p.returncode == 0, p.stderr
     # and the validation is not vacuous: a wrong connector kind is caught, and in SSP 2.0 a
     # dimension that is no size
@@ -111,9 +136,14 @@ def test_schema_valid(packages, fmi, tmp_path):
     with zipfile.ZipFile(package) as src, zipfile.ZipFile(bad, "w") as dst:
         for n in src.namelist():
             data = src.read(n)
-            dst.writestr(n, data.replace(b'kind="input"', b'kind="sideways"', 1)
-                         .replace(b'<ssc:Dimension size="8"', b'<ssc:Dimension size="-8"', 1)
-                         if n == "SystemStructure.ssd" else data)
+            dst.writestr(
+                n,
+                data.replace(b'kind="input"', b'kind="sideways"', 1).replace(
+                    b'<ssc:Dimension size="8"', b'<ssc:Dimension size="-8"', 1
+                )
+                if n == "SystemStructure.ssd"
+                else data,
+            )
     errs = ssp.validate(bad)["SystemStructure.ssd"]
     assert errs and any("sideways" in e for e in errs), errs
     assert any("'-8'" in e for e in errs) == (fmi == 3), errs
@@ -149,8 +179,8 @@ def test_ssd_wiring_and_parameters(packages, dist, fmi, case):
     assert len(elements) == 20 and set(elements) == WIRING
     assert {n: (c.type, c.source, c.implementation) for n, c in spec.components.items()} == {
         "plant": ("application/x-fmu-sharedlibrary", "resources/OdinAuv.fmu", "CoSimulation"),
-        "ctrl": ("application/x-fmu-sharedlibrary", "resources/RegionTrackingController.fmu",
-                 "CoSimulation")}
+        "ctrl": ("application/x-fmu-sharedlibrary", "resources/RegionTrackingController.fmu", "CoSimulation"),
+    }
     _check_connectors(spec, fmi)
     # the bound values: Case 1 = the controller's start values, Case N = Case 1 + CASES[N]
     real, integer = TYPES[fmi]
@@ -247,8 +277,12 @@ def _edited(package, path, old: bytes, new: bytes):
 
 @FMI
 def test_wrong_wiring_is_refused(packages, fmi, tmp_path):
-    bad = _edited(packages[fmi], tmp_path / "rewired.ssp", b'endElement="ctrl" endConnector="eta_meas[1]"',
-                  b'endElement="ctrl" endConnector="nu_meas[1]"')
+    bad = _edited(
+        packages[fmi],
+        tmp_path / "rewired.ssp",
+        b'endElement="ctrl" endConnector="eta_meas[1]"',
+        b'endElement="ctrl" endConnector="nu_meas[1]"',
+    )
     with pytest.raises(ValueError, match="not the master's wiring"):
         ssp.run(bad, case=1, stop=0.1)
 
@@ -256,12 +290,17 @@ def test_wrong_wiring_is_refused(packages, fmi, tmp_path):
 def test_ssp2_array_connectors_must_match_the_fmus(packages, tmp_path):
     """An array connector's size is checked against the FMU's array, and a connection of a part
     of an array (SSP 2.0 startIndices/endIndices) is refused rather than guessed at."""
-    short = _edited(packages[3], tmp_path / "short.ssp", b'<ssc:Dimension size="8" />',
-                    b'<ssc:Dimension size="7" />')
+    short = _edited(
+        packages[3], tmp_path / "short.ssp", b'<ssc:Dimension size="8" />', b'<ssc:Dimension size="7" />'
+    )
     with pytest.raises(ValueError, match="dimensions"):
         ssp.run(short, case=1, stop=0.1)
-    part = _edited(packages[3], tmp_path / "part.ssp", b'startConnector="u" endElement',
-                   b'startConnector="u" startIndices="1" endElement')
+    part = _edited(
+        packages[3],
+        tmp_path / "part.ssp",
+        b'startConnector="u" endElement',
+        b'startConnector="u" startIndices="1" endElement',
+    )
     with pytest.raises(ValueError, match="startIndices"):
         ssp.read(part)
     with pytest.raises(ValueError, match="SSP 1.0"):
@@ -270,6 +309,7 @@ def test_ssp2_array_connectors_must_match_the_fmus(packages, tmp_path):
 
 def test_cli_builds_and_validates_the_ssp2_package(packages, tmp_path, capsys):
     from odin_fmu.ssp import cli
+
     out = tmp_path / "cli.ssp"
     assert cli.main(["build", "--fmi", "3", "--no-build", "--out", str(out)]) == 0
     assert out.read_bytes() == ssp.build(tmp_path / "api.ssp", fmi=3).read_bytes()

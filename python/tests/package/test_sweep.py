@@ -4,6 +4,7 @@ bitwise (every metric and a SHA-256 of every recorded array), and leaves no clus
 The FMUs are copied to a private directory first, so a rebuild of dist/ during the test
 cannot give the sweep and the reference runs different FMUs.
 """
+
 import json
 import math
 import shutil
@@ -32,9 +33,14 @@ def bits(x):
 def reference(run, plant, ctrl):
     """One run on a brand-new CoSim: (metrics, record digest)."""
     with master.CoSim(plant, ctrl) as cs:
-        res = cs.run(case=run["case"], method=run["method"], seed=run["seed"], stop=run["stop"],
-                     ctrl_params=run.get("ctrl_params") or None,
-                     plant_params=run.get("plant_params") or None)
+        res = cs.run(
+            case=run["case"],
+            method=run["method"],
+            seed=run["seed"],
+            stop=run["stop"],
+            ctrl_params=run.get("ctrl_params") or None,
+            plant_params=run.get("plant_params") or None,
+        )
         return metrics.summarize(res), sweep.record_digest(res)
 
 
@@ -59,14 +65,29 @@ def children():
 
 
 def test_make_runs_grid():
-    runs = sweep.make_runs(seeds=[1, 2], methods=[1, 4], cases=[1, 2], grid={"r5": [1, 3, 10]},
-                           plant_grid={"current_enabled": [True, False]}, stop=5.0)
+    runs = sweep.make_runs(
+        seeds=[1, 2],
+        methods=[1, 4],
+        cases=[1, 2],
+        grid={"r5": [1, 3, 10]},
+        plant_grid={"current_enabled": [True, False]},
+        stop=5.0,
+    )
     assert len(runs) == 2 * 2 * 3 * 2 * 2
-    assert runs[0] == dict(case=1, method=1, seed=1, start=0.0, stop=5.0, step=0.01,
-                           ctrl_params={"r5": 1}, plant_params={"current_enabled": True})
+    assert runs[0] == dict(
+        case=1,
+        method=1,
+        seed=1,
+        start=0.0,
+        stop=5.0,
+        step=0.01,
+        ctrl_params={"r5": 1},
+        plant_params={"current_enabled": True},
+    )
     assert [r["seed"] for r in runs[:4]] == [1, 2, 1, 2]  # seeds innermost
     assert {(r["ctrl_params"]["r5"], r["plant_params"]["current_enabled"]) for r in runs} == {
-        (a, b) for a in (1, 3, 10) for b in (True, False)}
+        (a, b) for a in (1, 3, 10) for b in (True, False)
+    }
 
 
 def test_dask_sweep_equals_fresh_runs_bitwise(fmu_copy, tmp_path):
@@ -75,8 +96,9 @@ def test_dask_sweep_equals_fresh_runs_bitwise(fmu_copy, tmp_path):
     before = children()
     info = {}
     out = tmp_path / "sweep.parquet"
-    df = sweep.sweep(runs, plant_fmu=plant, ctrl_fmu=ctrl, n_workers=2, digest=True,
-                     progress=False, out=out, info=info)
+    df = sweep.sweep(
+        runs, plant_fmu=plant, ctrl_fmu=ctrl, n_workers=2, digest=True, progress=False, out=out, info=info
+    )
 
     # the LocalCluster and its worker processes are gone
     deadline = time.monotonic() + 10
@@ -94,6 +116,7 @@ def test_dask_sweep_equals_fresh_runs_bitwise(fmu_copy, tmp_path):
     # the file round trip: the same values, and the throughput stored beside them
     import pandas as pd
     import pyarrow.parquet as pq
+
     back = pd.read_parquet(out)
     assert list(back.columns) == list(df.columns)
     stored = json.loads(pq.read_schema(out).metadata[b"odin_sweep"])
@@ -112,8 +135,9 @@ def test_inline_reused_instance_in_any_order_equals_fresh(fmu_copy):
     plant, ctrl = fmu_copy
     runs = sweep.make_runs(seeds=[3], methods=[1], cases=[2, 1], grid={"r5": [3.0]}, stop=STOP)
     runs += sweep.make_runs(seeds=[1], methods=[1], cases=[1], stop=STOP)
-    rows = sweep.sweep(runs, "inline", plant_fmu=plant, ctrl_fmu=ctrl, digest=True,
-                       progress=False, frame=False)
+    rows = sweep.sweep(
+        runs, "inline", plant_fmu=plant, ctrl_fmu=ctrl, digest=True, progress=False, frame=False
+    )
     assert [r["instance_runs"] for r in rows] == [0, 1, 2]
     assert rows[0]["r5"] == 3.0 and math.isnan(rows[2].get("r5", math.nan))
     for run, row in zip(runs, rows):
@@ -124,11 +148,33 @@ def test_cli_inline_csv(fmu_copy, tmp_path, monkeypatch, capsys):
     plant, ctrl = fmu_copy
     monkeypatch.setenv("ODIN_DIST", str(plant.parent))  # the CLI finds the FMUs there
     out = tmp_path / "s.csv"
-    assert sweep.main(["--seeds", "1", "--cases", "1", "--methods", "1", "--stop", "1",
-                       "--grid", "theta_t=0.2,0.3", "--grid", "current_enabled=true,false",
-                       "--scheduler", "inline", "--out", str(out), "--no-build",
-                       "--no-progress"]) == 0
+    assert (
+        sweep.main(
+            [
+                "--seeds",
+                "1",
+                "--cases",
+                "1",
+                "--methods",
+                "1",
+                "--stop",
+                "1",
+                "--grid",
+                "theta_t=0.2,0.3",
+                "--grid",
+                "current_enabled=true,false",
+                "--scheduler",
+                "inline",
+                "--out",
+                str(out),
+                "--no-build",
+                "--no-progress",
+            ]
+        )
+        == 0
+    )
     import pandas as pd
+
     df = pd.read_csv(out)
     assert len(df) == 4 and set(df["theta_t"]) == {0.2, 0.3}
     assert set(df["plant.current_enabled"]) == {True, False}
@@ -138,12 +184,12 @@ def test_cli_inline_csv(fmu_copy, tmp_path, monkeypatch, capsys):
 def test_fmu_error_is_a_row_and_the_instance_recovers(fmu_copy):
     plant, ctrl = fmu_copy
     runs = [dict(method=99, stop=1.0), dict(method=1, stop=1.0)]
-    rows = sweep.sweep(runs, "inline", plant_fmu=plant, ctrl_fmu=ctrl, progress=False,
-                       frame=False)
+    rows = sweep.sweep(runs, "inline", plant_fmu=plant, ctrl_fmu=ctrl, progress=False, frame=False)
     assert "method = 99" in rows[0]["error"] and "scis_total" not in rows[0]
     assert rows[1]["error"] == "" and rows[1]["instance_runs"] == 1
-    assert bits(rows[1]["scis_total"]) == bits(reference(runs[1] | {"seed": 1, "case": 1},
-                                                         plant, ctrl)[0]["scis_total"])
+    assert bits(rows[1]["scis_total"]) == bits(
+        reference(runs[1] | {"seed": 1, "case": 1}, plant, ctrl)[0]["scis_total"]
+    )
 
 
 def test_task_exception_stops_the_sweep_and_closes_the_cluster(fmu_copy):
@@ -191,8 +237,12 @@ def test_worker_killed_mid_sweep_loses_nothing(fmu_copy, tmp_path):
                 if path.exists() and n_stored() >= 2:
                     busy = [w for w, keys in dask.processing().items() if keys]
                     if busy:
-                        killed.update(worker=busy[0], pid=pids[busy[0]], stored=n_stored(),
-                                      running=list(dask.processing()[busy[0]]))
+                        killed.update(
+                            worker=busy[0],
+                            pid=pids[busy[0]],
+                            stored=n_stored(),
+                            running=list(dask.processing()[busy[0]]),
+                        )
                         os.kill(pids[busy[0]], signal.SIGKILL)
                         return
                 time.sleep(0.01)
@@ -200,13 +250,24 @@ def test_worker_killed_mid_sweep_loses_nothing(fmu_copy, tmp_path):
         t = threading.Thread(target=killer, daemon=True)
         t.start()
         info = {}
-        rows = sweep.sweep(runs, dask, plant_fmu=plant, ctrl_fmu=ctrl, digest=True,
-                           progress=False, frame=False, store=path, info=info)
+        rows = sweep.sweep(
+            runs,
+            dask,
+            plant_fmu=plant,
+            ctrl_fmu=ctrl,
+            digest=True,
+            progress=False,
+            frame=False,
+            store=path,
+            info=info,
+        )
         t.join(5)
         assert isinstance(dask, Client) and killed, "no worker was killed"
         assert killed["running"] and killed["stored"] < len(runs)  # in the middle of the sweep
-        assert not psutil.pid_exists(killed["pid"]) or \
-            psutil.Process(killed["pid"]).status() == psutil.STATUS_ZOMBIE
+        assert (
+            not psutil.pid_exists(killed["pid"])
+            or psutil.Process(killed["pid"]).status() == psutil.STATUS_ZOMBIE
+        )
 
     assert info["n_computed"] == len(runs) and len(rows) == len(runs)
     assert [r["error"] for r in rows] == [""] * len(runs)
@@ -214,8 +275,9 @@ def test_worker_killed_mid_sweep_loses_nothing(fmu_copy, tmp_path):
         keys = [k for (k,) in db.execute("SELECT key FROM runs")]
     assert len(keys) == len(set(keys)) == len(runs)  # every run once
     # an undisturbed sweep of the same runs (inline: bitwise the Dask one, see above)
-    ref = sweep.sweep(runs, "inline", plant_fmu=plant, ctrl_fmu=ctrl, digest=True,
-                      progress=False, frame=False)
+    ref = sweep.sweep(
+        runs, "inline", plant_fmu=plant, ctrl_fmu=ctrl, digest=True, progress=False, frame=False
+    )
     for row, r in zip(rows, ref):
         assert row["record_sha256"] == r["record_sha256"]
         for k in metrics_keys(r):
@@ -223,5 +285,4 @@ def test_worker_killed_mid_sweep_loses_nothing(fmu_copy, tmp_path):
 
 
 def metrics_keys(row):
-    return [k for k in row if k not in sweep.RESERVED and k != "method_name"
-            and not isinstance(row[k], str)]
+    return [k for k in row if k not in sweep.RESERVED and k != "method_name" and not isinstance(row[k], str)]

@@ -1,5 +1,6 @@
 """The table generator odin_fmu.tables on synthetic runs: simulated values and the
 paper's values land in the right cells."""
+
 import csv
 import math
 
@@ -27,8 +28,12 @@ def _metrics(case, method, seed):
 
 @pytest.fixture(scope="module")
 def tables():
-    rows = [dict(case=c, method=m, seed=s, wall_s=1.0, error="", **_metrics(c, m, s))
-            for c in (1, 2) for m in (1, 2, 3, 4) for s in SEEDS]
+    rows = [
+        dict(case=c, method=m, seed=s, wall_s=1.0, error="", **_metrics(c, m, s))
+        for c in (1, 2)
+        for m in (1, 2, 3, 4)
+        for s in SEEDS
+    ]
     stats, ratios = reproduce_tables.aggregate(rows)
     md = reproduce_tables.markdown(stats, ratios, [1, 2, 3, 4], [1, 2], len(SEEDS), 100.0)
     return stats, ratios, md, reproduce_tables.summary_rows(stats), reproduce_tables.ratio_rows(ratios)
@@ -94,16 +99,16 @@ def test_ratios_beside_paper_ratios(tables):
 
 def test_funnel_table(tables):
     stats, md = tables[0], tables[2]
-    assert stats[(1, 4)]["first_exit"][2] == 1          # one seed of method 4 left the funnel
+    assert stats[(1, 4)]["first_exit"][2] == 1  # one seed of method 4 left the funnel
     assert stats[(1, 1)]["first_exit"][2] == 0
     assert stats[(1, 3)]["funnel_margin_max"][0] == pytest.approx(0.33)
     section = md.split("## Case 1")[1].splitlines()
     line = next(line for line in section if line.startswith("| unfiltered | 0 of 3"))
     cells = [c.strip() for c in line.strip("|").split("|")]
-    assert cells[2].startswith("0.4")     # funnel margin: 0.4 + 0.01 seed, mean 0.42
-    assert cells[3] == "0.430"            # worst seed
-    assert cells[4] == "–"                # no true-pose margin in these synthetic runs
-    assert cells[5] == "1"                # seeds that left the funnel
+    assert cells[2].startswith("0.4")  # funnel margin: 0.4 + 0.01 seed, mean 0.42
+    assert cells[3] == "0.430"  # worst seed
+    assert cells[4] == "–"  # no true-pose margin in these synthetic runs
+    assert cells[5] == "1"  # seeds that left the funnel
 
 
 def test_failed_runs_reported():
@@ -123,5 +128,7 @@ def test_write_csv_roundtrip(tmp_path, tables):
     p = tmp_path / "summary.csv"
     reproduce_tables.write_csv(p, tables[3])
     got = list(csv.DictReader(p.open()))
-    assert any(r["case"] == "2" and r["method"] == "3" and r["metric"] == "scis_T7"
-               and r["paper"] == "3848" for r in got)
+    assert any(
+        r["case"] == "2" and r["method"] == "3" and r["metric"] == "scis_T7" and r["paper"] == "3848"
+        for r in got
+    )

@@ -46,14 +46,17 @@ U = [f"ctrl.u[{j}]" for j in range(1, 9)]
 @pytest.fixture(scope="module")
 def masters(fmus):
     with CoSim(*fmus) as cs:
-        return {times: cs.run(case=1, method=1, seed=1, stop=STOP, step=H, times=times)
-                for times in ("computed", "summed")}
+        return {
+            times: cs.run(case=1, method=1, seed=1, stop=STOP, step=H, times=times)
+            for times in ("computed", "summed")
+        }
 
 
 @pytest.fixture(scope="module")
 def package(fmus, dist, tmp_path_factory):
-    return ssp.build(tmp_path_factory.mktemp("three") / "OdinClosedLoop.ssp", *fmus,
-                     paths.guidance_path(dist))
+    return ssp.build(
+        tmp_path_factory.mktemp("three") / "OdinClosedLoop.ssp", *fmus, paths.guidance_path(dist)
+    )
 
 
 # fmpy runs in a child process: its default logger callbacks are process-wide.
@@ -68,8 +71,13 @@ np.save(sys.argv[4], res)
 @pytest.fixture(scope="module")
 def fmpy_result(package, tmp_path_factory):
     out = tmp_path_factory.mktemp("fmpy") / "simulate_ssp.npy"
-    r = subprocess.run([sys.executable, "-c", SIMULATE_SSP, str(package), str(STOP), str(H), str(out)],
-                       capture_output=True, text=True, timeout=600, check=False)
+    r = subprocess.run(
+        [sys.executable, "-c", SIMULATE_SSP, str(package), str(STOP), str(H), str(out)],
+        capture_output=True,
+        text=True,
+        timeout=600,
+        check=False,
+    )
     assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
     return np.load(out)
 

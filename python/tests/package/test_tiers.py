@@ -1,5 +1,6 @@
 """The tiers (python/tests/conftest.py): the markers each test gets by path and name, what
 `scripts/test --quick` selects, and that the tests never build the FMUs."""
+
 import re
 import subprocess
 import sys
@@ -15,14 +16,21 @@ QUICK = re.search(r'pytest_tier=\(-m "([^"]+)"\)', (ROOT / "scripts" / "test").r
 
 def collect(*args):
     """(node id, marker names) of the tests pytest collects with `args`."""
-    code = ("import sys, pytest\n"
-            "class P:\n"
-            "    def pytest_collection_finish(self, session):\n"
-            "        for i in session.items:\n"
-            "            print('ITEM', i.nodeid, ','.join(sorted(m.name for m in i.iter_markers())))\n"
-            "sys.exit(pytest.main(sys.argv[1:], plugins=[P()]))\n")
-    r = subprocess.run([sys.executable, "-c", code, "-q", "--collect-only", "-p", "no:cacheprovider",
-                        *args], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    code = (
+        "import sys, pytest\n"
+        "class P:\n"
+        "    def pytest_collection_finish(self, session):\n"
+        "        for i in session.items:\n"
+        "            print('ITEM', i.nodeid, ','.join(sorted(m.name for m in i.iter_markers())))\n"
+        "sys.exit(pytest.main(sys.argv[1:], plugins=[P()]))\n"
+    )
+    r = subprocess.run(
+        [sys.executable, "-c", code, "-q", "--collect-only", "-p", "no:cacheprovider", *args],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert r.returncode in (0, 5), r.stdout[-3000:] + r.stderr[-3000:]
     return dict(line.split(" ", 2)[1:] for line in r.stdout.splitlines() if line.startswith("ITEM "))
 
@@ -43,7 +51,8 @@ def test_markers_come_from_the_rules_and_quick_leaves_out_the_tools_and_rebuilds
     assert all("xmllint" in m for m in having("python/tests/fmu/test_package.py", "xsd"))
     assert all("chromium" in m for m in having("python/tests/package/test_report.py", "chromium"))
     assert having("python/tests/package/test_metrics.py") and not any(
-        m & {"slow", "rebuild", "toolchain"} for m in having("python/tests/package/test_metrics.py"))
+        m & {"slow", "rebuild", "toolchain"} for m in having("python/tests/package/test_metrics.py")
+    )
     assert all("slow" in m for m in having("python/tests/package/test_cosim.py", "reproduce_cli_quick"))
     # quick = every test without those three markers, and nothing else
     assert set(quick) == {k for k, m in marks.items() if not m & {"slow", "rebuild", "toolchain"}}
@@ -53,6 +62,7 @@ def test_markers_come_from_the_rules_and_quick_leaves_out_the_tools_and_rebuilds
 def test_the_tests_never_build_the_fmus(monkeypatch):
     # conftest sets ODIN_NO_BUILD for the session: a stale checkout dist/ is an error, not cargo.
     import os
+
     assert os.environ.get("ODIN_NO_BUILD") == "1"
     monkeypatch.delenv("ODIN_DIST", raising=False)
     monkeypatch.setattr(paths, "fmus_stale", lambda dist=None: True)

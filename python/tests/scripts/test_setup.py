@@ -20,8 +20,9 @@ def debian_packages():
 
 def check(*args, path=None):
     env = None if path is None else dict(os.environ, PATH=path)
-    r = subprocess.run(["bash", str(SETUP), "--check", *args], cwd=ROOT, capture_output=True, text=True,
-                       timeout=300, env=env)
+    r = subprocess.run(
+        ["bash", str(SETUP), "--check", *args], cwd=ROOT, capture_output=True, text=True, timeout=300, env=env
+    )
     status = {name: state for state, name in re.findall(r"^\s+(ok|missing)\s+(\S+)", r.stdout, re.M)}
     return r, status
 
@@ -38,8 +39,9 @@ def test_check_lists_what_the_quick_start_needs_and_passes_here():
     # The quick start needs no Debian package and no cross target, and some Python pins only.
     assert not set(status) & {*debian_packages(), *TARGETS}, r.stdout
     quick = int(re.search(r"all (\d+) pins hold \(the quick start's", r.stdout)[1])
-    every = sum(1 for line in (ROOT / "requirements.txt").read_text().splitlines()
-                if line.split("#")[0].strip())
+    every = sum(
+        1 for line in (ROOT / "requirements.txt").read_text().splitlines() if line.split("#")[0].strip()
+    )
     assert 0 < quick < every
     r, status = check("--python")
     assert r.returncode == 0 and f"all {every} pins hold" in r.stdout, r.stdout
