@@ -111,12 +111,10 @@ def run_study(storage, name, factors, evaluator, n_trials, batch, seed=1, enqueu
     import optuna
     from optuna.trial import TrialState
 
-    def constraint(t):
-        return [0.0 if t.user_attrs.get("ordering") else 1.0]
-
-    sampler = optuna.samplers.TPESampler(
-        seed=seed, multivariate=True, constraints_func=constraint, n_startup_trials=16
-    )
+    # The constraint (the ordering claims hold: <= 0, feasible) is set on each trial before it
+    # is told (`Trial.set_constraint`), which TPE reads from the trial; the sampler's
+    # `constraints_func` that did the same after the trial is deprecated since Optuna 5.0.
+    sampler = optuna.samplers.TPESampler(seed=seed, multivariate=True, n_startup_trials=16)
     st = optuna.create_study(
         storage=storage,
         study_name=name,
@@ -142,6 +140,7 @@ def run_study(storage, name, factors, evaluator, n_trials, batch, seed=1, enqueu
             for k, v in res.items():
                 if isinstance(v, (int, float, str, bool)):
                     t.set_user_attr(k, v)
+            t.set_constraint("ordering", 0.0 if res.get("ordering") else 1.0)
             vals = [res["proposed"], res["joint"]]
             st.tell(t, [v if math.isfinite(v) else 1e3 for v in vals])
         done = len(st.get_trials(deepcopy=False, states=(TrialState.COMPLETE,)))
