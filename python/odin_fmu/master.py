@@ -70,10 +70,12 @@ refs. 28 and 31 (docs/controller.md)."""
 
 CASES = {
     1: {},  # Case 1 = the controller's defaults
-    2: dict(rho_final=0.2, rho_init=1.2, theta_t=0.1, epsilon=0.4, k1=1.5, k2=5.0),
+    2: dict(rho_final=0.2, rho_init=1.2, theta_t=0.1, epsilon=0.4, k1=1.5, k2=5.0, adapt_omega=2.5),
 }
-"""Controller parameters of the paper's two cases (doi 10.3390/jmse11112119, Section 4.1), as
-overrides of the FMU's start values."""
+"""Controller parameters of the paper's two cases (doi 10.3390/jmse11112119, Section 4.2), as
+overrides of the FMU's start values. `adapt_omega` (R28's adaptation loop, ours: k2/2, critically
+damped, docs/controller.md) follows Case 2's k2 = 5 as the controller's own Case 2 does; the
+FMU's start value 1.5 is Case 1's."""
 
 TIMES = ("computed", "summed")
 """How the master forms its communication points: `t_k = start + k h`, or `t_k = t_{k-1} + h`."""

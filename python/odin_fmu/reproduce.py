@@ -61,6 +61,7 @@ from pathlib import Path
 import numpy as np
 
 from . import claims, paths, presets, sweep
+from .identify import settings
 from .figures import fig_compare, fig_errors, fig_thrust
 from .master import CASES, METHODS, CoSim
 from .report import write_report
@@ -95,16 +96,28 @@ PRESETS = {
 """Named controller-parameter sets for some methods (`--preset NAME`), applied before `--set`.
 Any other `--preset NAME` is a file preset (`odin_fmu.presets`, `presets/NAME.json`): its plant
 and controller values apply to every run (before `--plant-set` / `--set`), and the case's gains
-still apply on top (a file preset may not set them)."""
+still apply on top where the paper states them (a file preset may not set those; one it may set,
+`adapt_omega`, applies to both cases over the case's value)."""
+
+
+def stated_case_keys() -> set[str]:
+    """The case keys (`CASES`) the paper states (`identify.settings.stated_setting`): the
+    performance function's and the gains. A file preset may not set these; `adapt_omega`, ours
+    (R28's constant), it may."""
+    return {k for c in CASES.values() for k in c if settings.stated_setting(k) is not None}
 
 
 def file_preset(name: str) -> tuple[dict, dict, dict]:
-    """(plant values, controller values, preset entry) of the file preset `name`."""
+    """(plant values, controller values, preset entry) of the file preset `name`. A preset may
+    set a case key that is ours or open (`adapt_omega`), not a stated one (`stated_case_keys`);
+    its value then applies to both cases, over the case's own (the `identified` preset's
+    `adapt_omega` is one value for Cases 1 and 2)."""
     p = presets.load(name)
-    case_keys = {k for c in CASES.values() for k in c}
-    clash = sorted(set(p.ctrl) & case_keys)
+    clash = sorted(set(p.ctrl) & stated_case_keys())
     if clash:
-        raise SystemExit(f"preset {name} sets {clash}, which the cases set; remove them from the preset")
+        raise SystemExit(
+            f"preset {name} sets {clash}, which the paper states per case; remove them from the preset"
+        )
     listed = lambda d: (  # noqa: E731
         ", ".join(f"{k} = {v:.6g}" if isinstance(v, float) else f"{k} = {v}" for k, v in d.items()) or "none"
     )

@@ -206,6 +206,16 @@ class Slave:
             raise KeyError(f"{self.md.modelName} has no variable {base!r}")
         return out
 
+    def get(self, name: str):
+        """The value of the variable `name` now: a scalar, or an array of a structured name's
+        elements (`'u'` -> 8 values)."""
+        names = self.names(name)
+        get = {"Real": self.fmu.getReal, "Boolean": self.fmu.getBoolean, "String": self.fmu.getString}
+        out = [
+            get.get(self.vars[n].type, self.fmu.getInteger)([self.vars[n].valueReference])[0] for n in names
+        ]
+        return out[0] if names == [name] else np.array(out)
+
     def vr_array(self, names: list[str]) -> ctypes.Array:
         return (ctypes.c_uint * len(names))(*[self.vars[n].valueReference for n in names])
 

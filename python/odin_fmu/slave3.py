@@ -299,6 +299,18 @@ class Slave3(Slave):
         super().reset()  # clears the log, then fmi3Reset (or a new instance)
         self._set_categories(since=0)  # fmi3Reset restores the instantiation's categories
 
+    def get(self, name: str):
+        """As `Slave.get`: an FMI 3.0 array read whole."""
+        names = self.names(name)
+        vs = list(dict.fromkeys(self.vars[n].var for n in names))
+        get = {"Float64": self.fmu.getFloat64, "Int32": self.fmu.getInt32, "Boolean": self.fmu.getBoolean}
+        out = [
+            x
+            for v in vs
+            for x in get.get(v.type, self.fmu.getString)([v.valueReference], nValues=self._len(v))
+        ]
+        return out[0] if names == [name] else np.array(out)
+
     def outputs(self, types: tuple[str, ...]) -> list:
         return [e for e in self.elements if e.causality == "output" and e.type in types]
 

@@ -45,7 +45,17 @@ PLANT_CONNECTORS = [
     ("u_s", "output"),
     ("noise_seed", "parameter"),
 ]
-CTRL_PARAMETERS = ["rho_init", "rho_final", "t_converge", "theta_t", "epsilon", "k1", "k2", "method"]
+CTRL_PARAMETERS = [
+    "rho_init",
+    "rho_final",
+    "t_converge",
+    "theta_t",
+    "epsilon",
+    "k1",
+    "k2",
+    "adapt_omega",
+    "method",
+]
 CTRL_CONNECTORS = [("eta_meas", "input"), ("nu_meas", "input"), ("u", "output")] + [
     (p, "parameter") for p in CTRL_PARAMETERS
 ]
