@@ -3,7 +3,7 @@ stated setting and every ordering claim, and fits Table 1 best (all three method
 
     odin-fmu reproduce --preset identified --plant-set noise_channels=4039 --cases 1 \\
         --no-figures --out results/choose/xyz+velocity        # one per candidate
-    python -m odin_fmu.identify.choose results/choose/*       # the comparison, best first
+    python -m odin_fmu.cli.choose results/choose/*       # the comparison, best first
 
 Each candidate directory is an `odin-fmu reproduce` output (its `runs.csv` and
 `run_info.json`). The fit is the root mean square of log(ours / paper) over the 24 SCIS (T1..T8
@@ -15,7 +15,6 @@ study's (docs/identification.md).
 
 from __future__ import annotations
 
-import argparse
 import csv
 import json
 import math
@@ -154,27 +153,3 @@ def candidate_violations(args: dict) -> list[str]:
     plant.update(_assignments(ast.literal_eval(args.get("plant_set", "[]"))))
     ctrl.update(_assignments(ast.literal_eval(args.get("set", "[]"))))
     return settings.preset_violations(plant, ctrl)
-
-
-def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("dirs", nargs="+", type=Path)
-    ap.add_argument("--case", type=int, default=1)
-    a = ap.parse_args(argv)
-    results = sorted((assess(d, a.case) for d in a.dirs), key=lambda r: r["joint"])
-    print(markdown(results))
-    best = choose(results)
-    print(
-        f"chosen: {best['name']} (joint fit {best['joint']:.3f})"
-        if best
-        else "no candidate keeps every ordering claim"
-    )
-    for r in results:
-        bad = candidate_violations(r["args"])
-        if bad:
-            print(f"{r['name']}: changes stated settings: {bad}")
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

@@ -4,7 +4,7 @@ time, from `odin-fmu reproduce` outputs (Case 1).
     odin-fmu reproduce --preset identified --cases 1 --methods 1 2 3 --no-figures \\
         --plant-set current_enabled=false --plant-set fault_enabled=false --out results/sources/noise
     ...                                    # likewise current, fault, none (all three off)
-    python -m odin_fmu.identify.sources none=results/sources/none noise=results/sources/noise \\
+    python -m odin_fmu.cli.sources none=results/sources/none noise=results/sources/noise \\
         current=results/sources/current fault=results/sources/fault all=results/identified
 
 This is an analysis, not a preset: switching a stated disturbance off changes a stated setting
@@ -15,7 +15,6 @@ on).
 
 from __future__ import annotations
 
-import argparse
 from pathlib import Path
 
 from .. import paper
@@ -49,22 +48,3 @@ def table(dirs: dict[str, Path], case: int = 1) -> str:
             + f" | {p.scis_total:,} | {pat:.2f} | {p.sscs:.2f} |"
         )
     return "\n".join(L) + "\n"
-
-
-def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("sources", nargs="+", metavar="NAME=DIR")
-    ap.add_argument("--case", type=int, default=1)
-    a = ap.parse_args(argv)
-    dirs = {}
-    for item in a.sources:
-        name, sep, d = item.partition("=")
-        if not sep:
-            raise SystemExit(f"{item!r}: expected NAME=DIR")
-        dirs[name] = Path(d)
-    print(table(dirs, a.case))
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

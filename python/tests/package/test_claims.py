@@ -143,7 +143,7 @@ def test_write_puts_claims_md_and_csv_in_the_results_folder(tmp_path, capsys):
 
 
 def test_reproduce_writes_and_prints_the_claims_table_from_its_runs(tmp_path, dist, capsys):
-    from odin_fmu import reproduce
+    from odin_fmu.cli import reproduce
 
     out = tmp_path / "out"
     assert (

@@ -5,7 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from odin_fmu import master, metrics, reproduce
+from odin_fmu import master, metrics
+from odin_fmu.cli import reproduce as reproduce_cli
 
 H = 0.01
 
@@ -139,7 +140,7 @@ def test_case1_100s_region_tracking(cosim):
 
 def test_reproduce_cli_quick(cosim, tmp_path):
     assert (
-        reproduce.main(
+        reproduce_cli.main(
             ["--quick", "--seeds", "2", "--stop", "5", "--jobs", "1", "--no-build", "--out", str(tmp_path)]
         )
         == 0

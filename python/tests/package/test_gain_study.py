@@ -7,6 +7,8 @@ import math
 import pytest
 
 from odin_fmu import gain_study, reproduce
+from odin_fmu.cli import gain_study as gain_study_cli
+from odin_fmu.cli import reproduce as reproduce_cli
 
 PNG = b"\x89PNG\r\n\x1a\n"
 
@@ -28,7 +30,7 @@ def test_cells_snap_to_printed_and_default_and_dedupe():
 def test_tiny_grid_printed_cell_leaves_the_funnel(fmus, tmp_path):
     out = tmp_path / "gs"
     assert (
-        gain_study.main(
+        gain_study_cli.main(
             [
                 "--r5",
                 "1",
@@ -88,7 +90,7 @@ def test_reproduce_preset_changes_only_the_proposed_method():
 
 def test_reproduce_preset_printed_shows_the_funnel_failure(fmus, tmp_path):
     assert (
-        reproduce.main(
+        reproduce_cli.main(
             [
                 "--preset",
                 "printed",

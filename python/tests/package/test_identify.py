@@ -132,7 +132,7 @@ def test_committed_presets_name_only_fmu_parameters(fmus):
 
 
 def test_reproduce_with_a_preset_sets_both_fmus(tmp_path, dist, monkeypatch):
-    from odin_fmu import reproduce
+    from odin_fmu.cli import reproduce
 
     monkeypatch.setattr(presets, "preset_dir", lambda: tmp_path / "presets")
     presets.write(
@@ -310,7 +310,7 @@ def test_the_four_noise_readings_are_the_masks_of_the_plants_bit_layout():
     ],
 )
 def test_identify_refuses_a_stated_factor_naming_the_papers_place(argv, where, tmp_path):
-    from odin_fmu.identify import cli
+    from odin_fmu.cli import identify as cli
 
     with pytest.raises(SystemExit, match="is stated by the paper") as e:
         cli.main(["--stages", "refine", "--out", str(tmp_path), *argv])

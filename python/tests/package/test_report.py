@@ -13,7 +13,8 @@ from pathlib import Path
 
 import pytest
 
-from odin_fmu import report, reproduce
+from odin_fmu import report
+from odin_fmu.cli import reproduce as reproduce_cli
 
 # The smallest valid PNG (1 x 1, one grey pixel).
 PNG = base64.b64decode(
@@ -84,7 +85,7 @@ def test_a_folder_without_run_info_or_figures_still_gives_a_page(tmp_path):
 
 def test_a_reproduction_writes_the_report_beside_tables_md(dist, tmp_path):
     out = tmp_path / "out"
-    code = reproduce.main(
+    code = reproduce_cli.main(
         [
             "--seeds",
             "1",

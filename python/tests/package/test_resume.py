@@ -26,7 +26,9 @@ import pandas as pd
 import psutil
 import pytest
 
-from odin_fmu import reproduce, store, sweep
+from odin_fmu import store, sweep
+from odin_fmu.cli import reproduce as reproduce_cli
+from odin_fmu.cli import sweep as sweep_cli
 
 EXECUTION = ["wall_s", "cpu_s", "worker", "instance_runs"]
 """Columns that measure one execution of a run, not its result."""
@@ -203,9 +205,9 @@ def test_sweep_client_killed_then_resumed(fmu_dir, tmp_path, monkeypatch):
 
     # the same command again (in this process): the missing runs only
     monkeypatch.setenv("ODIN_DIST", str(fmu_dir))
-    assert sweep.main(SWEEP_ARGS + ["--workers", "2", "--out", str(out)]) == 0
+    assert sweep_cli.main(SWEEP_ARGS + ["--workers", "2", "--out", str(out)]) == 0
     ref_out = tmp_path / "undisturbed" / "sweep.parquet"
-    assert sweep.main(SWEEP_ARGS + ["--scheduler", "inline", "--out", str(ref_out)]) == 0
+    assert sweep_cli.main(SWEEP_ARGS + ["--scheduler", "inline", "--out", str(ref_out)]) == 0
     info = json.loads(out.with_suffix(".json").read_text())
     assert (info["n_reused"], info["n_computed"]) == (k, N_SWEEP - k)
     after = snapshot(out.with_suffix(".sqlite"))
@@ -246,8 +248,8 @@ def test_reproduce_killed_then_resumed(fmu_dir, tmp_path, monkeypatch):
     before = snapshot(out / "runs.sqlite")
 
     monkeypatch.setenv("ODIN_DIST", str(fmu_dir))
-    assert reproduce.main(REPRO_ARGS + ["--out", str(out)]) == 0
-    assert reproduce.main(REPRO_ARGS + ["--out", str(ref)]) == 0
+    assert reproduce_cli.main(REPRO_ARGS + ["--out", str(out)]) == 0
+    assert reproduce_cli.main(REPRO_ARGS + ["--out", str(ref)]) == 0
     info = json.loads((out / "run_info.json").read_text())["sweep"]
     assert (info["n_reused"], info["n_computed"]) == (k, N_REPRO - k)
     after = snapshot(out / "runs.sqlite")
@@ -293,7 +295,7 @@ def test_cli_resumes_by_default_and_no_resume_recomputes(fmu_dir, tmp_path, monk
     ]
     counts = []
     for extra in ([], [], ["--no-resume"]):
-        assert sweep.main(args + extra) == 0
+        assert sweep_cli.main(args + extra) == 0
         info = json.loads(out.with_suffix(".json").read_text())
         counts.append((info["n_computed"], info["n_reused"]))
         assert info["store"] == str(st) and len(pd.read_csv(out)) == 2

@@ -308,7 +308,7 @@ def test_ssp2_array_connectors_must_match_the_fmus(packages, tmp_path):
 
 
 def test_cli_builds_and_validates_the_ssp2_package(packages, tmp_path, capsys):
-    from odin_fmu.ssp import cli
+    from odin_fmu.cli import ssp as cli
 
     out = tmp_path / "cli.ssp"
     assert cli.main(["build", "--fmi", "3", "--no-build", "--out", str(out)]) == 0

@@ -15,6 +15,7 @@ import psutil
 import pytest
 
 from odin_fmu import master, metrics, sweep
+from odin_fmu.cli import sweep as sweep_cli
 
 STOP = 10.0
 
@@ -149,7 +150,7 @@ def test_cli_inline_csv(fmu_copy, tmp_path, monkeypatch, capsys):
     monkeypatch.setenv("ODIN_DIST", str(plant.parent))  # the CLI finds the FMUs there
     out = tmp_path / "s.csv"
     assert (
-        sweep.main(
+        sweep_cli.main(
             [
                 "--seeds",
                 "1",

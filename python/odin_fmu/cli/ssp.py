@@ -12,10 +12,10 @@ import numpy as np
 
 from .. import master, paths
 from ..master import CASES
-from .build import build
-from .layout import GUIDED, PLANT, SSP_VERSION, STEP, STOP, default_ssp, fmu_dir, variant
-from .read import read, schemas, validate
-from .run import SspSim, bitwise_equal, fmpy_compare, fmpy_run, fmpy_scheme
+from ..ssp.build import build
+from ..ssp.layout import GUIDED, PLANT, SSP_VERSION, STEP, STOP, default_ssp, fmu_dir, variant
+from ..ssp.read import read, schemas, validate
+from ..ssp.run import SspSim, bitwise_equal, fmpy_compare, fmpy_run, fmpy_scheme
 
 
 def add_arguments(ap: argparse.ArgumentParser) -> argparse.ArgumentParser:
@@ -71,7 +71,7 @@ def add_arguments(ap: argparse.ArgumentParser) -> argparse.ArgumentParser:
     return ap
 
 
-def ssp_command(a: argparse.Namespace) -> int:
+def run(a: argparse.Namespace) -> int:
     """`odin-fmu ssp ...` with parsed options."""
 
     if a.ssp_cmd != "build" and a.ssp is None:
@@ -167,4 +167,8 @@ def ssp_command(a: argparse.Namespace) -> int:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    return ssp_command(add_arguments(ap).parse_args(argv))
+    return run(add_arguments(ap).parse_args(argv))
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

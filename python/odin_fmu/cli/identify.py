@@ -36,7 +36,7 @@ import time
 from pathlib import Path
 
 from .. import paths, presets
-from . import evaluate, profile, report, screen, settings, space, study
+from ..identify import evaluate, profile, report, screen, settings, space, study
 
 STAGES = ("screen", "search", "local", "refine", "profile", "export")
 ALL_STAGES = (*STAGES, "report")
@@ -173,7 +173,7 @@ def _write(path: Path, obj) -> None:
     path.write_text(json.dumps(obj, indent=2, default=str) + "\n")
 
 
-def identify(a: argparse.Namespace) -> int:
+def run(a: argparse.Namespace) -> int:
     if a.factors:  # before any build or run: a stated setting is never a factor
         check_factors(a.factors)
     fixed_factors(a.fix)
@@ -327,7 +327,7 @@ def identify(a: argparse.Namespace) -> int:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="odin-fmu identify", description=__doc__.split("\n\n")[0])
-    return identify(add_arguments(ap).parse_args(argv))
+    return run(add_arguments(ap).parse_args(argv))
 
 
 if __name__ == "__main__":
