@@ -1,8 +1,10 @@
 """Co-simulation master for the ODIN AUV plant and the region-tracking controller.
 
-Couples `dist/OdinAuv.fmu` and `dist/RegionTrackingController.fmu` (FMI 2.0 Co-Simulation)
-on `fmpy.fmi2.FMU2Slave` exactly as docs/interface.md (variables and wiring) says, and
-records every output of both FMUs at every communication point.
+Couples `dist/OdinAuv.fmu` and `dist/RegionTrackingController.fmu` (Co-Simulation; FMI 2.0,
+or with `fmi=3` dist/fmi3/'s FMI 3.0 ones) exactly as docs/interface.md (variables and wiring)
+says, and records every output of both FMUs at every communication point. It speaks to the
+FMUs through `odin_fmu.slave.BaseSlave` only: variables by name (`u`, `eta_meas`, `u_s`), whose
+FMI 3.0 arrays stay arrays, and a `Block` of them per exchange.
 
     from odin_fmu import CoSim, run
     res = run(case=2, method=1, seed=3)          # FMUs from dist/ by default (odin_fmu.paths)
@@ -34,17 +36,19 @@ simulate_ssp do: the FMUs step from their own clocks, so both give the same resu
 Sample k of the record is therefore the state of the coupled system at t_k, N + 1 samples
 from start to stop inclusive.
 
-Initialisation (FMI 2.0 state machine, as fmpy's own `simulate_fmu` does it): instantiate,
-`setupExperiment(start, stop)`, set the parameters whose `initial` is exact/approx (all
-parameters), `enterInitializationMode`, set those only settable there, `exitInitializationMode`.
+Initialisation (`BaseSlave.initialize`, each standard's state machine, as fmpy's own
+`simulate_fmu` does it): FMI 2.0 instantiate, `setupExperiment(start, stop)`, set the
+parameters whose `initial` is exact/approx (all parameters), `enterInitializationMode`, set
+those only settable there, `exitInitializationMode`; FMI 3.0 the same with the times given to
+`enterInitializationMode`.
 
 Speed: each step makes 7-9 foreign calls, each bound once per run as an `odin_fmu.slave.Port`
 (the entry point declared without argument types, and its arguments as ctypes objects: the
-instance, the value-reference array and its count, one `c_void_p` for the values); a step
+instance, the Block's value-reference array and its count, one `c_void_p` for the values, and
+in FMI 3.0 the number of values); a step
 sets the values pointer to a row of the preallocated record arrays, and the communication
 point on the step's `c_double`, so the FMUs write straight into the records and ctypes
-converts nothing. The same loop runs either standard: `Slave3`'s ports are the FMI 3.0
-functions with their extra arguments. The loop is one function for timed and untimed runs:
+converts nothing. The same loop runs either standard. The loop is one function for timed and untimed runs:
 timing wraps each port's function in one that adds its call time to a group, so the untimed
 loop is the plain one.
 """
@@ -57,7 +61,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import paths
-from .slave import STATUS, CoSimError, OutputBlock, Slave, split_name
+from .slave import STATUS, BaseSlave, CoSimError, slave_class
 
 __all__ = ["CASES", "METHODS", "TIMES", "CoSim", "CoSimError", "Result", "run"]
 
@@ -145,46 +149,43 @@ class CoSim:
         with `fmi=3`). `guidance_fmu`: a path (e.g. `paths.guidance_path()`) to feed the
         controller's reference inputs from, or None (the controller's own reference); of the
         same standard as the other two (`paths.guidance_path(dist / "fmi3")` with `fmi=3`).
-        `fmi`: the standard, 2 (`Slave`) or 3 (`odin_fmu.slave3.Slave3`), for all the FMUs."""
-        if fmi not in (2, 3):
-            raise ValueError(f"fmi={fmi!r}: 2 or 3")
+        `fmi`: the standard, 2 (`odin_fmu.slave2.Slave2`) or 3 (`odin_fmu.slave3.Slave3`), for
+        all the FMUs; the master speaks to either through `odin_fmu.slave.BaseSlave` alone."""
+        slave = slave_class(fmi)
         if plant_fmu is None or ctrl_fmu is None:
             p_def, c_def = paths.require_fmus(paths.dist_dir(dist) / "fmi3" if fmi == 3 else dist)
             plant_fmu, ctrl_fmu = plant_fmu or p_def, ctrl_fmu or c_def
-        slave = Slave
-        if fmi == 3:
-            from .slave3 import Slave3 as slave  # the same interface
         self.plant = slave(plant_fmu, "plant", logging_on)
         self.ctrl = slave(ctrl_fmu, "controller", logging_on)
         p, c = self.plant, self.ctrl
-        meas = p.names("eta_meas") + p.names("nu_meas")
-        if meas != c.names("eta_meas") + c.names("nu_meas") or len(meas) != 12:
+        meas = ("eta_meas", "nu_meas")
+        if [p.size(n) for n in meas] != [c.size(n) for n in meas] or sum(p.size(n) for n in meas) != 12:
             raise ValueError("eta_meas/nu_meas differ between plant and controller")
-        if p.names("u") != c.names("u") or len(p.names("u")) != 8:
+        if p.size("u") != c.size("u") or p.size("u") != 8:
             raise ValueError("u[1..8] differ between plant and controller")
-        self.n_meas, self.n_u = len(meas), 8
-        self.c_meas_vr = c.vr_array(meas)
-        self.p_u_vr = p.vr_array(p.names("u"))
+        self.n_meas, self.n_u = 12, 8
+        # One Block per exchange: the value references of one get/set call, in this order.
+        self.c_meas = c.block(meas)
+        self.p_u = p.block(["u"])
         p_real = p.outputs(("Real",))
-        is_meas = lambda v: split_name(v.name)[0] in ("eta_meas", "nu_meas")  # noqa: E731
-        self.p_meas = OutputBlock([v for v in p_real if is_meas(v)], first=("eta_meas", "nu_meas"))
-        self.p_rest = OutputBlock([v for v in p_real if not is_meas(v)])
-        self.c_real = OutputBlock(c.outputs(("Real",)), first=("u",))
-        self.p_bool = OutputBlock(p.outputs(("Boolean",)))
-        self.c_bool = OutputBlock(c.outputs(("Boolean",)))
+        self.p_meas = p.block([v for v in p_real if v.name in meas], first=meas)
+        self.p_rest = p.block([v for v in p_real if v.name not in meas])
+        self.c_real = c.block(c.outputs(("Real",)), first=("u",))
+        self.p_bool = p.block(p.outputs(("Boolean",)))
+        self.c_bool = c.block(c.outputs(("Boolean",)))
         self.guidance = None
         if guidance_fmu is not None:
             g = self.guidance = slave(guidance_fmu, "guidance", logging_on)
-            outs = [n for o, _ in REFERENCE_WIRING for n in g.names(o)]
-            ins = [n for _, i in REFERENCE_WIRING for n in c.names(i)]
-            if len(outs) != 18 or len(ins) != 18:
+            outs, ins = [o for o, _ in REFERENCE_WIRING], [i for _, i in REFERENCE_WIRING]
+            known = all(n in g.variables for n in outs) and all(n in c.variables for n in ins)
+            if not known or [g.size(n) for n in outs] != [6] * 3 or [c.size(n) for n in ins] != [6] * 3:
                 g.free()
                 raise ValueError(
                     "the guidance's eta_d, eta_d_dot, eta_d_ddot [1..6] do not match "
                     "the controller's eta_d_in, eta_d_dot_in, eta_d_ddot_in [1..6]"
                 )
-            self.g_ref = OutputBlock([g.vars[n] for n in outs], first=[o for o, _ in REFERENCE_WIRING])
-            self.c_ref_vr = c.vr_array(ins)
+            self.g_ref = g.block(outs)
+            self.c_ref = c.block(ins)
         self._methods: dict[int, str] | None = None
 
     def __enter__(self):
@@ -203,7 +204,7 @@ class CoSim:
     def ctrl_params(self, case: int | None = 1, method: int = 1, overrides: dict | None = None) -> dict:
         """The controller parameters a run sets: case values, method, user overrides."""
         out = dict(CASES[case]) if case is not None else {}
-        if "method" in self.ctrl.vars or method != 1:
+        if "method" in self.ctrl.variables or method != 1:
             out["method"] = method
         if self.guidance is not None:
             out["reference"] = 2  # the guidance's outputs are what the controller tracks
@@ -221,7 +222,7 @@ class CoSim:
         one-step run, and kept unless initialisation or the step returns an error."""
         if self._methods is not None:
             return self._methods
-        v = self.ctrl.vars.get("method")
+        v = self.ctrl.variables.get("method")
         if v is None:
             self._methods = {1: METHODS[1]}
             return self._methods
@@ -359,7 +360,7 @@ class CoSim:
         )
         return res
 
-    def _fail(self, slave: Slave, what: str, status: int, rows: int, t: float):
+    def _fail(self, slave: BaseSlave, what: str, status: int, rows: int, t: float):
         """Raise CoSimError for the call `what` ("DoStep", ...: its name without the standard's
         prefix); `rows` = how many record rows are complete (for `exc.result`)."""
         slave.state = "error"
@@ -376,18 +377,18 @@ class CoSim:
         its group: fmi_get_set, doStep_plant, doStep_ctrl (the guidance's with the plant's)."""
         p, c, g = self.plant, self.ctrl, self.guidance
         # One port per exchange (odin_fmu.slave.Port): the entry point and its ctypes arguments.
-        pm = p.port("get_real", self.p_meas.vr, self.p_meas.n)
-        cm = c.port("set_real", self.c_meas_vr, self.n_meas)
-        cr = c.port("get_real", self.c_real.vr, self.c_real.n)
-        pu = p.port("set_real", self.p_u_vr, self.n_u)
-        pr = p.port("get_real", self.p_rest.vr, self.p_rest.n)
-        pb = p.port("get_bool", self.p_bool.vr, self.p_bool.n) if self.p_bool.n else None
-        cb = c.port("get_bool", self.c_bool.vr, self.c_bool.n) if self.c_bool.n else None
+        pm = p.port("get_real", self.p_meas)
+        cm = c.port("set_real", self.c_meas)
+        cr = c.port("get_real", self.c_real)
+        pu = p.port("set_real", self.p_u)
+        pr = p.port("get_real", self.p_rest)
+        pb = p.port("get_bool", self.p_bool) if self.p_bool.n else None
+        cb = c.port("get_bool", self.c_bool) if self.c_bool.n else None
         ps, cs = p.step_port(h), c.step_port(h)
         gr = cref = gs = None
         if g is not None:
-            gr, gs = g.port("get_real", self.g_ref.vr, self.g_ref.n), g.step_port(h)
-            cref = c.port("set_real", self.c_ref_vr, self.g_ref.n)
+            gr, gs = g.port("get_real", self.g_ref), g.step_port(h)
+            cref = c.port("set_real", self.c_ref)
         if tm is not None:
             for q in (pm, cm, cr, pu, pr, pb, cb, gr, cref):
                 if q is not None:
@@ -477,13 +478,9 @@ def _timed(f, tm: dict, key: str):
     return timed
 
 
-def _bools(slave: Slave, d: dict) -> dict:
-    """The Boolean outputs (read as fmi2Boolean = C int) as bool arrays."""
-    out = {}
-    for name, a in d.items():
-        v = slave.vars.get(name) or slave.vars.get(slave.names(name)[0])
-        out[name] = a.astype(bool) if v.type == "Boolean" else a
-    return out
+def _bools(slave: BaseSlave, d: dict) -> dict:
+    """The Boolean outputs (read as the standard's Boolean: a C int, or a byte) as bool arrays."""
+    return {name: a.astype(bool) if slave.var(name).type == "Boolean" else a for name, a in d.items()}
 
 
 def run(
@@ -523,7 +520,7 @@ def ffi_overhead(cs: CoSim, calls: int = 100_000) -> float:
     """Seconds per foreign call of an empty GetReal (no value references) through the plant's
     port, as the stepping loop makes it: the fixed cost of one call."""
     buf = np.empty(1)
-    q = cs.plant.port("get_real", cs.p_meas.vr, 0)
+    q = cs.plant.port("get_real", cs.plant.block([]))
     q.values.value = buf.ctypes.data
     f, args = q.fn, q.args
     t0 = time.perf_counter()

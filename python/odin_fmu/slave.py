@@ -1,36 +1,39 @@
-"""One FMI 2.0 Co-Simulation FMU for a fast master: extracted once, instantiated once,
-reset between runs, with raw ctypes entry points for the stepping loop.
+"""One Co-Simulation FMU for a fast master, whichever standard: `BaseSlave` is what the master
+(`odin_fmu.master.CoSim`) talks to; `odin_fmu.slave2.Slave2` (FMI 2.0) and
+`odin_fmu.slave3.Slave3` (FMI 3.0) are its two equal sides, as fmpy has `_FMU` with `_FMU2`
+and `_FMU3` beside each other.
 
-    from odin_fmu.slave import Slave
-    s = Slave("dist/OdinAuv.fmu", "plant")
-    s.names("u")                       # ['u[1]', ..., 'u[8]'] (structured names, 1-based)
-    s.initialize({"noise_seed": 3}, start=0.0, stop=100.0)
-    q = s.port("get_real", vrs, n)     # fmi2GetReal bound once: q.values.value = row address
-    status = q.fn(*q.args)
+    from odin_fmu.slave import open_slave
+    s = open_slave("dist/OdinAuv.fmu", "plant")      # Slave2 or Slave3, from the model description
+    s.size("u_s")                                    # 8, in either standard
+    s.initialize({"noise_seed": 3, "eta0": [0, 0, 0, 0, 0, 0.1]}, start=0.0, stop=100.0)
+    s.get("u_s")                                     # an array of 8; s.get("rho") a float
+    block = s.block([s.var("eta_meas"), s.var("nu_meas")])
+    q = s.port("get_real", block)                    # one foreign call, bound once
+    q.values.value = row_address; status = q.fn(*q.args)
 
-`Slave` wraps `fmpy.fmi2.FMU2Slave` for the life cycle (instantiate, setupExperiment,
-parameters, initialisation, reset, terminate, free) and collects the FMU's log messages in
-`Slave.log` instead of printing them. For the stepping loop, without fmpy's per-call
-argument conversion and status check (the caller checks the returned status),
-`Slave.port(...)` and `Slave.step_port(h)` bind one exchange once per run (`Port`): the entry
-point declared without argument types and its arguments as ctypes objects (`c_void_p`,
-`c_size_t`, `c_double`), which ctypes hands to libffi as they are instead of converting every
-Python int through the declared type's `from_param` (a quarter of a call's cost, measured). A
-loop step then sets two or three `.value`s and makes
-its calls; `odin_fmu.slave3.Slave3` binds the same ports to the FMI 3.0 functions.
+What the base holds, for both standards: the model description (read with fmpy), the
+variables by name (`Var`), typed get and set by name (a scalar, or an array), the start
+values, the initialisation with fmpy's `apply_start_values`, the stepping loop's bound calls
+(`Port`, `Block`), reset and free, and the FMU's own words (`log`, `last_messages`) for every
+error it raises. What each standard adds: its fmpy class and instantiation with a logger bound
+to this instance, its typed getters and setters, the arguments of its get/set/step functions,
+and its order of the initialisation calls.
 
-The logger. Each Slave passes the FMU its own `fmi2CallbackFunctions` whose `logger` is a
-ctypes callback bound to that Slave (kept alive as long as the Slave), so every message lands
-in the `log` of the instance that wrote it. fmpy's `addLoggerProxy` is deliberately not used:
-it keeps the Python logger in ONE static variable of fmpy's logging library, so each new
-proxy replaced the previous one process-wide; with two Slaves (plant, then controller) the
-plant's messages went to the controller's log, and the plant's errors read "(no log
-messages)"; a freed Slave's callback would even stay registered. fmi2CallbackLogger is
-C-variadic, and ctypes cannot read variadic arguments portably; our FMUs always call it with
-the format "%s" and one string (docs/fmi.md, logging; src/fmi/types.rs), so the callback is
-declared with that string as a sixth fixed argument, which is how the x86-64 System V and
-AArch64 Linux ABIs pass it (the FMUs are built for linux64 only). Another format string is
-recorded as it is, unformatted, and its arguments are not read.
+Names. A `Var` is what the master and the records call one variable: `u`, `u_s`, `eta`, `rho`.
+In FMI 2.0 `u` is the eight scalars `u[1]`..`u[8]` (structured names, 1-based); in FMI 3.0 `u`
+is one array variable with 8 elements, while `eta` is six scalars `eta[1]`..`eta[6]` (each with
+its unit). A Var knows its value references (FMI 2.0: one per element; FMI 3.0: one per FMI
+variable) and its number of values, so a `Block` of Vars is the value-reference array of one
+get/set call and the values' layout in the record: FMI 3.0 arrays stay arrays.
+
+Start values: `apply_start_values` (fmpy.simulation) sets them where it does the job (the
+setter per type, arrays whole, units, the settable filter per phase). It falls short in four
+ways, which `BaseSlave._fmi_values` fills in before calling it: it knows only the FMI
+variables' own names (not FMI 2.0's structured `u` as one name); it sets an FMI 3.0 array whole
+only (an element, `eta0[2]` of an array `eta0`, is merged into the array's start values here);
+it reads Boolean text only as "true"/"false" (here also "1"/"0", as the command line passes);
+and it raises a bare `Exception` for a wrong value, where this raises `ValueError`.
 """
 
 from __future__ import annotations
@@ -40,31 +43,40 @@ import ctypes
 import re
 import shutil
 import tempfile
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-from fmpy import calloc, extract, free, read_model_description
+from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import (
-    FMU2Slave,
-    fmi2CallbackAllocateMemoryTYPE,
-    fmi2CallbackFreeMemoryTYPE,
-    fmi2CallbackFunctions,
-    fmi2CallbackLoggerTYPE,
-)
-from fmpy.simulation import settable_in_initialization_mode, settable_in_instantiated
+from fmpy.simulation import apply_start_values, settable_in_initialization_mode, settable_in_instantiated
 
 STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
 
-_LOGGER = ctypes.CFUNCTYPE(
-    None, ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p, ctypes.c_char_p, ctypes.c_char_p
-)
-"""fmi2CallbackLogger as our FMUs call it: (env, instance, status, category, "%s", message)."""
+KINDS = {
+    "Real": "Real",
+    "Float64": "Real",
+    "Float32": "Real",
+    "Integer": "Integer",
+    "Int8": "Integer",
+    "UInt8": "Integer",
+    "Int16": "Integer",
+    "UInt16": "Integer",
+    "Int32": "Integer",
+    "UInt32": "Integer",
+    "Int64": "Integer",
+    "UInt64": "Integer",
+    "Boolean": "Boolean",
+    "String": "String",
+    "Enumeration": "Enumeration",
+}
+"""FMI type -> the kind of value a `Var` holds (Real, Integer, Boolean, String, Enumeration),
+the same words for both standards."""
 
 
 class CoSimError(RuntimeError):
-    """An FMU returned fmi2Discard, fmi2Error or fmi2Fatal. Raised during a run, it carries
-    `t` (the time of the failing call) and `result`: the record up to that point."""
+    """An FMU returned Discard, Error or Fatal. Raised during a run, it carries `t` (the time of
+    the failing call) and `result`: the record up to that point."""
 
 
 _EXTRACTED: dict[tuple, str] = {}
@@ -81,11 +93,105 @@ def _extract(path: Path) -> str:
     return _EXTRACTED[key]
 
 
-# ---------------------------------------------------------------------------- one FMU
 _ARRAY = re.compile(r"^(.*)\[(\d+)\]$")
-_UNTYPED = ctypes.CFUNCTYPE(ctypes.c_int)
+UNTYPED = ctypes.CFUNCTYPE(ctypes.c_int)
 """An FMI function returning its status whose arguments are passed as the ctypes objects given."""
-_PORTS = {"get_real": "fmi2GetReal", "set_real": "fmi2SetReal", "get_bool": "fmi2GetBoolean"}
+
+
+def split_name(name: str) -> tuple[str, int]:
+    """`'u[3]'` -> `('u', 3)`; a scalar `'rho'` -> `('rho', 0)`."""
+    m = _ARRAY.match(name)
+    return (m.group(1), int(m.group(2))) if m else (name, 0)
+
+
+def typed(kind: str, x):
+    """`x` (a number, a bool or text) as the Python value of a `Var` of this kind."""
+    if kind == "Real":
+        return float(x)
+    if kind in ("Integer", "Enumeration"):
+        return int(x)
+    if kind == "Boolean":
+        if isinstance(x, str):
+            if x.strip().lower() not in ("true", "false", "1", "0"):
+                raise ValueError(f"{x!r} is not a Boolean (true, false, 1, 0)")
+            return x.strip().lower() in ("true", "1")
+        return bool(x)
+    return x
+
+
+def _count(v) -> int:
+    return int(np.prod(v.shape)) if getattr(v, "shape", None) else 1
+
+
+def _starts(v, kind: str) -> list | None:
+    if v.start is None:
+        return None
+    texts = str(v.start).split() if v.shape and kind != "String" else [v.start]
+    return [typed(kind, s) for s in texts]
+
+
+@dataclass(frozen=True)
+class Var:
+    """One variable as the master names it (see the module doc): `size` values behind the
+    value references `vrs`, from the FMI variables `fmi` (in element order)."""
+
+    name: str
+    type: str  # a KINDS value
+    causality: str
+    variability: str
+    initial: str | None
+    size: int
+    vrs: tuple[int, ...]
+    scalar: bool  # one scalar FMI variable of this very name (no index, no dimensions)
+    start: tuple | None = None  # typed, one per value
+    declaredType: object = None
+    min: object = None
+    max: object = None
+    fmi: tuple = field(default=(), repr=False)
+
+    def element_names(self) -> list[str]:
+        """`['rho']`, or `['u[1]', ..., 'u[8]']`: the names of the values, 1-based."""
+        return [self.name] if self.scalar else [f"{self.name}[{i}]" for i in range(1, self.size + 1)]
+
+
+def variables_of(model_variables) -> dict[str, Var]:
+    """The model description's variables (the independent time left out) as `Var`s by name:
+    FMI 2.0's structured `x[1]..x[n]` and FMI 3.0's scalars `x[1]..x[n]` joined as `x`, an FMI
+    3.0 array as itself."""
+    groups: dict[str, list] = {}
+    for v in model_variables:
+        if v.causality == "independent":
+            continue
+        base, i = split_name(v.name)
+        if v.shape or i == 0:
+            base, i = v.name, 0
+        groups.setdefault(base, []).append((i, v))
+    out = {}
+    for base, members in groups.items():
+        members.sort(key=lambda m: m[0])
+        fvs = tuple(v for _, v in members)
+        first = fvs[0]
+        kinds = {KINDS.get(v.type, v.type) for v in fvs}
+        if len(kinds) != 1 or len({(v.causality, v.variability) for v in fvs}) != 1:
+            raise ValueError(f"{base}: its elements differ in type or causality")
+        kind = kinds.pop()
+        starts = [_starts(v, kind) for v in fvs]
+        out[base] = Var(
+            name=base,
+            type=kind,
+            causality=first.causality,
+            variability=first.variability,
+            initial=first.initial,
+            size=sum(_count(v) for v in fvs),
+            vrs=tuple(v.valueReference for v in fvs),
+            scalar=len(fvs) == 1 and not first.shape and members[0][0] == 0,
+            start=None if any(s is None for s in starts) else tuple(x for s in starts for x in s),
+            declaredType=first.declaredType,
+            min=first.min,
+            max=first.max,
+            fmi=fvs,
+        )
+    return out
 
 
 class Port:
@@ -100,200 +206,222 @@ class Port:
         self.fn, self.args, self.values, self.t = fn, args, values, t
 
 
-def split_name(name: str) -> tuple[str, int]:
-    """`'u[3]'` -> `('u', 3)`; a scalar `'rho'` -> `('rho', 0)`."""
-    m = _ARRAY.match(name)
-    return (m.group(1), int(m.group(2))) if m else (name, 0)
-
-
-class OutputBlock:
-    """Outputs of one type read by one call: value references grouped by base name, the
-    1-based arrays in index order, so that each base name is a contiguous column slice."""
+class Block:
+    """The Vars of one get or set call, `first` ones first: their value references in one
+    array (`vr`, `m` of them) and their `n` values, each Var a contiguous slice of them."""
 
     def __init__(self, variables, first=()):
-        groups: dict[str, list] = {}
-        for v in variables:
-            groups.setdefault(split_name(v.name)[0], []).append(v)
-        order = list(first) + [b for b in groups if b not in first]
-        self.vars, self.slices = [], {}
-        for b in order:
-            vs = sorted(groups[b], key=lambda v: split_name(v.name)[1])
-            self.slices[b] = (slice(len(self.vars), len(self.vars) + len(vs)), split_name(vs[0].name)[1] == 0)
-            self.vars += vs
-        self.n = len(self.vars)
-        self.vr = (ctypes.c_uint * max(self.n, 1))(*[v.valueReference for v in self.vars])
+        by = {v.name: v for v in variables}
+        order = [by[b] for b in first if b in by] + [v for v in variables if v.name not in first]
+        self.vars, self.slices, n = order, {}, 0
+        for v in order:
+            self.slices[v.name] = (slice(n, n + v.size), v.scalar)
+            n += v.size
+        vrs = [r for v in order for r in v.vrs]
+        self.n, self.m = n, len(vrs)
+        self.vr = (ctypes.c_uint * max(self.m, 1))(*vrs)
         self.addr = ctypes.addressof(self.vr)
 
+    def element_names(self) -> list[str]:
+        return [e for v in self.vars for e in v.element_names()]
+
     def split(self, rec: np.ndarray) -> dict[str, np.ndarray]:
-        out = {}
-        for b, (s, scalar) in self.slices.items():
-            out[b] = rec[:, s.start] if scalar else rec[:, s]
-        return out
+        """Record columns by Var: (rows,) for a scalar, (rows, size) otherwise."""
+        return {b: (rec[:, s.start] if scalar else rec[:, s]) for b, (s, scalar) in self.slices.items()}
 
 
-class Slave:
-    """One FMU: extracted once, instantiated once, reset between runs, with raw ctypes
-    entry points (address arguments) for the stepping loop."""
+class BaseSlave:
+    """One FMU: extracted once, instantiated once, reset between runs, with the stepping loop's
+    calls bound once (`port`, `step_port`). A standard's side sets the class attributes and
+    the methods marked "each standard"."""
+
+    fmi_version = ""
+    """"2.0" or "3.0": the model description's fmiVersion this side drives."""
+    prefix = ""
+    """The standard's prefix of the FMU's function names."""
+    bool_dtype = np.int32
+    """The record type of a Boolean output."""
+    PORTS: dict[str, str] = {}
+    """Port kind (get_real, set_real, get_bool) -> the FMU function."""
 
     def __init__(self, path: Path, instance_name: str, logging_on: bool = False):
         self.path = Path(path).resolve()
         self.unzipdir = _extract(self.path)
         self.md = read_model_description(self.unzipdir, validate=False)
-        if self.md.fmiVersion != "2.0":
+        if self.md.fmiVersion != self.fmi_version:
             raise ValueError(
-                f"{self.path.name}: FMI {self.md.fmiVersion}, not 2.0 (odin_fmu.slave3.Slave3 drives FMI 3.0)"
+                f"{self.path.name}: FMI {self.md.fmiVersion}, not {self.fmi_version} "
+                "(odin_fmu.slave.open_slave picks the side)"
             )
-        self.vars = {v.name: v for v in self.md.modelVariables}
+        self.variables = variables_of(self.md.modelVariables)
+        self.fmi_variables = {v.name: v for v in self.md.modelVariables}
+        """The model description's own variables by name (FMI 2.0 `u[3]`, FMI 3.0 `u`)."""
         self.instance_name, self.logging_on = instance_name, logging_on
         self.log: list[tuple[str, str, str]] = []  # (status, category, message)
-        self._start_values: dict[str, dict] = {}
-        cb = fmi2CallbackFunctions()
-        # fmi2CallbackFunctions.logger is typed as fmpy's 5-argument prototype; the field holds
-        # a plain function pointer, so ours (the "%s" argument as well) is cast into it.
-        self._log_cb = _LOGGER(self._logger)
-        cb.logger = ctypes.cast(self._log_cb, fmi2CallbackLoggerTYPE)
-        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        self._callbacks = cb  # the FMU may keep the pointer until fmi2FreeInstance
         self.fmu = None
+        self.state = "freed"
         self._instantiate()
 
-    def _logger(self, env, instance, status, category, message, arg):
+    def _record(self, status: int, category: bytes | None, message: bytes | None) -> None:
+        """One message of the FMU into `log` (each standard's logger calls this)."""
         s = STATUS[status] if 0 <= status < len(STATUS) else str(status)
-        text = arg if message == b"%s" else message
         self.log.append(
-            (s, (category or b"").decode(errors="replace"), (text or b"").decode(errors="replace"))
+            (s, (category or b"").decode(errors="replace"), (message or b"").decode(errors="replace"))
         )
 
-    def _instantiate(self):
-        self.fmu = FMU2Slave(
-            guid=self.md.guid,
-            unzipDirectory=self.unzipdir,
-            modelIdentifier=self.md.coSimulation.modelIdentifier,
-            instanceName=self.instance_name,
-        )
-        self.fmu.instantiate(callbacks=self._callbacks, loggingOn=self.logging_on)
-        dll = self.fmu.dll
-        self.c = self.fmu.component
-        self._untyped = {f: _UNTYPED((f, dll)) for f in (*_PORTS.values(), "fmi2DoStep")}
-        self.state = "instantiated"
+    # -- each standard
+    def _instantiate(self) -> None:
+        """Make `self.fmu` (the fmpy instance), `self.c` (the component pointer) and
+        `self._untyped` (port function name -> UNTYPED), and set state "instantiated"."""
+        raise NotImplementedError
 
-    # -- the stepping loop's calls
-    prefix = "fmi2"
-    """The standard's prefix of the FMU's function names."""
-    bool_dtype = np.int32
-    """The record type of a Boolean output (fmi2Boolean is a C int)."""
-
-    def port(self, kind: str, vrs: ctypes.Array, n: int) -> Port:
-        """`kind` ("get_real", "set_real" or "get_bool") of the `n` value references `vrs`,
-        with the values at `Port.values`. Valid until the next reset or free."""
-        values = ctypes.c_void_p()
-        args = (ctypes.c_void_p(self.c), ctypes.c_void_p(ctypes.addressof(vrs)), ctypes.c_size_t(n), values)
-        return Port(self._untyped[_PORTS[kind]], args, values)
+    def _port_args(self, block: Block, values) -> tuple:
+        """The get/set function's arguments for `block`, with the values at `values`."""
+        raise NotImplementedError
 
     def step_port(self, h: float) -> Port:
-        """`fmi2DoStep(t, h, noSetFMUStatePriorToCurrentPoint = fmi2True)`, t at `Port.t`."""
-        t = ctypes.c_double()
-        return Port(self._untyped["fmi2DoStep"], (ctypes.c_void_p(self.c), t, ctypes.c_double(h), 1), t=t)
+        raise NotImplementedError
+
+    def _initialize(self, values: dict, start: float, stop: float) -> None:
+        """Set up the experiment, set `values` (FMI variable name -> value), initialise."""
+        raise NotImplementedError
+
+    def _get_values(self, var: Var) -> list:
+        raise NotImplementedError
+
+    def _set_values(self, var: Var, values: list) -> None:
+        raise NotImplementedError
+
+    def _after_reset(self) -> None:
+        pass
 
     # -- variables
-    def names(self, base: str) -> list[str]:
-        """`'u'` -> `['u[1]', ..., 'u[n]']` as the FMU declares them; a scalar -> `[base]`."""
-        if base in self.vars:
-            return [base]
-        out = sorted((n for n in self.vars if split_name(n)[0] == base), key=lambda n: split_name(n)[1])
-        if not out:
-            raise KeyError(f"{self.md.modelName} has no variable {base!r}")
-        return out
+    def var(self, name: str) -> Var:
+        try:
+            return self.variables[name]
+        except KeyError:
+            raise KeyError(f"{self.md.modelName} has no variable {name!r}") from None
 
-    def get(self, name: str):
-        """The value of the variable `name` now: a scalar, or an array of a structured name's
-        elements (`'u'` -> 8 values)."""
-        names = self.names(name)
-        get = {"Real": self.fmu.getReal, "Boolean": self.fmu.getBoolean, "String": self.fmu.getString}
-        out = [
-            get.get(self.vars[n].type, self.fmu.getInteger)([self.vars[n].valueReference])[0] for n in names
-        ]
-        return out[0] if names == [name] else np.array(out)
+    def lookup(self, name: str) -> tuple[Var, int | None]:
+        """(Var, None) for a Var's name; (Var, i) for its element `name[i]` (1-based)."""
+        if name in self.variables:
+            return self.variables[name], None
+        base, i = split_name(name)
+        v = self.variables.get(base)
+        if v is None or not i or v.scalar or i > v.size:
+            raise KeyError(f"{self.md.modelName} has no variable {name!r}")
+        return v, i
 
-    def vr_array(self, names: list[str]) -> ctypes.Array:
-        return (ctypes.c_uint * len(names))(*[self.vars[n].valueReference for n in names])
+    def size(self, name: str) -> int:
+        return self.var(name).size
 
-    def outputs(self, types: tuple[str, ...]) -> list:
-        return [v for v in self.md.modelVariables if v.causality == "output" and v.type in types]
+    def names(self, name: str) -> list[str]:
+        """The element names of a Var: `['rho']`, `['u[1]', ..., 'u[8]']`."""
+        return self.var(name).element_names()
+
+    def outputs(self, types: tuple[str, ...]) -> list[Var]:
+        return [v for v in self.variables.values() if v.causality == "output" and v.type in types]
+
+    def block(self, variables, first=()) -> Block:
+        """A `Block` of Vars (or their names)."""
+        return Block([v if isinstance(v, Var) else self.var(v) for v in variables], first)
 
     def start_values(self, causality: str = "parameter") -> dict:
-        """Start values of the variables of this causality, typed, arrays joined by base name
-        (a new dict each call; the model description's values are read once)."""
-        if causality not in self._start_values:
-            self._start_values[causality] = self._read_start_values(causality)
-        return {k: (list(v) if isinstance(v, list) else v) for k, v in self._start_values[causality].items()}
+        """Start values of the Vars of this causality, typed: a scalar, or a list (a new dict)."""
+        return {
+            v.name: (v.start[0] if v.scalar else list(v.start))
+            for v in self.variables.values()
+            if v.causality == causality and v.start is not None
+        }
 
-    def _read_start_values(self, causality: str) -> dict:
+    def get(self, name: str):
+        """The value now: a scalar, or an array of the Var's values."""
+        v = self.var(name)
+        out = [typed(v.type, x) for x in self._get_values(v)]
+        return out[0] if v.scalar else np.array(out)
+
+    def set(self, name: str, value) -> None:
+        """Set a Var (a scalar, or all its values) now, typed."""
+        v = self.var(name)
+        values = [value] if v.scalar else list(np.ravel(value))
+        if len(values) != v.size:
+            raise ValueError(f"{name}: {len(values)} values for {v.size}")
+        self._set_values(v, [typed(v.type, x) for x in values])
+
+    def _fmi_values(self, params: dict) -> dict:
+        """`{'eta0': [..6], 'k1': 1.5, 'u_s[2]': 3}` -> FMI variable name -> typed value (a list
+        for an FMI 3.0 array), for `apply_start_values` (see the module doc)."""
         out: dict = {}
-        for v in self.md.modelVariables:
-            if v.causality != causality or v.start is None:
-                continue
-            val = _typed(v, v.start)
-            b, i = split_name(v.name)
-            if i:
-                out.setdefault(b, {})[i] = val
-            else:
-                out[v.name] = val
-        return {k: ([v[i] for i in sorted(v)] if isinstance(v, dict) else v) for k, v in out.items()}
-
-    def expand(self, params: dict) -> list[tuple]:
-        """`{'eta0': [..], 'k1': 1.5}` -> `[(variable, value), ...]` for the structured names."""
-        out = []
         for name, value in params.items():
-            names = self.names(name)
-            values = [value] if names == [name] else list(np.ravel(value))
-            if len(values) != len(names):
-                raise ValueError(f"{name}: {len(values)} values for {len(names)} variables")
-            for n, x in zip(names, values):
-                v = self.vars[n]
-                if v.causality not in ("parameter", "input"):
-                    raise ValueError(f"{n} has causality {v.causality}: not settable")
-                out.append((v, x))
+            v, i = self.lookup(name)
+            if v.causality not in ("parameter", "input"):
+                raise ValueError(f"{name} has causality {v.causality}: not settable")
+            try:
+                if i is None:
+                    values = [value] if v.scalar else list(np.ravel(value))
+                    if len(values) != v.size:
+                        raise ValueError(f"{name}: {len(values)} values for {v.size} variables")
+                    values = [typed(v.type, x) for x in values]
+                else:
+                    values = None
+                    x = typed(v.type, value)
+            except (TypeError, ValueError) as exc:
+                raise ValueError(f"{name} = {value!r}: {exc}") from None
+            pos = 0
+            for fv in v.fmi:
+                k = _count(fv)
+                if i is None:
+                    out[fv.name] = values[pos : pos + k] if fv.shape else values[pos]
+                elif pos < i <= pos + k:
+                    if fv.shape:  # an element of an FMI 3.0 array: the array whole
+                        have = out.get(fv.name) or list(v.start[pos : pos + k])
+                        have[i - 1 - pos] = x
+                        out[fv.name] = have
+                    else:
+                        out[fv.name] = x
+                pos += k
         return out
 
-    def _set(self, items):
-        for v, x in items:
-            vr = [v.valueReference]
-            if v.type == "Real":
-                self.fmu.setReal(vr, [float(x)])
-            elif v.type in ("Integer", "Enumeration"):
-                self.fmu.setInteger(vr, [int(x)])
-            elif v.type == "Boolean":
-                self.fmu.setBoolean(vr, [bool(x)])
-            else:
-                self.fmu.setString(vr, [str(x)])
+    def _apply(self, values: dict, settable) -> dict:
+        """fmpy's apply_start_values on the FMU: the values not settable now are returned."""
+        try:
+            return apply_start_values(self.fmu, self.md, values, settable=settable)
+        except FMICallException:
+            raise
+        except Exception as exc:  # fmpy raises Exception for a value it cannot convert
+            raise ValueError(f"{self.md.modelName}: {exc}") from exc
+
+    # -- the stepping loop's calls
+    def port(self, kind: str, block: Block) -> Port:
+        """`kind` ("get_real", "set_real" or "get_bool") of `block`, with the values at
+        `Port.values`. Valid until the next reset or free."""
+        values = ctypes.c_void_p()
+        return Port(self._untyped[self.PORTS[kind]], self._port_args(block, values), values)
 
     # -- life cycle
     def initialize(self, params: dict, start: float, stop: float) -> None:
         """(Reset,) set up the experiment, set the parameters, initialise."""
         if self.state != "instantiated":
             self.reset()
-        items = self.expand(params)
+        values = self._fmi_values(params)
         self.state = "error"  # until exitInitializationMode returns
         try:
-            self.fmu.setupExperiment(startTime=start, stopTime=stop)
-            self._set([(v, x) for v, x in items if settable_in_instantiated(v)])
-            self.fmu.enterInitializationMode()
-            self._set(
-                [
-                    (v, x)
-                    for v, x in items
-                    if not settable_in_instantiated(v) and settable_in_initialization_mode(v)
-                ]
-            )
-            self.fmu.exitInitializationMode()
+            self._initialize(values, start, stop)
         except FMICallException as exc:
             raise CoSimError(f"{self.md.modelName}: {exc} with {params}: {self.last_messages()}") from exc
         self.state = "initialized"
 
+    def _set_in_phases(self, values: dict, enter) -> None:
+        """The values settable when instantiated, `enter()` (enterInitializationMode), the
+        values settable only in initialisation mode; a value settable in neither is an error."""
+        rest = self._apply(values, settable_in_instantiated)
+        enter()
+        left = self._apply(rest, settable_in_initialization_mode)
+        if left:
+            raise ValueError(f"{self.md.modelName}: {sorted(left)} cannot be set before initialisation")
+
     def reset(self) -> None:
-        """fmi2Reset; after a fatal error (reset refused) free and instantiate again."""
+        """Reset; after a fatal error (reset refused) free and instantiate again."""
         self.log.clear()
         try:
             self.fmu.reset()
@@ -301,6 +429,7 @@ class Slave:
             self.free()
             self._instantiate()
         self.state = "instantiated"
+        self._after_reset()
 
     def free(self) -> None:
         if self.fmu is None:
@@ -321,11 +450,18 @@ class Slave:
         return "; ".join(f"[{s}] {cut(m)}" for s, _, m in bad[-n:]) or "(no log messages)"
 
 
-def _typed(v, x):
-    if v.type == "Real":
-        return float(x)
-    if v.type in ("Integer", "Enumeration"):
-        return int(x)
-    if v.type == "Boolean":
-        return x in (True, 1, "true", "1") if isinstance(x, str) else bool(x)
-    return x
+def slave_class(fmi: int | str):
+    """The side of standard `fmi` (2 or 3)."""
+    from .slave2 import Slave2
+    from .slave3 import Slave3
+
+    sides = {2: Slave2, 3: Slave3, "2.0": Slave2, "3.0": Slave3}
+    if fmi not in sides:
+        raise ValueError(f"fmi={fmi!r}: 2 or 3")
+    return sides[fmi]
+
+
+def open_slave(path, instance_name: str, logging_on: bool = False) -> BaseSlave:
+    """The FMU at `path` on the side its model description's fmiVersion names."""
+    version = read_model_description(_extract(Path(path).resolve()), validate=False).fmiVersion
+    return slave_class(version)(path, instance_name, logging_on)

@@ -51,7 +51,7 @@ CREATE TABLE IF NOT EXISTS runs (
 )
 """
 
-CODE_MODULES = ("master", "metrics", "slave", "slave3", "sweep")
+CODE_MODULES = ("master", "metrics", "slave", "slave2", "slave3", "sweep")
 """The modules of this package whose code decides a row (their source is in every key)."""
 
 

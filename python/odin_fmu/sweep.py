@@ -664,6 +664,6 @@ def split_params(items: dict, cs) -> tuple[dict, dict]:
 
 def _has(slave, name) -> bool:
     try:
-        return all(slave.vars[n].causality == "parameter" for n in slave.names(name))
+        return slave.lookup(name)[0].causality == "parameter"
     except KeyError:
         return False

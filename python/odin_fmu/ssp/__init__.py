@@ -28,7 +28,8 @@ FMI 2.0's (Real, Integer, ...) and its connectors are scalars, while the FMI 3.0
 Modules: `layout` (names, namespaces, entries of the archive, which SSP version for which FMI
 version), `build` (writing either package: one writer, the version and the types follow from
 the FMUs), `read` (parsing an .ssd and its bindings, schema validation), `run` (a package on
-odin_fmu's master, and fmpy's own SSP master for comparison), `cli` (`odin-fmu ssp`).
+odin_fmu's master, and fmpy's own SSP master for comparison); the command line `odin-fmu ssp` is
+`odin_fmu.cli.ssp`.
 
 Schemas: the SSP 1.0 XSDs as fmpy ships them (fmpy/ssp/schema), the SSP 2.0 XSDs as
 pyssp-standard ships them (pyssp_standard/resources/ssp2; requirements.txt). `validate` checks

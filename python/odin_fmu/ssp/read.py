@@ -250,7 +250,8 @@ def _dims(connector) -> tuple[int, ...]:
 def element_connections(spec: SystemSpec) -> list[tuple[str, str, str, str]]:
     """The connections element by element: a whole-array connection between two 1-D array
     connectors of one size n becomes n connections `name[i]` (i = 1..n, the FMI 3.0 index
-    and the element names odin_fmu.slave3 gives); scalar connections stay as they are."""
+    and the element names `odin_fmu.slave.Var.element_names` gives); scalar connections stay as
+    they are."""
     out = []
     for se, sc, ee, ec in spec.connections:
         a, b = (
@@ -277,9 +278,9 @@ _SSV_KIND = {
 
 
 def _value(var, typ: str, text: str):
-    """An ssv value as the Python value CoSim sets (Slave._set), checked against the FMU type
-    (the element's type as `Slave` and `Slave3` show it: Real, Integer, ...). SSP 2.0's
-    FloatNN are Real, its IntN and UIntN Integer."""
+    """An ssv value as the Python value CoSim sets (`BaseSlave.initialize`), checked against the
+    kind of value of the FMU's `odin_fmu.slave.Var` (Real, Integer, ..., in either standard).
+    SSP 2.0's FloatNN are Real, its IntN and UIntN Integer."""
     typ = _SSV_KIND.get(typ, typ)
     if typ == "Real":
         if var.type != "Real":

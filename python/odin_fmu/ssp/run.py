@@ -63,18 +63,17 @@ from .read import Component, SystemSpec, _value, element_connections, read
 def cosim_wiring(cs: CoSim, plant: str = PLANT, ctrl: str = CTRL, guidance: str = GUIDANCE) -> set:
     """The connections CoSim's master makes, read off its value-reference tables: the first
     n_meas plant outputs it reads go to `c_meas_vr`, the first n_u controller outputs to
-    `p_u_vr`, and a guidance's outputs to `c_ref_vr` (value references of the Slaves' variables:
-    an FMI 3.0 array's elements have their own, odin_fmu.slave3)."""
-    p_name = {v.valueReference: v.name for v in cs.plant.vars.values()}
-    c_name = {v.valueReference: v.name for v in cs.ctrl.vars.values()}
+    `p_u`, and a guidance's outputs to `c_ref`: the Blocks' values element by element, named
+    `u[j]` for an FMI 3.0 array's element as for FMI 2.0's structured scalar)."""
     out = set()
-    for v, vr in zip(cs.p_meas.vars[: cs.n_meas], cs.c_meas_vr):
-        out.add((plant, v.name, ctrl, c_name[vr]))
-    for v, vr in zip(cs.c_real.vars[: cs.n_u], cs.p_u_vr):
-        out.add((ctrl, v.name, plant, p_name[vr]))
+    pairs = [
+        (plant, cs.p_meas.element_names()[: cs.n_meas], ctrl, cs.c_meas.element_names()),
+        (ctrl, cs.c_real.element_names()[: cs.n_u], plant, cs.p_u.element_names()),
+    ]
     if cs.guidance is not None:
-        for v, vr in zip(cs.g_ref.vars, cs.c_ref_vr):
-            out.add((guidance, v.name, ctrl, c_name[vr]))
+        pairs.append((guidance, cs.g_ref.element_names(), ctrl, cs.c_ref.element_names()))
+    for src, outs, dst, ins in pairs:
+        out.update((src, o, dst, i) for o, i in zip(outs, ins))
     return out
 
 
@@ -140,7 +139,7 @@ def _arguments(spec: SystemSpec, cs: CoSim, plant: str, ctrl: str, guidance: str
 
     def bound(slave, role):
         return {
-            n: _value(slave.vars[n], t, v)
+            n: _value(slave.lookup(n)[0], t, v)
             for n, (t, v) in spec.parameters[role].items()
             if _known(slave, n, role)
         }
@@ -157,8 +156,10 @@ def _arguments(spec: SystemSpec, cs: CoSim, plant: str, ctrl: str, guidance: str
 
 
 def _known(slave, name: str, role: str) -> bool:
-    if name not in slave.vars:
-        raise KeyError(f"parameter {role}.{name}: {slave.md.modelName} has no such variable")
+    try:
+        slave.lookup(name)
+    except KeyError:
+        raise KeyError(f"parameter {role}.{name}: {slave.md.modelName} has no such variable") from None
     return True
 
 
@@ -317,7 +318,7 @@ def fmpy_scheme(
     fmpy's: `time` and a column `<component>.<connector>` per Real input and output."""
     if times not in ("computed", "summed") or start not in ("zero", "outputs"):
         raise ValueError(f"times = {times!r}, start = {start!r}")
-    from ..slave import Slave
+    from ..slave2 import Slave2
 
     spec = _ssp1(ssp or default_ssp(), variant(case))
     summed = fmpy_steps(spec.start, stop, step)
@@ -328,7 +329,7 @@ def fmpy_scheme(
             for n in names:
                 f = Path(d) / f"{n}_{posixpath.basename(spec.components[n].source)}"
                 f.write_bytes(zf.read(spec.components[n].source))
-                slaves[n] = Slave(f, n)  # extracts the FMU right away
+                slaves[n] = Slave2(f, n)  # extracts the FMU right away
         ports = {
             n: {
                 k: [
@@ -339,7 +340,8 @@ def fmpy_scheme(
             for n in names
         }
         vrs = {
-            n: {k: [slaves[n].vars[c].valueReference for c in ports[n][k]] for k in ports[n]} for n in names
+            n: {k: [slaves[n].fmi_variables[c].valueReference for c in ports[n][k]] for k in ports[n]}
+            for n in names
         }
         value = {(n, c): 0.0 for n in names for k in ports[n] for c in ports[n][k]}
         for n in names:

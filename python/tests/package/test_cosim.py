@@ -54,9 +54,9 @@ def test_interface_variables(cosim):
         "k2",
         "method",
     ):
-        assert name in cosim.ctrl.vars, name
+        assert name in cosim.ctrl.variables, name
     for name in ("noise_seed", "noise_enabled", "current_enabled", "fault_enabled"):
-        assert name in cosim.plant.vars, name
+        assert name in cosim.plant.variables, name
 
 
 def test_methods_include_proposed(cosim):
