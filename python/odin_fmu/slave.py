@@ -27,13 +27,15 @@ its unit). A Var knows its value references (FMI 2.0: one per element; FMI 3.0: 
 variable) and its number of values, so a `Block` of Vars is the value-reference array of one
 get/set call and the values' layout in the record: FMI 3.0 arrays stay arrays.
 
-Start values: `apply_start_values` (fmpy.simulation) sets them where it does the job (the
-setter per type, arrays whole, units, the settable filter per phase). It falls short in four
-ways, which `BaseSlave._fmi_values` fills in before calling it: it knows only the FMI
-variables' own names (not FMI 2.0's structured `u` as one name); it sets an FMI 3.0 array whole
-only (an element, `eta0[2]` of an array `eta0`, is merged into the array's start values here);
-it reads Boolean text only as "true"/"false" (here also "1"/"0", as the command line passes);
-and it raises a bare `Exception` for a wrong value, where this raises `ValueError`.
+Start values: `apply_start_values` (fmpy.simulation, 0.3.32) sets them where it does the job
+(the setter per type, an FMI 3.0 array whole, units, the settable filter of each phase). Where
+it falls short, measured on our FMUs, `BaseSlave._fmi_values` works first: it knows only the
+FMI variables' own names and hands any other back unset, without a word (FMI 2.0's `u` as one
+name, or a typo); it hands an FMI 3.0 array's element back unset too (`u[3]` of the array `u`:
+here merged into the array's start values, which is then set whole); it reads Boolean text
+only as "true"/"false" ("1" raises a bare `Exception`; here "1"/"0" as well, as the command
+line passes them); and a wrong count or Boolean raises a bare `Exception` (here a `ValueError`
+naming the variable, before any call).
 """
 
 from __future__ import annotations

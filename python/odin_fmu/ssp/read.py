@@ -162,7 +162,23 @@ def _bindings(zf, ssd: str, element) -> list[tuple[str, str, str]]:
 
 def read(ssp=None, ssd: str = "SystemStructure.ssd") -> SystemSpec:
     """Parse one .ssd of a package (only the flat systems `build` writes: components of FMUs
-    in the archive, no sub-systems, no system connectors, no mappings)."""
+    in the archive, no sub-systems, no system connectors, no mappings).
+
+    Why not `fmpy.ssp.ssd.read_ssd` (fmpy 0.3.32), measured on both packages
+    (python/tests/package/test_ssp_readers.py checks each point, so that a fmpy that reads them
+    shows): of the SSP 1.0 package's SystemStructure.ssd it reads what this reads of the
+    components, the connections and the component ParameterBindings with their .ssv values;
+    but it
+    - opens `SystemStructure.ssd` only: Case2.ssd and Guided.ssd, two of the three variants,
+      cannot be read;
+    - reads a connector's name and kind, not its type (`ssc:Real`, ...) nor its dimensions,
+      which `run` checks against the FMU's variables;
+    - does not read a component's `implementation` nor the `DefaultExperiment` (start, stop
+      and our master annotation's step size);
+    - cannot read the SSP 2.0 package at all: every bound .ssv is validated against SSP 1.0's
+      XSD whatever `validate` says (`version="2.0"` and `ssv:Float64` fail it), and its
+      parameter reader knows only SSP 1.0's value types (no FloatNN, IntN).
+    So this reads the .ssd itself, for either version, with the same names."""
     with zipfile.ZipFile(ssp or default_ssp()) as zf:
         root = ET.fromstring(zf.read(ssd))
         system = root.find("ssd:System", NS)
