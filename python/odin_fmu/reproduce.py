@@ -228,8 +228,9 @@ def run_all(
 
 
 # ------------------------------------------------------------------ options
-def _assignments(items):
-    """`["r5=10", "fault_enabled=false"]` -> `{"r5": 10.0, "fault_enabled": False}`."""
+def assignments(items):
+    """`["r5=10", "fault_enabled=false"]` -> `{"r5": 10.0, "fault_enabled": False}` (the
+    `--set` / `--plant-set` values of a reproduction, typed)."""
     out = {}
     for it in items:
         name, _, text = it.partition("=")

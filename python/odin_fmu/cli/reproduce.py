@@ -20,7 +20,7 @@ from .. import reproduce as library
 from ..figures import fig_compare, fig_errors, fig_thrust
 from ..master import METHODS, CoSim
 from ..report import write_report
-from ..reproduce import PRESETS, _assignments, file_preset, preset_exits, run_all
+from ..reproduce import PRESETS, assignments, file_preset, preset_exits, run_all
 from ..tables import aggregate, markdown, ratio_rows, summary_rows, write_csv
 
 
@@ -93,7 +93,7 @@ def add_arguments(ap: argparse.ArgumentParser) -> argparse.ArgumentParser:
 
 def run(a: argparse.Namespace) -> int:
     """`odin-fmu reproduce` with parsed options."""
-    user_ctrl, user_plant = _assignments(a.set), _assignments(a.plant_set)
+    user_ctrl, user_plant = assignments(a.set), assignments(a.plant_set)
     ctrl_set, plant_set = dict(user_ctrl), dict(user_plant)
     preset = PRESETS.get(a.preset) if a.preset else None
     if a.preset and preset is None:

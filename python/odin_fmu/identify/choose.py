@@ -143,13 +143,13 @@ def candidate_violations(args: dict) -> list[str]:
     import ast
 
     from .. import presets
-    from ..reproduce import _assignments
+    from ..reproduce import assignments
 
     plant, ctrl = {}, {}
     name = args.get("preset")
     if name and name != "None":
         p = presets.load(name)
         plant, ctrl = dict(p.plant), dict(p.ctrl)
-    plant.update(_assignments(ast.literal_eval(args.get("plant_set", "[]"))))
-    ctrl.update(_assignments(ast.literal_eval(args.get("set", "[]"))))
+    plant.update(assignments(ast.literal_eval(args.get("plant_set", "[]"))))
+    ctrl.update(assignments(ast.literal_eval(args.get("set", "[]"))))
     return settings.preset_violations(plant, ctrl)
