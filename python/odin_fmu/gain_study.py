@@ -42,7 +42,7 @@ import numpy as np
 
 from . import metrics, paths, sweep
 from .figures import pyplot
-from .slave2 import Slave2
+from .slave import open_slave
 
 R5 = (1, 3, 10, 20, 40, 58.09, 80, 120)
 R6 = (10, 100, 300, 700, 1000, 1500, 2500, 4000)
@@ -62,7 +62,7 @@ SNAP = 0.005
 def default_gains(ctrl_fmu=None) -> tuple[float, float]:
     """(r5, r6) the controller FMU starts with (58.09, 10 unless changed)."""
     try:
-        s = Slave2(ctrl_fmu or paths.fmu_paths()[1], "controller")
+        s = open_slave(ctrl_fmu or paths.fmu_paths()[1], "controller")
         try:
             sv = s.start_values()
             return float(sv["r5"]), float(sv["r6"])
