@@ -24,26 +24,50 @@
 //! `J` is block-diagonal, and `J J^T` depends only on the held attitude: for the translational
 //! block `R_zyx R_zyx^T = I` (a rotation), so the solve is a division per axis (in `R`'s frame
 //! each axis is its own 2x2 skew pair); for the rotational block `T_zyx T_zyx^T` is formed once
-//! per communication step ([`super::law::Held`]) and the 3x3 system solved by `L D L^T`.
+//! per communication step ([`super::law_api::Held`]) and the 3x3 system solved by `L D L^T`.
 use crate::marine::{Matrix3, Vector3, Vector6};
 
-/// `(A_dot, B_dot)` over a step `h`. `r`, `t`: the blocks `R_zyx`, `T_zyx` of `J`, `t_tt`:
-/// `T_zyx T_zyx^T`. `f_a`, `f_b`: the explicit parts without the `G` terms (`f_b` with
-/// `M^-1 q_tau` as computed, which holds `-G^T A` when `skew` is true).
-#[allow(clippy::too_many_arguments)]
-pub fn rates(
-    r: &Matrix3,
-    t: &Matrix3,
-    t_tt: &Matrix3,
-    r2: &Vector6,
-    a: &Vector6,
-    b: &Vector6,
-    q_ac: &Vector6,
-    f_a: &Vector6,
-    f_b: &Vector6,
-    skew: bool,
-    h: f64,
-) -> (Vector6, Vector6) {
+/// What one step of the compensators' rates needs.
+#[derive(Clone, Copy, Debug)]
+pub struct Step<'a> {
+    /// The block `R_zyx` of `J`.
+    pub r: &'a Matrix3,
+    /// The block `T_zyx` of `J`.
+    pub t: &'a Matrix3,
+    /// `T_zyx T_zyx^T`.
+    pub t_tt: &'a Matrix3,
+    /// `r2` of Eq. 11 per axis (`G = diag(r2) J`).
+    pub r2: &'a Vector6,
+    /// The compensators `A`, `B`.
+    pub a: &'a Vector6,
+    pub b: &'a Vector6,
+    /// `q_ac = alpha_f - alpha`.
+    pub q_ac: &'a Vector6,
+    /// The explicit parts without the `G` terms (`f_b` with `M^-1 q_tau` as computed, which
+    /// holds `-G^T A` when `skew` is true).
+    pub f_a: &'a Vector6,
+    pub f_b: &'a Vector6,
+    /// `q_tau` holds `-G^T A`: the skew pair is taken by the trapezoidal rule.
+    pub skew: bool,
+    /// The step, s.
+    pub h: f64,
+}
+
+/// `(A_dot, B_dot)` over the step `s.h`.
+pub fn rates(s: &Step) -> (Vector6, Vector6) {
+    let Step {
+        r,
+        t,
+        t_tt,
+        r2,
+        a,
+        b,
+        q_ac,
+        f_a,
+        f_b,
+        skew,
+        h,
+    } = *s;
     let (mut a_dot, mut b_dot) = (Vector6::zeros(), Vector6::zeros());
     for (k, j) in [(0, r), (3, t)] {
         let part = |v: &Vector6| Vector3::new(v[k], v[k + 1], v[k + 2]);
@@ -120,10 +144,10 @@ mod tests {
     ) -> (Vector6, Vector6) {
         let r: Matrix3 = j.fixed_view::<3, 3>(0, 0).into();
         let t: Matrix3 = j.fixed_view::<3, 3>(3, 3).into();
-        rates(
-            &r,
-            &t,
-            &(t * t.transpose()),
+        rates(&Step {
+            r: &r,
+            t: &t,
+            t_tt: &(t * t.transpose()),
             r2,
             a,
             b,
@@ -132,7 +156,7 @@ mod tests {
             f_b,
             skew,
             h,
-        )
+        })
     }
 
     #[test]

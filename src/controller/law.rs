@@ -25,14 +25,16 @@
 //! difference over the inner step would divide each new measurement's noise by 1 ms instead of
 //! the sample time and hold that spike in `u` for the whole communication step.
 //!
-//! The engine runs one [`Law`] per [`Method`], each in its own file: [`super::proposed`] (the
-//! equations above; methods 1 and 4), and the reconstructed comparison methods [`super::r28`]
+//! The engine runs one [`Law`] per [`Method`], each in its own file and each seeing the engine
+//! only through the leaf [`super::law_api`] (the held inputs, a [`Context`] of the shared pieces,
+//! the evaluation): [`super::proposed`] (the equations above, Eq. 21 in
+//! [`super::proposed::eq21`]; methods 1 and 4), and the reconstructed comparison methods [`super::r28`]
 //! (2) and [`super::r31`] (3), which bring their own transformations and laws on the same
 //! pieces as the proposed method: the inputs' [`Held`] quantities (nominal model `F`, `M`,
 //! `J`), the observer (R31; R28 adapts instead), the thrust feedback switch and the allocation
 //! `u = E+ tau_ac`, with `tau_ac = tau_c` (no filters, no compensators). R28's `alpha_dot` is
 //! the same secant over the sample time as the bypassed first filter's.
-use super::command_filter::FilterRates;
+use super::law_api::{Context, Eval, Held, Law};
 use super::method::Method;
 use super::observer::{Observer, ObserverGains};
 use super::params::ControllerParams;
@@ -41,91 +43,15 @@ use super::proposed::Proposed;
 use super::r28::DeadBand;
 use super::r31::Shrink;
 use super::reference::{Reference, tracking_error};
+use super::snapshot::ControllerSnapshot;
 pub use super::state::{ControllerState, Outputs};
 use super::thrust::ThrusterModel;
 use super::transform::{Transformation, offset};
 use super::zeta::Zeta;
 use crate::marine::kinematics::blockdiag;
 use crate::marine::odin::{OdinModel, OdinParams};
-use crate::marine::{Attitude, Matrix3, Matrix6, Vector3, Vector6, jacobian_inverse};
-use crate::num::first_non_finite;
+use crate::marine::{Attitude, Matrix6, Vector6, jacobian_inverse};
 use serde::{Deserialize, Serialize};
-
-/// The inputs held over a communication step and what depends only on them.
-#[derive(Clone, Debug)]
-pub(super) struct Held {
-    pub(super) eta: Vector6,
-    pub(super) nu: Vector6,
-    /// The blocks `R_zyx`, `T_zyx` of `J(eta) = blockdiag(R_zyx, T_zyx)` (Fossen Eq. 2.53) and
-    /// `T_zyx^-1` (`J^-1 = blockdiag(R_zyx^T, T_zyx^-1)`), from one set of the attitude's sines
-    /// and cosines, for the products with `J`.
-    pub(super) r: Matrix3,
-    pub(super) t: Matrix3,
-    t_inv: Matrix3,
-    /// `T_zyx T_zyx^T`, for the compensators' implicit step ([`super::compensators`]).
-    pub(super) t_tt: Matrix3,
-    /// The nominal model's `F(eta, nu)` and `M^-1 F`.
-    pub(super) f: Vector6,
-    pub(super) m_inv_f: Vector6,
-    /// R31 only (else zero): `eta_dot = J nu` and `d/dt J^-1` along it.
-    pub(super) eta_dot: Vector6,
-    pub(super) j_inv_dot: Matrix6,
-    /// The reference over the step: the paper's, or the held inputs (`reference` 2).
-    pub(super) reference: Reference,
-}
-
-impl Held {
-    /// `J^-1 v = [R_zyx^T v1; T_zyx^-1 v2]`: the 6x6 product's sums without its zero blocks.
-    #[inline]
-    pub(super) fn j_inv_mul(&self, v: &Vector6) -> Vector6 {
-        let (v1, v2) = (v.fixed_rows::<3>(0), v.fixed_rows::<3>(3));
-        join(&self.r.tr_mul(&v1), &(self.t_inv * v2))
-    }
-
-    /// `J^T v = [R_zyx^T v1; T_zyx^T v2]`, likewise.
-    #[inline]
-    pub(super) fn j_tr_mul(&self, v: &Vector6) -> Vector6 {
-        let (v1, v2) = (v.fixed_rows::<3>(0), v.fixed_rows::<3>(3));
-        join(&self.r.tr_mul(&v1), &self.t.tr_mul(&v2))
-    }
-}
-
-/// `[a; b]`.
-#[inline]
-fn join(a: &Vector3, b: &Vector3) -> Vector6 {
-    Vector6::new(a.x, a.y, a.z, b.x, b.y, b.z)
-}
-
-/// One evaluation of the law at one instant, with the states' rates over a step `h`.
-#[derive(Clone, Debug)]
-pub(super) struct Eval {
-    pub(super) eta_d: Vector6,
-    pub(super) e: Vector6,
-    pub(super) rho: f64,
-    /// The transformed error the law drives (`sigma_r`, R28's `s`, R31's `z`).
-    pub(super) sigma_r: Vector6,
-    /// The first axis outside the funnel.
-    pub(super) outside: Option<usize>,
-    pub(super) alpha: Vector6,
-    pub(super) tau_c: Vector6,
-    pub(super) tau_ac: Vector6,
-    /// The first filter's rates; bypassed, `x_dot` is the secant `alpha_f_dot`.
-    pub(super) f1: FilterRates,
-    /// The second filter's rates.
-    pub(super) f2: FilterRates,
-    pub(super) a_dot: Vector6,
-    pub(super) b_dot: Vector6,
-    /// The observer's model rate `M^-1 (tau_s - F)`.
-    pub(super) obs_rate: Vector6,
-    /// R28's `theta_hat_dot` (zero for the other methods).
-    pub(super) adapt_rate: Vector6,
-}
-
-/// One control law: its evaluation at one instant on the engine's shared pieces (nominal
-/// model, funnel, secant, thrust model), with the states' rates over a step `h`.
-pub(super) trait Law {
-    fn eval(&self, c: &Controller, st: &ControllerState, t: f64, held: &Held, h: f64) -> Eval;
-}
 
 /// The region-tracking controller. Serialises (through [`ControllerSnapshot`]) bit for bit.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -169,17 +95,6 @@ struct Evaluated {
 /// The bits of the time, the step of the rates, the measurements and the reference inputs.
 type Key = [u64; 32];
 
-/// The serialised form of a [`Controller`]: parameters and state; the rest is rebuilt.
-#[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct ControllerSnapshot {
-    /// Gains.
-    pub params: ControllerParams,
-    /// Nominal model parameters.
-    pub nominal: OdinParams,
-    /// States.
-    pub state: ControllerState,
-}
-
 impl TryFrom<ControllerSnapshot> for Controller {
     type Error = String;
     fn try_from(s: ControllerSnapshot) -> Result<Self, String> {
@@ -197,10 +112,6 @@ impl From<Controller> for ControllerSnapshot {
             state: c.state,
         }
     }
-}
-
-fn finite(v: &[f64]) -> bool {
-    v.iter().all(|x| x.is_finite())
 }
 
 impl Controller {
@@ -379,34 +290,8 @@ impl Controller {
         eta_meas: &Vector6,
         nu_meas: &Vector6,
     ) -> Result<Option<String>, String> {
-        if !(t.is_finite() && h.is_finite() && h > 0.0) {
-            return Err(format!(
-                "do_step: t = {t:e}, h = {h:e}: need finite t and h > 0"
-            ));
-        }
-        // The fast test on every step; the element is named only when one fails.
-        if !(finite(eta_meas.as_slice()) && finite(nu_meas.as_slice())) {
-            let inputs = [
-                ("eta_meas", eta_meas.as_slice()),
-                ("nu_meas", nu_meas.as_slice()),
-            ];
-            let (name, x) = first_non_finite(&inputs).unwrap_or_default();
-            return Err(format!(
-                "do_step at t = {t:e}: input {name} = {x:e} is not finite"
-            ));
-        }
-        if self.params.reference == 2 && !self.external.iter().all(|x| finite(x.as_slice())) {
-            let [pos, vel, acc] = &self.external;
-            let reference = [
-                ("eta_d_in", pos.as_slice()),
-                ("eta_d_dot_in", vel.as_slice()),
-                ("eta_d_ddot_in", acc.as_slice()),
-            ];
-            let (name, x) = first_non_finite(&reference).unwrap_or_default();
-            return Err(format!(
-                "do_step at t = {t:e}: reference input {name} = {x:e} is not finite"
-            ));
-        }
+        let reference = (self.params.reference == 2).then_some(&self.external);
+        super::inputs::check(t, h, eta_meas, nu_meas, reference)?;
         let hi = self.params.inner_step;
         crate::integrator::check_span(
             "a communication step",
@@ -529,90 +414,36 @@ impl Controller {
         st.filter1.x = alpha.into();
         st.alpha_prev = alpha.into();
         let tau_c = self.eval(&st, t, held, self.params.inner_step).tau_c;
-        st.filter2.x = self.filter2_input(&tau_c).into();
+        st.filter2.x = self.context().filter2_input(&tau_c).into();
         st
+    }
+
+    /// The pieces the laws share, borrowed for one evaluation.
+    #[inline]
+    pub(super) fn context(&self) -> Context<'_> {
+        Context {
+            params: &self.params,
+            model: &self.model,
+            ppf: &self.ppf,
+            tr: &self.tr,
+            zeta: &self.zeta,
+            thrusters: &self.thrusters,
+            filter1: self.filter1_active(),
+            filter2: self.filter2_active(),
+            observer: self.observer_active(),
+            compensators: self.compensators_active(),
+        }
     }
 
     /// The law at `t` for state `st`, with the rates of one step of size `h`: the method's
     /// [`Law`] on the engine's pieces.
     pub(super) fn eval(&self, st: &ControllerState, t: f64, held: &Held, h: f64) -> Eval {
+        let cx = self.context();
         match self.method {
-            Method::Proposed | Method::Unfiltered => Proposed.eval(self, st, t, held, h),
-            Method::R28 => self.dead_band.eval(self, st, t, held, h),
-            Method::R31 => self.shrink.eval(self, st, t, held, h),
+            Method::Proposed | Method::Unfiltered => Proposed.eval(&cx, st, t, held, h),
+            Method::R28 => self.dead_band.eval(&cx, st, t, held, h),
+            Method::R31 => self.shrink.eval(&cx, st, t, held, h),
         }
-    }
-
-    /// `(alpha(t) - alpha(t_prev)) / (t - t_prev)`, the difference over the sample time from the
-    /// value kept at the previous communication point (0 at the first point).
-    pub(super) fn secant(&self, st: &ControllerState, t: f64, alpha: &Vector6) -> Vector6 {
-        let dt = t - st.t_prev;
-        if dt > 0.5 * self.params.inner_step {
-            (alpha - Vector6::from(st.alpha_prev)) / dt
-        } else {
-            Vector6::zeros()
-        }
-    }
-
-    /// The unfiltered tail shared by R28 and R31: `tau_ac = tau_c`, and the observer's model
-    /// rate `M^-1 (tau_s - F)` with `tau_s` what the plant is taken to receive.
-    pub(super) fn unfiltered(&self, tau_c: &Vector6, held: &Held) -> (Vector6, Vector6) {
-        let p = &self.params;
-        let tau_s = if p.thrust_feedback {
-            self.thrusters.delivered(tau_c, p.feedback_dead_zone)
-        } else {
-            *tau_c
-        };
-        (*tau_c, self.model.m_inv_mul.mul(&tau_s) - held.m_inv_f)
-    }
-
-    /// The comparison methods' result from their law's pieces (no filters, no compensators).
-    #[allow(clippy::too_many_arguments)]
-    pub(super) fn comparison_eval(
-        &self,
-        t: f64,
-        held: &Held,
-        e: Vector6,
-        rho: f64,
-        transformed: Vector6,
-        outside: Option<usize>,
-        alpha: Vector6,
-        tau_c: Vector6,
-        adapt_rate: Vector6,
-    ) -> Eval {
-        let (tau_ac, obs_rate) = self.unfiltered(&tau_c, held);
-        let zero = Vector6::zeros();
-        Eval {
-            eta_d: held.reference.at(t).0,
-            e,
-            rho,
-            sigma_r: transformed,
-            outside,
-            alpha,
-            tau_c,
-            tau_ac,
-            f1: FilterRates::zero(),
-            f2: FilterRates::zero(),
-            a_dot: zero,
-            b_dot: zero,
-            obs_rate,
-            adapt_rate,
-        }
-    }
-
-    /// The second filter's input: `tau_c`, or its achievable part (Farrell's magnitude limit).
-    pub(super) fn filter2_input(&self, tau_c: &Vector6) -> Vector6 {
-        if self.params.filter2_magnitude_limit {
-            self.thrusters.achievable(tau_c)
-        } else {
-            *tau_c
-        }
-    }
-
-    /// `q_tau` is formed from `tau_c` (not identically zero): it then holds `-J^T (r2 A)`.
-    pub(super) fn q_tau_formed(&self) -> bool {
-        let p = &self.params;
-        self.filter2_active() || p.filter2_magnitude_limit || p.thrust_feedback
     }
 
     /// Applies one step's rates to `st`.
@@ -640,41 +471,28 @@ impl Controller {
 
 #[cfg(test)]
 impl Controller {
-    /// The parts of `tau_c` at `t` (diagnostics): `M(-J^T r2 z1)`, `-M k_tau zeta(z2)`,
-    /// `-M k2 sigma2`, `M alpha_f_dot`, `F`, `-d_hat`.
+    /// The parts of the proposed law's `tau_c` at `t` (diagnostics; methods 1 and 4), from
+    /// [`super::proposed::eq21`]: `M(-J^T r2 z1)`, `-M k_tau zeta(z2)`, `-M k2 sigma2`,
+    /// `M alpha_f_dot`, `F`, `-d_hat`.
     pub fn tau_terms(&self, t: f64, eta: &Vector6, nu: &Vector6) -> [Vector6; 6] {
         let held = self.held(t, eta, nu);
-        let st = &self.state;
-        let p = &self.params;
-        let ev = self.eval(st, t, &held, p.inner_step);
-        let (eta_d, _) = held.reference.at(t);
-        let e = tracking_error(&held.eta, &eta_d);
-        let (rho, rho_dot) = self.ppf.eval(t);
-        let mut r2 = Vector6::zeros();
-        let mut sigma_r = Vector6::zeros();
-        for i in 0..6 {
-            let x = self.tr.apply(e[i], st.c[i], rho, rho_dot);
-            r2[i] = x.r2;
-            sigma_r[i] = x.sigma_r;
-        }
-        let z1 = sigma_r - Vector6::from(st.comp_a);
-        let alpha_f = if self.filter1_active() {
-            st.filter1.output()
-        } else {
-            ev.alpha
-        };
-        let sigma2 = held.nu - alpha_f;
+        let (_, q) = Proposed.eval_with_terms(
+            &self.context(),
+            &self.state,
+            t,
+            &held,
+            self.params.inner_step,
+        );
         let m = &self.model.m;
-        let t1 = m * -(held.j_tr_mul(&r2.component_mul(&z1)));
-        let t2 = m * (-p.k_tau * self.zeta.eval6(&(sigma2 - Vector6::from(st.comp_b))));
-        let t3 = m * (-p.k2 * sigma2);
-        let t4 = m * ev.f1.x_dot;
-        let t6 = if p.observer_enabled {
-            -(m * Vector6::from(st.observer.s1))
-        } else {
-            Vector6::zeros()
-        };
-        [t1, t2, t3, t4, held.f, t6]
+        let d_hat = q.s1.map_or(Vector6::zeros(), |s1| -(m * s1));
+        [
+            m * q.coupling,
+            m * -q.robust,
+            m * -q.damping,
+            m * q.feedforward,
+            held.f,
+            d_hat,
+        ]
     }
 }
 

@@ -1,5 +1,6 @@
 //! Tests of [`super::Controller`]: seeding, consistency, the funnel flag, snapshots, switches.
 use super::super::reference::eta_d;
+use super::super::snapshot::ControllerSnapshot;
 use super::*;
 use crate::marine::jacobian;
 use approx::assert_relative_eq;

@@ -27,7 +27,7 @@
 //! law (R28.8) instead of the proposed method's observer; `omega_a = adapt_omega` (default
 //! `k2/2`, the loop `z2_dot = -k2 z2 + theta_tilde`, `theta_tilde_dot = -gamma z2` critically
 //! damped) and `sigma_a = adapt_sigma` (default 0.01 s) are its only new gains.
-use super::law::{Controller, Eval, Held, Law};
+use super::law_api::{Comparison, Context, Eval, Held, Law};
 use super::reference::tracking_error;
 use super::state::ControllerState;
 use super::transform::THETA_MAX;
@@ -98,8 +98,8 @@ impl DeadBand {
 impl Law for DeadBand {
     /// R28's law (Eqs. R28.1-R28.9): dead-band error of `artanh(e/rho)`,
     /// adaptive backstepping, `alpha_dot` by the secant over the sample time, unfiltered.
-    fn eval(&self, c: &Controller, st: &ControllerState, t: f64, held: &Held, _h: f64) -> Eval {
-        let p = &c.params;
+    fn eval(&self, c: &Context, st: &ControllerState, t: f64, held: &Held, _h: f64) -> Eval {
+        let p = c.params;
         let (eta_d, eta_d_dot) = held.reference.at(t);
         let e = tracking_error(&held.eta, &eta_d);
         let (rho, rho_dot) = c.ppf.eval(t);
@@ -126,7 +126,19 @@ impl Law for DeadBand {
             .mul(&(-(held.j_tr_mul(&gs)) - p.k2 * z2 + alpha_dot - theta))
             + held.f;
         let adapt_rate = (p.adapt_omega * p.adapt_omega) * (z2 - p.adapt_sigma * theta);
-        c.comparison_eval(t, held, e, rho, s, outside, alpha, tau_c, adapt_rate)
+        c.comparison(
+            t,
+            held,
+            Comparison {
+                e,
+                rho,
+                transformed: s,
+                outside,
+                alpha,
+                tau_c,
+                adapt_rate,
+            },
+        )
     }
 }
 

@@ -29,7 +29,7 @@
 //! `1e-4 s`, not a difference of measurements). `F`, `d_hat` (the disturbance observer) and
 //! `E+` are the proposed method's. `k1`, `k2` are the case's values.
 
-use super::law::{Controller, Eval, Held, Law};
+use super::law_api::{Comparison, Context, Eval, Held, Law};
 use super::reference::tracking_error;
 use super::state::ControllerState;
 use crate::marine::Vector6;
@@ -125,8 +125,8 @@ impl Shrink {
 impl Law for Shrink {
     /// R31's law (Eqs. R31.1-R31.9): shrinking transformation zero in
     /// the band, time-varying log barrier, backstepping with the analytic `alpha_dot`, observer.
-    fn eval(&self, c: &Controller, st: &ControllerState, t: f64, held: &Held, _h: f64) -> Eval {
-        let p = &c.params;
+    fn eval(&self, c: &Context, st: &ControllerState, t: f64, held: &Held, _h: f64) -> Eval {
+        let p = c.params;
         let (eta_d, eta_d_dot) = held.reference.at(t);
         let e = tracking_error(&held.eta, &eta_d);
         let (rho, rho_dot) = c.ppf.eval(t);
@@ -156,11 +156,23 @@ impl Law for Shrink {
         let z2 = held.nu - alpha;
         // (R31.8).
         let mut inner = -(held.j_tr_mul(&beta)) - p.k2 * z2 + alpha_dot;
-        if c.observer_active() {
+        if c.observer {
             inner -= Vector6::from(st.observer.s1);
         }
         let tau_c = c.model.m_mul.mul(&inner) + held.f;
-        c.comparison_eval(t, held, e, rho, z, outside, alpha, tau_c, Vector6::zeros())
+        c.comparison(
+            t,
+            held,
+            Comparison {
+                e,
+                rho,
+                transformed: z,
+                outside,
+                alpha,
+                tau_c,
+                adapt_rate: Vector6::zeros(),
+            },
+        )
     }
 }
 
