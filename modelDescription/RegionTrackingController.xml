@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RegionTrackingController" guid="{bb670f16-1150-88bf-db88-6d0410063398}" description="Command-filter-based region-tracking control for the ODIN AUV (J. Mar. Sci. Eng. 2023), with comparison methods" author="odin-fmu" version="0.1.0" copyright="Copyright (c) 2026 the odin-fmu authors" license="MIT" generationTool="odin-fmu fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RegionTrackingController" guid="{76ee3e35-e154-51a1-ac9f-1e6bce9c93f4}" description="Command-filter-based region-tracking control for the ODIN AUV (J. Mar. Sci. Eng. 2023), with comparison methods" author="odin-fmu" version="0.1.0" copyright="Copyright (c) 2026 the odin-fmu authors" license="MIT" generationTool="odin-fmu fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RegionTrackingController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -436,203 +436,219 @@
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="eta_d_in[1]" valueReference="92" description="Reference pose from a guidance block, used with reference = 2 (m, rad)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="observer_form" valueReference="92" description="Disturbance observer (substitutes for ref. 48): 0 Levant's differentiator (default); 1 first-order filter of the model residual (Chen et al. 2000); 2 fixed-time uniform robust exact differentiator (Cruz-Zavala et al. 2011); 3 sliding-mode observer with a filtered equivalent injection (Utkin et al. 1999)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="3" start="0"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="eta_d_in[2]" valueReference="93" description="Reference pose from a guidance block, used with reference = 2 (m, rad)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="observer_K" valueReference="93" description="Observer forms 1 and 3: bandwidth of the residual's filter (default 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" start="2.0"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="eta_d_in[3]" valueReference="94" description="Reference pose from a guidance block, used with reference = 2 (m, rad)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="observer_mu" valueReference="94" description="Observer form 2: gain of the degree-3/2 terms, s/m on the translational axes and s/rad on the rotational (default 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.0"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="eta_d_in[4]" valueReference="95" description="Reference pose from a guidance block, used with reference = 2 (m, rad)" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="observer_ks" valueReference="95" description="Observer form 3: sign gain, m/s2 on the translational axes and rad/s2 on the rotational, above the largest |M^-1 d| (default 5)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="5.0"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="eta_d_in[5]" valueReference="96" description="Reference pose from a guidance block, used with reference = 2 (m, rad)" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="eta_d_in[1]" valueReference="96" description="Reference pose from a guidance block, used with reference = 2 (m, rad)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="eta_d_in[6]" valueReference="97" description="Reference pose from a guidance block, used with reference = 2 (m, rad)" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="eta_d_in[2]" valueReference="97" description="Reference pose from a guidance block, used with reference = 2 (m, rad)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="eta_d_dot_in[1]" valueReference="98" description="Its time derivative (m/s, rad/s), reference = 2" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="eta_d_in[3]" valueReference="98" description="Reference pose from a guidance block, used with reference = 2 (m, rad)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="eta_d_dot_in[2]" valueReference="99" description="Its time derivative (m/s, rad/s), reference = 2" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="eta_d_in[4]" valueReference="99" description="Reference pose from a guidance block, used with reference = 2 (m, rad)" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="eta_d_dot_in[3]" valueReference="100" description="Its time derivative (m/s, rad/s), reference = 2" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="eta_d_in[5]" valueReference="100" description="Reference pose from a guidance block, used with reference = 2 (m, rad)" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="eta_d_dot_in[4]" valueReference="101" description="Its time derivative (m/s, rad/s), reference = 2" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="eta_d_in[6]" valueReference="101" description="Reference pose from a guidance block, used with reference = 2 (m, rad)" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="eta_d_dot_in[5]" valueReference="102" description="Its time derivative (m/s, rad/s), reference = 2" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="eta_d_dot_in[1]" valueReference="102" description="Its time derivative (m/s, rad/s), reference = 2" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="eta_d_dot_in[6]" valueReference="103" description="Its time derivative (m/s, rad/s), reference = 2" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="eta_d_dot_in[2]" valueReference="103" description="Its time derivative (m/s, rad/s), reference = 2" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="eta_d_ddot_in[1]" valueReference="104" description="Its second time derivative (m/s2, rad/s2), reference = 2" causality="input" variability="continuous">
-      <Real unit="m/s2" start="0.0"/>
+    <ScalarVariable name="eta_d_dot_in[3]" valueReference="104" description="Its time derivative (m/s, rad/s), reference = 2" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="eta_d_ddot_in[2]" valueReference="105" description="Its second time derivative (m/s2, rad/s2), reference = 2" causality="input" variability="continuous">
-      <Real unit="m/s2" start="0.0"/>
+    <ScalarVariable name="eta_d_dot_in[4]" valueReference="105" description="Its time derivative (m/s, rad/s), reference = 2" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="eta_d_ddot_in[3]" valueReference="106" description="Its second time derivative (m/s2, rad/s2), reference = 2" causality="input" variability="continuous">
-      <Real unit="m/s2" start="0.0"/>
+    <ScalarVariable name="eta_d_dot_in[5]" valueReference="106" description="Its time derivative (m/s, rad/s), reference = 2" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="eta_d_ddot_in[4]" valueReference="107" description="Its second time derivative (m/s2, rad/s2), reference = 2" causality="input" variability="continuous">
-      <Real unit="rad/s2" start="0.0"/>
+    <ScalarVariable name="eta_d_dot_in[6]" valueReference="107" description="Its time derivative (m/s, rad/s), reference = 2" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="eta_d_ddot_in[5]" valueReference="108" description="Its second time derivative (m/s2, rad/s2), reference = 2" causality="input" variability="continuous">
-      <Real unit="rad/s2" start="0.0"/>
+    <ScalarVariable name="eta_d_ddot_in[1]" valueReference="108" description="Its second time derivative (m/s2, rad/s2), reference = 2" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="eta_d_ddot_in[6]" valueReference="109" description="Its second time derivative (m/s2, rad/s2), reference = 2" causality="input" variability="continuous">
-      <Real unit="rad/s2" start="0.0"/>
+    <ScalarVariable name="eta_d_ddot_in[2]" valueReference="109" description="Its second time derivative (m/s2, rad/s2), reference = 2" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="m" valueReference="110" description="Mass (S1 substitute: often quoted ODIN mass)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="125.0"/>
+    <ScalarVariable name="eta_d_ddot_in[3]" valueReference="110" description="Its second time derivative (m/s2, rad/s2), reference = 2" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="g" valueReference="111" description="Gravity" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" start="9.81"/>
+    <ScalarVariable name="eta_d_ddot_in[4]" valueReference="111" description="Its second time derivative (m/s2, rad/s2), reference = 2" causality="input" variability="continuous">
+      <Real unit="rad/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="B" valueReference="112" description="Buoyancy (S1: neutral, = m g)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="1226.25"/>
+    <ScalarVariable name="eta_d_ddot_in[5]" valueReference="112" description="Its second time derivative (m/s2, rad/s2), reference = 2" causality="input" variability="continuous">
+      <Real unit="rad/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="x_g" valueReference="113" description="Centre of gravity x in body frame (S1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="eta_d_ddot_in[6]" valueReference="113" description="Its second time derivative (m/s2, rad/s2), reference = 2" causality="input" variability="continuous">
+      <Real unit="rad/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="y_g" valueReference="114" description="Centre of gravity y (S1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="m" valueReference="114" description="Mass (S1 substitute: often quoted ODIN mass)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="125.0"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="z_g" valueReference="115" description="Centre of gravity z (S1: bottom-heavy)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.05"/>
+    <ScalarVariable name="g" valueReference="115" description="Gravity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="9.81"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="x_b" valueReference="116" description="Centre of buoyancy x (S1: origin at CB)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="B" valueReference="116" description="Buoyancy (S1: neutral, = m g)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="1226.25"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="y_b" valueReference="117" description="Centre of buoyancy y (S1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x_g" valueReference="117" description="Centre of gravity x in body frame (S1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="z_b" valueReference="118" description="Centre of buoyancy z (S1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="y_g" valueReference="118" description="Centre of gravity y (S1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="I_x" valueReference="119" description="Moment of inertia about CG (S1: between solid sphere and shell)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="5.0"/>
+    <ScalarVariable name="z_g" valueReference="119" description="Centre of gravity z (S1: bottom-heavy)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.05"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="I_y" valueReference="120" description="Moment of inertia about CG (S1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="5.0"/>
+    <ScalarVariable name="x_b" valueReference="120" description="Centre of buoyancy x (S1: origin at CB)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="I_z" valueReference="121" description="Moment of inertia about CG (S1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="5.0"/>
+    <ScalarVariable name="y_b" valueReference="121" description="Centre of buoyancy y (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 123 -->
-    <ScalarVariable name="X_udot" valueReference="122" description="Added mass (S1: sphere, half the displaced mass)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="-62.5"/>
+    <ScalarVariable name="z_b" valueReference="122" description="Centre of buoyancy z (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 124 -->
-    <ScalarVariable name="Y_vdot" valueReference="123" description="Added mass (S1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="-62.5"/>
+    <ScalarVariable name="I_x" valueReference="123" description="Moment of inertia about CG (S1: between solid sphere and shell)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="5.0"/>
     </ScalarVariable>
     <!-- index 125 -->
-    <ScalarVariable name="Z_wdot" valueReference="124" description="Added mass (S1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="-62.5"/>
+    <ScalarVariable name="I_y" valueReference="124" description="Moment of inertia about CG (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="5.0"/>
     </ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="K_pdot" valueReference="125" description="Added inertia (S1: ideal sphere, 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0.0"/>
+    <ScalarVariable name="I_z" valueReference="125" description="Moment of inertia about CG (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="5.0"/>
     </ScalarVariable>
     <!-- index 127 -->
-    <ScalarVariable name="M_qdot" valueReference="126" description="Added inertia (S1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0.0"/>
+    <ScalarVariable name="X_udot" valueReference="126" description="Added mass (S1: sphere, half the displaced mass)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="-62.5"/>
     </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="N_rdot" valueReference="127" description="Added inertia (S1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0.0"/>
+    <ScalarVariable name="Y_vdot" valueReference="127" description="Added mass (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="-62.5"/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="X_u" valueReference="128" description="Linear damping (S1: appendages, ducts)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="-20.0"/>
+    <ScalarVariable name="Z_wdot" valueReference="128" description="Added mass (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="-62.5"/>
     </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="Y_v" valueReference="129" description="Linear damping (S1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="-20.0"/>
+    <ScalarVariable name="K_pdot" valueReference="129" description="Added inertia (S1: ideal sphere, 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="Z_w" valueReference="130" description="Linear damping (S1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="-20.0"/>
+    <ScalarVariable name="M_qdot" valueReference="130" description="Added inertia (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="K_p" valueReference="131" description="Linear damping (S1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s" start="-5.0"/>
+    <ScalarVariable name="N_rdot" valueReference="131" description="Added inertia (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
     <!-- index 133 -->
-    <ScalarVariable name="M_q" valueReference="132" description="Linear damping (S1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s" start="-5.0"/>
+    <ScalarVariable name="X_u" valueReference="132" description="Linear damping (S1: appendages, ducts)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="-20.0"/>
     </ScalarVariable>
     <!-- index 134 -->
-    <ScalarVariable name="N_r" valueReference="133" description="Linear damping (S1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s" start="-5.0"/>
+    <ScalarVariable name="Y_v" valueReference="133" description="Linear damping (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="-20.0"/>
     </ScalarVariable>
     <!-- index 135 -->
-    <ScalarVariable name="X_uu" valueReference="134" description="Quadratic damping (S1: 0.5 rho C_D A, C_D = 1, r = 0.3076 m)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s2/m2" start="-152.0"/>
+    <ScalarVariable name="Z_w" valueReference="134" description="Linear damping (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="-20.0"/>
     </ScalarVariable>
     <!-- index 136 -->
-    <ScalarVariable name="Y_vv" valueReference="135" description="Quadratic damping (S1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s2/m2" start="-152.0"/>
+    <ScalarVariable name="K_p" valueReference="135" description="Linear damping (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s" start="-5.0"/>
     </ScalarVariable>
     <!-- index 137 -->
-    <ScalarVariable name="Z_ww" valueReference="136" description="Quadratic damping (S1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s2/m2" start="-152.0"/>
+    <ScalarVariable name="M_q" valueReference="136" description="Linear damping (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s" start="-5.0"/>
     </ScalarVariable>
     <!-- index 138 -->
-    <ScalarVariable name="K_pp" valueReference="137" description="Quadratic damping (S1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s2" start="-20.0"/>
+    <ScalarVariable name="N_r" valueReference="137" description="Linear damping (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s" start="-5.0"/>
     </ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="M_qq" valueReference="138" description="Quadratic damping (S1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s2" start="-20.0"/>
+    <ScalarVariable name="X_uu" valueReference="138" description="Quadratic damping (S1: 0.5 rho C_D A, C_D = 1, r = 0.3076 m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s2/m2" start="-152.0"/>
     </ScalarVariable>
     <!-- index 140 -->
-    <ScalarVariable name="N_rr" valueReference="139" description="Quadratic damping (S1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s2" start="-20.0"/>
+    <ScalarVariable name="Y_vv" valueReference="139" description="Quadratic damping (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s2/m2" start="-152.0"/>
     </ScalarVariable>
     <!-- index 141 -->
-    <ScalarVariable name="R" valueReference="140" description="Horizontal thruster lever (paper Section 4.1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.381"/>
+    <ScalarVariable name="Z_ww" valueReference="140" description="Quadratic damping (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s2/m2" start="-152.0"/>
     </ScalarVariable>
     <!-- index 142 -->
-    <ScalarVariable name="R_z" valueReference="141" description="Yaw lever of the horizontal thrusters (paper Section 4.1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="K_pp" valueReference="141" description="Quadratic damping (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s2" start="-20.0"/>
+    </ScalarVariable>
+    <!-- index 143 -->
+    <ScalarVariable name="M_qq" valueReference="142" description="Quadratic damping (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s2" start="-20.0"/>
+    </ScalarVariable>
+    <!-- index 144 -->
+    <ScalarVariable name="N_rr" valueReference="143" description="Quadratic damping (S1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s2" start="-20.0"/>
+    </ScalarVariable>
+    <!-- index 145 -->
+    <ScalarVariable name="R" valueReference="144" description="Horizontal thruster lever (paper Section 4.1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.381"/>
+    </ScalarVariable>
+    <!-- index 146 -->
+    <ScalarVariable name="R_z" valueReference="145" description="Yaw lever of the horizontal thrusters (paper Section 4.1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.508"/>
     </ScalarVariable>
   </ModelVariables>

@@ -353,3 +353,45 @@ fn no_step_makes_a_call_hang() {
         assert_eq!(h.all_reals(), before, "nothing is lost");
     }
 }
+
+#[test]
+fn observer_form_outside_its_range_fails_at_exit_initialization() {
+    for bad in [-1, 4] {
+        let h = Host::new("RegionTrackingController");
+        assert_eq!(
+            h.init(|h| assert_eq!(h.set_integer("observer_form", bad), OK)),
+            ERROR
+        );
+        assert!(
+            h.logged(&format!("observer_form = {bad} must be 0")),
+            "{}",
+            h.last_message()
+        );
+    }
+    refused_at_exit_initialization("observer_K", 0.0, "observer_k = 0");
+}
+
+/// Every observer form runs through the FMU, changes the commands (the default is form 0)
+/// and round-trips its state bitwise.
+#[test]
+fn every_observer_form_steps_and_round_trips() {
+    let base = run(&ready(), 0, 300);
+    for form in 1..=3 {
+        let h = Host::new("RegionTrackingController");
+        assert_eq!(
+            h.init(|h| assert_eq!(h.set_integer("observer_form", form), OK)),
+            OK,
+            "{}",
+            h.last_message()
+        );
+        let u = run(&h, 0, 300);
+        assert!(u.iter().flatten().all(|x| x.is_finite()), "form {form}");
+        assert_ne!(u, base, "form {form} gives the default's commands");
+        let mut snap: *mut std::ffi::c_void = std::ptr::null_mut();
+        assert_eq!(unsafe { fmi2GetFMUstate(h.c, &mut snap) }, OK);
+        let ahead = run(&h, 300, 50);
+        assert_eq!(unsafe { fmi2SetFMUstate(h.c, snap) }, OK);
+        assert_eq!(run(&h, 300, 50), ahead, "form {form}");
+        unsafe { fmi2FreeFMUstate(h.c, &mut snap) };
+    }
+}

@@ -69,6 +69,10 @@ pub const PARAMETERS: &[Param<ControllerParams>] = &[
     real("adapt_omega", "1/s", "R28 only: natural frequency of the adaptation loop, adaptation gain gamma = adapt_omega^2 (default k2/2, critically damped: 1.5 in Case 1, 2.5 in Case 2)", |p| &mut p.adapt_omega),
     real("adapt_sigma", "s", "R28 only: sigma-modification of the adaptive law (default 0.01)", |p| &mut p.adapt_sigma),
     integer("reference", "1 the paper's trajectory (Section 4.1 (6)); 2 the inputs eta_d_in, eta_d_dot_in, eta_d_ddot_in, held over the communication step by a first-order hold", |p| &mut p.reference),
+    integer("observer_form", "Disturbance observer (substitutes for ref. 48): 0 Levant's differentiator (default); 1 first-order filter of the model residual (Chen et al. 2000); 2 fixed-time uniform robust exact differentiator (Cruz-Zavala et al. 2011); 3 sliding-mode observer with a filtered equivalent injection (Utkin et al. 1999)", |p| &mut p.observer_form),
+    real("observer_K", "1/s", "Observer forms 1 and 3: bandwidth of the residual's filter (default 2)", |p| &mut p.observer_k),
+    real("observer_mu", "1", "Observer form 2: gain of the degree-3/2 terms, s/m on the translational axes and s/rad on the rotational (default 1)", |p| &mut p.observer_mu),
+    real("observer_ks", "1", "Observer form 3: sign gain, m/s2 on the translational axes and rad/s2 on the rotational, above the largest |M^-1 d| (default 5)", |p| &mut p.observer_ks),
 ];
 
 fn table() -> (Vec<Variable>, Layout) {
@@ -110,6 +114,7 @@ fn table() -> (Vec<Variable>, Layout) {
     let params = params::declare(&mut t, PARAMETERS);
     t.range("method", 1.0, 4.0);
     t.range("reference", 1.0, 2.0);
+    t.range("observer_form", 0.0, 3.0);
     // Appended after the parameters: value references are positions.
     let eta_d_in = t.inputs(
         "eta_d_in",

@@ -36,7 +36,7 @@
 //! the same secant over the sample time as the bypassed first filter's.
 use super::law_api::{Context, Eval, Held, Law};
 use super::method::Method;
-use super::observer::{Observer, ObserverGains};
+use super::observer::{Observer, ObserverForm, ObserverGains};
 use super::params::ControllerParams;
 use super::ppf::PerformanceFunction;
 use super::proposed::Proposed;
@@ -137,7 +137,13 @@ impl Controller {
             zeta: Zeta::new(p.p_exp, p.omega),
             dead_band: DeadBand::new(p.theta_t),
             shrink: Shrink::new(p.theta_t, p.k1),
-            obs: ObserverGains::new(p.observer_l),
+            obs: ObserverGains::of(
+                ObserverForm::try_from(p.observer_form)?,
+                p.observer_l,
+                p.observer_k,
+                p.observer_mu,
+                p.observer_ks,
+            ),
             state: ControllerState::initial(p),
             external: [Vector6::zeros(); 3],
             evaluated: None,

@@ -9,6 +9,7 @@
 //! `r6 = 10`). [`ControllerParams::printed_case1`] / [`ControllerParams::printed_case2`] are the
 //! paper as printed (`r5 = 1`, `r6 = 10`), which leaves the funnel within 2 s.
 use super::method::Method;
+use super::observer::ObserverForm;
 use crate::num::Num;
 use serde::{Deserialize, Serialize};
 
@@ -98,6 +99,18 @@ pub struct ControllerParams {
     /// [`super::Controller::set_reference`], held over the communication step with a
     /// first-order hold ([`super::reference::Reference::Held`]).
     pub reference: i32,
+    /// The disturbance observer's form ([`super::observer`]): 0 Levant's differentiator (the
+    /// default), 1 the first-order residual filter, 2 the fixed-time (uniform robust exact)
+    /// differentiator, 3 the sliding-mode observer with a filtered equivalent injection.
+    pub observer_form: i32,
+    /// Forms 1 and 3: the bandwidth `K` of the residual's (equivalent injection's) filter, 1/s.
+    /// Default 2.
+    pub observer_k: f64,
+    /// Form 2: `mu` of the degree-3/2 terms, s/m. Default 1.
+    pub observer_mu: f64,
+    /// Form 3: the sign gain `k_s`, m/s2 (above the largest `|M^-1 d|`; the Levant estimate in
+    /// the default closed loop reaches about 4). Default 5.
+    pub observer_ks: f64,
 }
 
 impl Default for ControllerParams {
@@ -158,6 +171,10 @@ impl ControllerParams {
             adapt_omega: 1.5,
             adapt_sigma: 0.01,
             reference: 1,
+            observer_form: 0,
+            observer_k: 2.0,
+            observer_mu: 1.0,
+            observer_ks: 5.0,
         }
     }
 
@@ -213,6 +230,9 @@ impl ControllerParams {
             ("inner_step", self.inner_step),
             ("adapt_omega", self.adapt_omega),
             ("adapt_sigma", self.adapt_sigma),
+            ("observer_k", self.observer_k),
+            ("observer_mu", self.observer_mu),
+            ("observer_ks", self.observer_ks),
         ];
         for (name, v) in finite {
             if !(v.is_finite() && v > 0.0) {
@@ -251,6 +271,7 @@ impl ControllerParams {
             return Err(format!("delta = {} must lie in (0, 1]", Num(self.delta)));
         }
         Method::try_from(self.method)?;
+        ObserverForm::try_from(self.observer_form)?;
         if !(1..=2).contains(&self.reference) {
             return Err(format!(
                 "reference = {} must be 1 (the paper's trajectory) or 2 (the inputs eta_d_in, eta_d_dot_in, eta_d_ddot_in)",
@@ -359,6 +380,11 @@ mod tests {
             ("method = 5", |p| p.method = 5),
             ("reference = 0", |p| p.reference = 0),
             ("reference = 3", |p| p.reference = 3),
+            ("observer_form = -1", |p| p.observer_form = -1),
+            ("observer_form = 4", |p| p.observer_form = 4),
+            ("observer_k = 0", |p| p.observer_k = 0.0),
+            ("observer_mu = NaN", |p| p.observer_mu = f64::NAN),
+            ("observer_ks = -2", |p| p.observer_ks = -2.0),
         ];
         for (expect, edit) in cases {
             let mut p = ControllerParams::case1();
@@ -369,6 +395,14 @@ mod tests {
         for method in 1..=4 {
             ControllerParams {
                 method,
+                ..ControllerParams::case1()
+            }
+            .validate()
+            .unwrap();
+        }
+        for observer_form in 0..=3 {
+            ControllerParams {
+                observer_form,
                 ..ControllerParams::case1()
             }
             .validate()
