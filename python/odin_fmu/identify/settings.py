@@ -146,6 +146,11 @@ SETTINGS_LIST = (
     S("disturbance observer", "ours", "Section 3 (ref. 48, not found)", "a finite-time observer",
       "super-twisting differentiator on the velocity dynamics, gain L searched in [0.5, 8]",
       ("observer_L",), factor="observer_l"),
+    S("observer form", "ours", "Section 3 (ref. 48, not found)", "the observer's form is not given",
+      "0 Levant's differentiator (S1); 1 first-order filter of the model residual (Chen et al. "
+      "2000); 2 fixed-time differentiator (Cruz-Zavala et al. 2011); 3 sliding-mode observer with "
+      "a filtered equivalent injection (Utkin et al. 1999); docs/controller.md",
+      ("observer_form",), readings=dict(observer_form=(0, 1, 2, 3)), factor="observer_form"),
     S("filter constants", "ours", "Section 3.2", "delta, a1, b1, epsilon_r not given",
       "1, 1, 1, 0.01", ("delta", "a1", "b1", "epsilon_r")),
     S("R28 and R31 constants", "ours", "Section 4.2 (refs. 28, 31, reconstructed)",

@@ -124,6 +124,10 @@ FACTOR_LIST = (
     # -- the disturbance observer (ours: the paper's ref. 48 was not found)
     _F("observer_l", "observer", "log", 2.0,
        "gain L of the substitute observer; 0.5 to 8 1/s around S1's 2", 0.5, 8.0),
+    _F("observer_form", "observer", "choice", 0,
+       "the substitute observer's form: 0 Levant's differentiator, 1 the first-order residual "
+       "filter, 2 the fixed-time differentiator, 3 the sliding-mode observer (docs/controller.md)",
+       choices=(0, 1, 2, 3)),
     # -- the reconstructed R28's unstated constants (ours; docs/controller.md)
     _F("adapt_omega", "comparison", "log", 1.5,
        "R28's adaptation loop frequency, 1/s (gain omega^2); around k2/2 = 1.5, a factor 3 "
@@ -171,6 +175,7 @@ _PARAMETERS = {
     "z_g": _named("z_g"),
     "w_minus_b": lambda v: {"B": S1_MASS * S1_G - v},
     "observer_l": _named("observer_L"),
+    "observer_form": _named("observer_form"),
     "adapt_omega": _named("adapt_omega"),
     "adapt_sigma": _named("adapt_sigma"),
 }
