@@ -12,6 +12,7 @@ The controller's gains are never factors: they are the paper's.
     space.to_params({"damping_quadratic": 1.2, "observer_L": 3.0})
     # -> {"plant": {"X_uu": -182.4, ...}, "ctrl": {"X_uu": -182.4, ..., "observer_L": 3.0}}
 """
+
 from __future__ import annotations
 
 import math
@@ -21,8 +22,7 @@ from . import settings
 
 # S1, the defaults of both FMUs (docs/model.md)
 S1_LINEAR = {"X_u": -20.0, "Y_v": -20.0, "Z_w": -20.0, "K_p": -5.0, "M_q": -5.0, "N_r": -5.0}
-S1_QUADRATIC = {"X_uu": -152.0, "Y_vv": -152.0, "Z_ww": -152.0,
-                "K_pp": -20.0, "M_qq": -20.0, "N_rr": -20.0}
+S1_QUADRATIC = {"X_uu": -152.0, "Y_vv": -152.0, "Z_ww": -152.0, "K_pp": -20.0, "M_qq": -20.0, "N_rr": -20.0}
 S1_MASS, S1_G = 125.0, 9.81
 RAD2_TO_DEG2 = (180.0 / math.pi) ** 2
 
@@ -79,61 +79,175 @@ _F = Factor
 FACTOR_LIST = (
     # -- measurement noise (paper Section 4.1 (4)); the stated variances 0.05 / 0.01 and
     #    cut-offs 2 / 1 rad/s are kept, only their unstated readings vary
-    _F("noise_reading", "noise", "choice", 1,
-       "what 'variance 0.05' means in discrete time: 1 each white sample's variance, 2 a spectral "
-       "density held over a sample (3, the filtered noise's variance, contradicts the text)",
-       choices=(1, 2)),
-    _F("noise_sample_time", "noise", "log", 0.01,
-       "unstated; from the plant's 1 ms solver step to ten communication steps", 0.001, 0.1),
-    _F("noise_channels", "noise", "choice", "pose+velocity",
-       "noise on the position and on the velocity signal is stated; which components each "
-       "names is not: the whole pose or x, y, z; all six velocities or u, v, w",
-       choices=tuple(CHANNELS)),
-    _F("noise_filter", "noise", "choice", 1,
-       "the low-pass filter's discretisation: 1 exact for a held input, 2 explicit Euler",
-       choices=(1, 2)),
+    _F(
+        "noise_reading",
+        "noise",
+        "choice",
+        1,
+        "what 'variance 0.05' means in discrete time: 1 each white sample's variance, 2 a spectral "
+        "density held over a sample (3, the filtered noise's variance, contradicts the text)",
+        choices=(1, 2),
+    ),
+    _F(
+        "noise_sample_time",
+        "noise",
+        "log",
+        0.01,
+        "unstated; from the plant's 1 ms solver step to ten communication steps",
+        0.001,
+        0.1,
+    ),
+    _F(
+        "noise_channels",
+        "noise",
+        "choice",
+        "pose+velocity",
+        "noise on the position and on the velocity signal is stated; which components each "
+        "names is not: the whole pose or x, y, z; all six velocities or u, v, w",
+        choices=tuple(CHANNELS),
+    ),
+    _F(
+        "noise_filter",
+        "noise",
+        "choice",
+        1,
+        "the low-pass filter's discretisation: 1 exact for a held input, 2 explicit Euler",
+        choices=(1, 2),
+    ),
     # -- ocean current (paper Section 4.1 (3))
-    _F("current_psi0", "current", "float", 0.0,
-       "the current's initial direction is not stated: any heading, rad", -math.pi, math.pi),
-    _F("current_mu", "current", "log", 2.0,
-       "the Gauss-Markov rate is not stated; 0.5 to 5 1/s keeps the unclamped mean speed "
-       "1/mu between 0.2 and 2 m/s", 0.5, 5.0),
-    _F("current_sample_time", "current", "log", 0.01,
-       "unstated; from the solver step to ten communication steps", 0.001, 0.1),
-    _F("current_phase_unit", "current", "choice", "deg",
-       "the direction noise's 'variance 50' read in deg^2/s^2 or rad^2/s^2", choices=("deg", "rad")),
-    _F("current_v_max", "current", "float", 1.0,
-       "the speed clamp is ours; 0.5 to 2 m/s spans the currents ODIN's tank and harbour "
-       "tests would meet", 0.5, 2.0),
+    _F(
+        "current_psi0",
+        "current",
+        "float",
+        0.0,
+        "the current's initial direction is not stated: any heading, rad",
+        -math.pi,
+        math.pi,
+    ),
+    _F(
+        "current_mu",
+        "current",
+        "log",
+        2.0,
+        "the Gauss-Markov rate is not stated; 0.5 to 5 1/s keeps the unclamped mean speed "
+        "1/mu between 0.2 and 2 m/s",
+        0.5,
+        5.0,
+    ),
+    _F(
+        "current_sample_time",
+        "current",
+        "log",
+        0.01,
+        "unstated; from the solver step to ten communication steps",
+        0.001,
+        0.1,
+    ),
+    _F(
+        "current_phase_unit",
+        "current",
+        "choice",
+        "deg",
+        "the direction noise's 'variance 50' read in deg^2/s^2 or rad^2/s^2",
+        choices=("deg", "rad"),
+    ),
+    _F(
+        "current_v_max",
+        "current",
+        "float",
+        1.0,
+        "the speed clamp is ours; 0.5 to 2 m/s spans the currents ODIN's tank and harbour tests would meet",
+        0.5,
+        2.0,
+    ),
     # -- vehicle (S1 quantities a sphere does not pin down; docs/model.md)
-    _F("damping_linear", "vehicle", "log", 1.0,
-       "scale of all six linear damping terms; S1's are estimates, a factor 2 either way", 0.5, 2.0),
-    _F("damping_quadratic", "vehicle", "log", 1.0,
-       "scale of all six quadratic terms; C_D of a sphere with ducts and rings lies in 0.5..2",
-       0.5, 2.0),
-    _F("inertia", "vehicle", "float", 5.0,
-       "I_x = I_y = I_z, kg m^2: from below a solid sphere (4.7) to a thin shell (7.9) of "
-       "125 kg and 0.3076 m", 3.5, 8.0),
-    _F("added_inertia", "vehicle", "float", 0.0,
-       "-K_pdot = -M_qdot = -N_rdot, kg m^2: an ideal sphere has none, appendages up to 40 % "
-       "of I", 0.0, 2.0),
-    _F("z_g", "vehicle", "float", 0.05,
-       "metacentric height, m: ODIN is bottom-heavy; 1 to 10 cm", 0.01, 0.10),
-    _F("w_minus_b", "vehicle", "float", 0.0,
-       "W - B, N: neutral in S1; within 2 % of the weight (1226 N) either way", -25.0, 25.0),
+    _F(
+        "damping_linear",
+        "vehicle",
+        "log",
+        1.0,
+        "scale of all six linear damping terms; S1's are estimates, a factor 2 either way",
+        0.5,
+        2.0,
+    ),
+    _F(
+        "damping_quadratic",
+        "vehicle",
+        "log",
+        1.0,
+        "scale of all six quadratic terms; C_D of a sphere with ducts and rings lies in 0.5..2",
+        0.5,
+        2.0,
+    ),
+    _F(
+        "inertia",
+        "vehicle",
+        "float",
+        5.0,
+        "I_x = I_y = I_z, kg m^2: from below a solid sphere (4.7) to a thin shell (7.9) of "
+        "125 kg and 0.3076 m",
+        3.5,
+        8.0,
+    ),
+    _F(
+        "added_inertia",
+        "vehicle",
+        "float",
+        0.0,
+        "-K_pdot = -M_qdot = -N_rdot, kg m^2: an ideal sphere has none, appendages up to 40 % of I",
+        0.0,
+        2.0,
+    ),
+    _F(
+        "z_g", "vehicle", "float", 0.05, "metacentric height, m: ODIN is bottom-heavy; 1 to 10 cm", 0.01, 0.10
+    ),
+    _F(
+        "w_minus_b",
+        "vehicle",
+        "float",
+        0.0,
+        "W - B, N: neutral in S1; within 2 % of the weight (1226 N) either way",
+        -25.0,
+        25.0,
+    ),
     # -- the disturbance observer (ours: the paper's ref. 48 was not found)
-    _F("observer_l", "observer", "log", 2.0,
-       "gain L of the substitute observer; 0.5 to 8 1/s around S1's 2", 0.5, 8.0),
-    _F("observer_form", "observer", "choice", 0,
-       "the substitute observer's form: 0 Levant's differentiator, 1 the first-order residual "
-       "filter, 2 the fixed-time differentiator, 3 the sliding-mode observer (docs/controller.md)",
-       choices=(0, 1, 2, 3)),
+    _F(
+        "observer_l",
+        "observer",
+        "log",
+        2.0,
+        "gain L of the substitute observer; 0.5 to 8 1/s around S1's 2",
+        0.5,
+        8.0,
+    ),
+    _F(
+        "observer_form",
+        "observer",
+        "choice",
+        0,
+        "the substitute observer's form: 0 Levant's differentiator, 1 the first-order residual "
+        "filter, 2 the fixed-time differentiator, 3 the sliding-mode observer (docs/controller.md)",
+        choices=(0, 1, 2, 3),
+    ),
     # -- the reconstructed R28's unstated constants (ours; docs/controller.md)
-    _F("adapt_omega", "comparison", "log", 1.5,
-       "R28's adaptation loop frequency, 1/s (gain omega^2); around k2/2 = 1.5, a factor 3 "
-       "down and 6 up", 0.5, 9.0),
-    _F("adapt_sigma", "comparison", "log", 0.01,
-       "R28's sigma-modification, s; 0.001 to 1 around 0.01", 0.001, 1.0),
+    _F(
+        "adapt_omega",
+        "comparison",
+        "log",
+        1.5,
+        "R28's adaptation loop frequency, 1/s (gain omega^2); around k2/2 = 1.5, a factor 3 down and 6 up",
+        0.5,
+        9.0,
+    ),
+    _F(
+        "adapt_sigma",
+        "comparison",
+        "log",
+        0.01,
+        "R28's sigma-modification, s; 0.001 to 1 around 0.01",
+        0.001,
+        1.0,
+    ),
 )
 FACTORS = {f.name: f for f in FACTOR_LIST}
 
@@ -181,8 +295,13 @@ _PARAMETERS = {
 }
 """Factor -> the FMU parameters of its value."""
 
-_FMUS = {"noise": ("plant",), "current": ("plant",), "vehicle": ("plant", "ctrl"), "observer": ("ctrl",),
-         "comparison": ("ctrl",)}
+_FMUS = {
+    "noise": ("plant",),
+    "current": ("plant",),
+    "vehicle": ("plant", "ctrl"),
+    "observer": ("ctrl",),
+    "comparison": ("ctrl",),
+}
 """A factor's group -> the FMUs its parameters are set on (both carry the vehicle's model)."""
 
 

@@ -13,13 +13,6 @@ import odin_fmu
 PACKAGE = Path(odin_fmu.__file__).resolve().parent
 IMPORTS_ARGPARSE = re.compile(r"^\s*(import\s+argparse\b|from\s+argparse\s+import\b)", re.M)
 
-PENDING = {
-    "identify/settings.py": "cli/settings.py",
-}
-"""Library file -> its command line's module in cli/, for a file whose own `main` is still
-there because another change to that file is in flight; remove the entry when its `main` goes
-(the test fails while an entry is no longer needed)."""
-
 
 def _library_modules() -> list[Path]:
     return sorted(p for p in PACKAGE.rglob("*.py") if "cli" not in p.relative_to(PACKAGE).parts)
@@ -28,17 +21,9 @@ def _library_modules() -> list[Path]:
 def test_no_library_module_imports_argparse():
     assert len(_library_modules()) > 30  # the walk found the package
     offenders = [
-        str(p.relative_to(PACKAGE))
-        for p in _library_modules()
-        if IMPORTS_ARGPARSE.search(p.read_text()) and str(p.relative_to(PACKAGE)) not in PENDING
+        str(p.relative_to(PACKAGE)) for p in _library_modules() if IMPORTS_ARGPARSE.search(p.read_text())
     ]
     assert offenders == [], f"argparse outside odin_fmu/cli: {offenders}"
-
-
-@pytest.mark.parametrize("library, cli", sorted(PENDING.items()))
-def test_a_pending_entry_is_still_needed_and_has_its_cli_module(library, cli):
-    assert IMPORTS_ARGPARSE.search((PACKAGE / library).read_text()), f"{library}: drop it from PENDING"
-    assert IMPORTS_ARGPARSE.search((PACKAGE / cli).read_text())
 
 
 def test_the_pattern_sees_both_forms_and_indented_imports():
