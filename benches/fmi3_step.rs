@@ -2,8 +2,8 @@
 //! the same instance state (after 1 s of constant thrust), `fmi2DoStep` against `fmi3DoStep`,
 //! each followed by one read of `eta` and one write of `u` as a master's step has them.
 use criterion::{Criterion, criterion_group, criterion_main};
-use odin_fmu::fmi::exports::*;
-use odin_fmu::fmi::types::CallbackFunctions;
+use odin_fmu::fmi2::exports::*;
+use odin_fmu::fmi2::types::CallbackFunctions;
 use odin_fmu::fmi3::exports::*;
 use odin_fmu::{fmi2Instantiate, fmi3InstantiateCoSimulation, model};
 use std::ffi::CString;

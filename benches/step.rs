@@ -1,8 +1,8 @@
 //! Benchmarks (criterion): one plant `fmi2DoStep` through the C API, 100 s of the plant
 //! in-process, and (when the controller exists) its `fmi2DoStep` and the in-process closed loop.
 use criterion::{Criterion, criterion_group, criterion_main};
-use odin_fmu::fmi::exports::*;
-use odin_fmu::fmi::types::CallbackFunctions;
+use odin_fmu::fmi2::exports::*;
+use odin_fmu::fmi2::types::CallbackFunctions;
 use odin_fmu::fmi2Instantiate;
 use odin_fmu::marine::Vector8;
 use odin_fmu::model;
@@ -68,7 +68,7 @@ fn controller(c: &mut Criterion) {
     let (inst, _f) = instance("RegionTrackingController");
     let info = model("RegionTrackingController").unwrap();
     let vr = |n: &str| {
-        odin_fmu::fmi::variables::find(&info.variables, n)
+        odin_fmu::fmu::variables::find(&info.variables, n)
             .unwrap()
             .vr
     };

@@ -1,32 +1,38 @@
 //! odin-fmu: the ODIN AUV, its region-tracking controller (doi 10.3390/jmse11112119) and a
 //! guidance block publishing the paper's reference trajectory, as FMI 2.0 and FMI 3.0
 //! Co-Simulation FMUs. This file is the composition root: the one place that names the models
-//! and registers them with the FMI layers ([`export_models!`]).
+//! and the standards together, and registers the models with both ([`export_models!`]).
 //!
 //! **One cdylib serves all three FMUs and both standards**: `fmi2Instantiate` and
 //! `fmi3InstantiateCoSimulation` pick the model by the GUID (instantiation token) the host
-//! passes, and each `.fmu` carries the same library under its own `modelIdentifier`. The FMI 3.0
-//! layer ([`fmi3`]) is a sibling of the FMI 2.0 one ([`fmi`]) over the same instance. Other
-//! exporters choose otherwise: the Modelica Reference FMUs build one library per model from
-//! shared sources, and rust-fmi has one crate per model (`export_fmu!` once in each). Ours: one binary,
-//! one FMI layer compiled once, the physics ([`marine`]) shared by plant and controller, and one
-//! artefact to audit and test; the per-model split would buy only smaller files. The cost is a
-//! few hundred kilobytes of the other models' code in each `.fmu`.
+//! passes, and each `.fmu` carries the same library under its own `modelIdentifier`. One
+//! standard-neutral core ([`fmu`]) holds the instance; FMI 2.0 ([`fmi2`]) and FMI 3.0
+//! ([`fmi3`]) are equal siblings over it, as the Reference FMUs' `fmi2Functions.c` and
+//! `fmi3Functions.c` are over their `cosimulation.c`. Other exporters choose otherwise on the
+//! library: the Modelica Reference FMUs build one library per model from shared sources, and
+//! rust-fmi has one crate per model (`export_fmu!` once in each). Ours: one binary, the core
+//! compiled once, the physics ([`marine`]) shared by plant and controller, and one artefact to
+//! audit and test; the per-model split would buy only smaller files. The cost is a few hundred
+//! kilobytes of the other models' code in each `.fmu`.
 //!
-//! Layers and call chain (`docs/architecture.md`):
+//! Rooms and call chain (`docs/architecture.md`):
 //!
 //! ```text
-//! C host -> fmi::exports        33 extern "C" fmi2* shims: pointers, the one state guard
-//!                               (fmi::states), panic guard, status conversion; the 34th,
-//!                               fmi2Instantiate, comes from export_models! below and calls
-//!                               fmi::exports::instantiate(models(), ..)
-//!        -> fmi::instance       Instance: calling sequence, argument checks, logging, the
-//!                               variable Store, FMU state snapshots and serialization, reset
-//!        -> dyn fmi::Model      the registered model with the host's GUID
+//! C host -> fmi2::exports       33 extern "C" fmi2* shims (fmi3::exports: 74 fmi3* shims):
+//!                               the standard's state table (fmi2::states / fmi3::states),
+//!                               its C types and status; the 34th (75th), fmi2Instantiate
+//!                               (fmi3InstantiateCoSimulation), comes from export_models! below
+//!                               and calls fmi2::exports::instantiate(models(), ..)
+//!        -> fmu::ffi            the one guard of both: instance magic, the standard's table,
+//!                               catch_unwind; host pointer and array checks; FMU-state calls
+//!        -> fmu::instance       Instance: calling sequence in neutral Phases, argument checks,
+//!                               logging, the variable Store, clock, FMU state snapshots and
+//!                               serialization, reset; a Dialect carries a standard's names
+//!        -> dyn fmu::Model      the registered model with the host's GUID
 //!        -> plant::fmu::OdinAuv, controller::fmu::RegionTrackingController,
 //!           guidance::fmu::OdinGuidance
-//!                               variable tables and hooks, on fmi's model-facing API only
-//!                               (Model, ModelInfo, Store, Variable tables, params, encoding)
+//!                               variable tables and hooks, on the core's model-facing API only
+//!                               (Model, ModelInfo, Store, variable tables, params, encoding)
 //!        -> pure modules        plant::Plant (dynamics, environment, thrusters), controller
 //!                               (Controller: law engine, laws proposed/R28/R31, filters,
 //!                               observer, compensators), marine (Fossen's kinematics, ODIN's
@@ -35,13 +41,16 @@
 //!                               (RK4), rng
 //! ```
 //!
-//! Dependencies point down only: `fmi` names no model, `controller` and `plant` share only
-//! `marine`, `controller` and `guidance` share `trajectory` (one formula, not a copy), and
-//! [`harness`] (the in-process closed loop, feature `harness`, not in the shipped library) is
-//! the one module that uses plant and controller together.
+//! Dependencies point down only (`tests/layering.rs`): `fmu` names no standard and no model,
+//! `fmi2` and `fmi3` name the core and not each other, a model names the core and never a
+//! standard, `controller` and `plant` share only `marine`, `controller` and `guidance` share
+//! `trajectory` (one formula, not a copy), and [`harness`] (the in-process closed loop, feature
+//! `harness`, not in the shipped library) is the one module that uses plant and controller
+//! together.
 pub mod controller;
-pub mod fmi;
+pub mod fmi2;
 pub mod fmi3;
+pub mod fmu;
 pub mod guidance;
 #[cfg(any(test, feature = "harness"))]
 pub mod harness;
@@ -53,43 +62,43 @@ pub mod rng;
 pub mod trajectory;
 
 /// Registers the models this library serves, in the spirit of rust-fmi's `export_fmu!`: each
-/// argument is a `fn() -> fmi::ModelInfo`. Defines, at the place of the call, `models()` (every
+/// argument is a `fn() -> fmu::ModelInfo`. Defines, at the place of the call, `models()` (every
 /// registered model, built once, in order), `model(identifier)`, and the C export
 /// `fmi2Instantiate`, which picks among `models()` by GUID. Called once, here.
 #[macro_export]
 macro_rules! export_models {
     ($($info:path),+ $(,)?) => {
         /// Every model this library serves, in registration order (built once).
-        pub fn models() -> &'static [$crate::fmi::ModelInfo] {
-            static MODELS: ::std::sync::OnceLock<::std::vec::Vec<$crate::fmi::ModelInfo>> =
+        pub fn models() -> &'static [$crate::fmu::ModelInfo] {
+            static MODELS: ::std::sync::OnceLock<::std::vec::Vec<$crate::fmu::ModelInfo>> =
                 ::std::sync::OnceLock::new();
             MODELS.get_or_init(|| ::std::vec![$($info()),+])
         }
 
         /// The registered model with this `modelIdentifier`.
-        pub fn model(identifier: &str) -> ::std::option::Option<&'static $crate::fmi::ModelInfo> {
+        pub fn model(identifier: &str) -> ::std::option::Option<&'static $crate::fmu::ModelInfo> {
             models().iter().find(|m| m.identifier == identifier)
         }
 
         /// `fmi2Instantiate`: the registered model with the host's GUID
-        /// ([`fmi::exports::instantiate`]($crate::fmi::exports::instantiate)).
+        /// ([`fmi2::exports::instantiate`]($crate::fmi2::exports::instantiate)).
         ///
         /// # Safety
         /// As FMI 2.0 says: NULL or NUL-terminated strings, `functions` NULL or valid.
         #[allow(non_snake_case)]
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn fmi2Instantiate(
-            instance_name: $crate::fmi::types::Fmi2String,
+            instance_name: $crate::fmi2::types::Fmi2String,
             fmu_type: ::std::ffi::c_int,
-            guid: $crate::fmi::types::Fmi2String,
-            resource_location: $crate::fmi::types::Fmi2String,
-            functions: *const $crate::fmi::types::CallbackFunctions,
-            visible: $crate::fmi::types::Fmi2Boolean,
-            logging_on: $crate::fmi::types::Fmi2Boolean,
-        ) -> $crate::fmi::types::Fmi2Component {
+            guid: $crate::fmi2::types::Fmi2String,
+            resource_location: $crate::fmi2::types::Fmi2String,
+            functions: *const $crate::fmi2::types::CallbackFunctions,
+            visible: $crate::fmi2::types::Fmi2Boolean,
+            logging_on: $crate::fmi2::types::Fmi2Boolean,
+        ) -> $crate::fmi2::types::Fmi2Component {
             // SAFETY: the host's arguments, passed on unchanged.
             unsafe {
-                $crate::fmi::exports::instantiate(
+                $crate::fmi2::exports::instantiate(
                     models(),
                     instance_name,
                     fmu_type,

@@ -2,7 +2,7 @@
 //! inputs, the funnel flag, state round trips and reset.
 mod common;
 use common::*;
-use odin_fmu::fmi::exports::*;
+use odin_fmu::fmi2::exports::*;
 
 const ETA0: [f64; 6] = [
     1.0,
@@ -198,7 +198,7 @@ fn output_vrs(h: &Host) -> Vec<u32> {
     h.info
         .variables
         .iter()
-        .filter(|v| v.causality == odin_fmu::fmi::variables::Causality::Output)
+        .filter(|v| v.causality == odin_fmu::fmu::variables::Causality::Output)
         .filter(|v| v.start.type_name() == "Real")
         .map(|v| v.vr)
         .collect()
@@ -289,7 +289,7 @@ fn reference_outside_its_range_fails_at_exit_initialization() {
 /// names, units, meanings, defaults (one list, `marine::odin::PARAMETERS`).
 #[test]
 fn nominal_model_parameters_are_the_plants_vehicle_parameters() {
-    use odin_fmu::fmi::variables::{Causality, find};
+    use odin_fmu::fmu::variables::{Causality, find};
     let plant = Host::new("OdinAuv");
     let ctrl = Host::new("RegionTrackingController");
     assert_eq!(odin_fmu::marine::odin::PARAMETERS.len(), 32);

@@ -7,7 +7,7 @@
 mod common;
 use common::*;
 use odin_fmu::controller::ControllerParams;
-use odin_fmu::fmi::exports::*;
+use odin_fmu::fmi2::exports::*;
 use odin_fmu::harness::closed_loop::{self, Setup};
 use odin_fmu::marine::Vector6;
 use odin_fmu::plant::PlantParams;

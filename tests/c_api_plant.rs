@@ -2,8 +2,8 @@
 //! snapshots, reset and threads.
 mod common;
 use common::*;
-use odin_fmu::fmi::exports::*;
-use odin_fmu::fmi::states::{ALL_STATES, Call, State};
+use odin_fmu::fmi2::exports::*;
+use odin_fmu::fmi2::states::{ALL_STATES, Call, State};
 use odin_fmu::fmi2Instantiate;
 use std::ffi::c_int;
 

@@ -3,9 +3,9 @@
 //! round-tripping bit for bit, arrays, a hostile host of random call sequences (NaN, NULL,
 //! garbage states, random value references; `HOSTILE_SEQUENCES` per FMU, default 10,000),
 //! threads, and an FMI 2.0 instance refused by the FMI 3.0 functions.
-use odin_fmu::fmi::variables::find;
 use odin_fmu::fmi3::exports::*;
 use odin_fmu::fmi3::states::{ALL_STATES, Call, State};
+use odin_fmu::fmu::variables::find;
 use odin_fmu::rng::Rng;
 use odin_fmu::{fmi3InstantiateCoSimulation, model};
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
@@ -343,10 +343,10 @@ fn fmu_states_round_trip_bit_for_bit() {
 
 #[test]
 fn an_fmi2_instance_is_refused_by_the_fmi3_functions() {
-    use odin_fmu::fmi::exports::{fmi2EnterInitializationMode, fmi2FreeInstance};
+    use odin_fmu::fmi2::exports::{fmi2EnterInitializationMode, fmi2FreeInstance};
     let info = model("OdinAuv").unwrap();
     let guid = CString::new(info.guid).unwrap();
-    let functions = odin_fmu::fmi::types::CallbackFunctions {
+    let functions = odin_fmu::fmi2::types::CallbackFunctions {
         logger: None,
         allocate_memory: None,
         free_memory: None,

@@ -6,7 +6,7 @@
 //! runs this binary under valgrind memcheck (python/tests/native/test_hostile_valgrind.py).
 mod common;
 use common::*;
-use odin_fmu::fmi::exports::*;
+use odin_fmu::fmi2::exports::*;
 use odin_fmu::rng::Rng;
 use std::ffi::{c_char, c_int, c_void};
 

@@ -6,7 +6,7 @@
 mod common;
 use common::both::*;
 use common::*;
-use odin_fmu::fmi::exports::*;
+use odin_fmu::fmi2::exports::*;
 use odin_fmu::fmi3::exports::*;
 use odin_fmu::{fmi2Instantiate, fmi3InstantiateCoSimulation, model};
 use std::ffi::{CString, c_char, c_int, c_void};

@@ -1,13 +1,13 @@
 //! The committed `modelDescription/*.xml` equal the XML generated from the Rust variable tables,
 //! and the tables themselves are sound.
-use odin_fmu::fmi::variables::{Causality, UNITS, Value, guid};
-use odin_fmu::fmi::xml;
+use odin_fmu::fmi2::xml;
+use odin_fmu::fmu::variables::{Causality, UNITS, Value, guid};
 use odin_fmu::models;
 use std::path::Path;
 
 /// The committed model description of `info` under `modelDescription/` (`dir`: "" for FMI 2.0,
 /// "fmi3" for FMI 3.0), and its path.
-fn committed(dir: &str, info: &odin_fmu::fmi::ModelInfo) -> (String, std::path::PathBuf) {
+fn committed(dir: &str, info: &odin_fmu::fmu::ModelInfo) -> (String, std::path::PathBuf) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("modelDescription")
         .join(dir)
@@ -131,7 +131,7 @@ fn committed_fmi3_xml_matches_the_variable_tables() {
     }
 }
 
-/// Why the FMI 2.0 writer (`src/fmi/xml.rs`) is ours and not fmi-schema's, as the FMI 3.0 one
+/// Why the FMI 2.0 writer (`src/fmi2/xml.rs`) is ours and not fmi-schema's, as the FMI 3.0 one
 /// is: fmi-schema 0.8's FMI 2.0 model has no `unit`, `min` or `max` on a variable, so our
 /// XML read through it and written back has lost every unit and bound (the FMI 2.0 XSD allows
 /// them all, and our tables use each). When this fails, a newer fmi-schema keeps them: move
@@ -302,14 +302,14 @@ fn fmi3_outputs_of_the_time_list_it() {
 fn both_standards_carry_the_licence_of_the_license_file() {
     let license = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("LICENSE"))
         .expect("LICENSE");
-    assert!(license.starts_with(&format!("{} License", odin_fmu::fmi::LICENSE)));
-    assert!(license.contains(odin_fmu::fmi::COPYRIGHT));
+    assert!(license.starts_with(&format!("{} License", odin_fmu::fmu::LICENSE)));
+    assert!(license.contains(odin_fmu::fmu::COPYRIGHT));
     for dir in ["", "fmi3"] {
         for info in models() {
             let (text, path) = committed(dir, info);
             for attr in [
-                format!("copyright=\"{}\"", odin_fmu::fmi::COPYRIGHT),
-                format!("license=\"{}\"", odin_fmu::fmi::LICENSE),
+                format!("copyright=\"{}\"", odin_fmu::fmu::COPYRIGHT),
+                format!("license=\"{}\"", odin_fmu::fmu::LICENSE),
             ] {
                 assert!(text.contains(&attr), "{} lacks {attr}", path.display());
             }

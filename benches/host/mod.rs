@@ -5,10 +5,10 @@
 #![allow(dead_code)]
 use odin_fmu::controller::ControllerParams;
 use odin_fmu::controller::fmu::PARAMETERS;
-use odin_fmu::fmi::ModelInfo;
-use odin_fmu::fmi::exports::*;
-use odin_fmu::fmi::params::Field;
-use odin_fmu::fmi::types::{CallbackFunctions, Fmi2Component};
+use odin_fmu::fmi2::exports::*;
+use odin_fmu::fmi2::types::{CallbackFunctions, Fmi2Component};
+use odin_fmu::fmu::ModelInfo;
+use odin_fmu::fmu::params::Field;
 use odin_fmu::{fmi2Instantiate, model};
 use std::ffi::CString;
 

@@ -1,9 +1,9 @@
 //! `documentation/index.html`: the model's equations and its variable table with the source of
 //! every number, generated from the same table as the XML.
-use odin_fmu::fmi::ModelInfo;
-use odin_fmu::fmi::variables::{Causality, Value, Variable};
-use odin_fmu::fmi::xml::escape;
+use odin_fmu::fmi2::xml::escape;
 use odin_fmu::fmi3::exports::TIME_VR;
+use odin_fmu::fmu::ModelInfo;
+use odin_fmu::fmu::variables::{Causality, Value, Variable};
 
 /// The page for one model in one standard (`fmi3`: FMI 3.0, whose variables are the table's
 /// blocks, arrays whole, beside the independent variable `time`).

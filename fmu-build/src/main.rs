@@ -6,8 +6,9 @@
 //! is generated from the Rust variable tables and must equal the committed
 //! `modelDescription/<id>.xml` and `modelDescription/fmi3/<id>.xml` (`--write-xml` updates them). Archives are reproducible: fixed
 //! entry order, timestamps and permissions, so two builds of one commit are byte-identical.
-use odin_fmu::fmi::{ModelInfo, xml};
+use odin_fmu::fmi2::xml;
 use odin_fmu::fmi3::xml as xml3;
+use odin_fmu::fmu::ModelInfo;
 use odin_fmu::models;
 use std::fs;
 use std::io::{BufRead, BufReader, Write};

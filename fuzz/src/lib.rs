@@ -22,16 +22,16 @@
 #![allow(dead_code, clippy::missing_safety_doc)]
 
 use arbitrary::{Arbitrary, Unstructured};
-use odin_fmu::fmi::ModelInfo;
-use odin_fmu::fmi::types::{CallbackFunctions, Logger};
-use odin_fmu::fmi::variables::{Causality, Value};
+use odin_fmu::fmi2::types::{CallbackFunctions, Logger};
 use odin_fmu::fmi3::exports::TIME_VR;
+use odin_fmu::fmu::ModelInfo;
+use odin_fmu::fmu::variables::{Causality, Value};
 use odin_fmu::{fmi2Instantiate, fmi3InstantiateCoSimulation, models};
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::ptr::{null, null_mut};
 use std::sync::Mutex;
 
-use odin_fmu::fmi::exports as f2;
+use odin_fmu::fmi2::exports as f2;
 use odin_fmu::fmi3::exports as f3;
 
 pub const OK: c_int = 0;
@@ -604,7 +604,7 @@ pub fn model_of(byte: u8) -> &'static ModelInfo {
 // ---------------------------------------------------------------------------------------------
 // Target 1: FMU states from bytes.
 
-/// FNV-1a, the checksum of the serialized states (`src/fmi/instance/snapshot.rs`).
+/// FNV-1a, the checksum of the serialized states (`src/fmu/instance/snapshot.rs`).
 pub fn fnv1a(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
         (h ^ *b as u64).wrapping_mul(0x0100_0000_01b3)

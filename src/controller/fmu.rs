@@ -1,10 +1,10 @@
 //! The `RegionTrackingController` FMU: the controller's variable table (names of
 //! `docs/interface.md`) and its model hooks.
 use super::{Controller, ControllerParams, ControllerState, Outputs};
-use crate::fmi::encoding::{decode, encode};
-use crate::fmi::params::{self, Param, boolean, integer, real};
-use crate::fmi::variables::{Store, VarTable, Variable};
-use crate::fmi::{HookResult, Model};
+use crate::fmu::encoding::{decode, encode};
+use crate::fmu::params::{self, Param, boolean, integer, real};
+use crate::fmu::variables::{Store, VarTable, Variable};
+use crate::fmu::{HookResult, Model};
 use crate::marine::Vector6;
 use crate::marine::odin::{self, OdinParams};
 use crate::num::first_non_finite;

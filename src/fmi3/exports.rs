@@ -1,9 +1,9 @@
-//! The `fmi3*` C entry points of Co-Simulation: thin shims over the shared instance
-//! ([`crate::fmi::ffi`] for the guard, pointer checks and FMU states) with this layer's magic
+//! The `fmi3*` C entry points of Co-Simulation: thin shims over the core's instance
+//! ([`crate::fmu::ffi`] for the guard, pointer checks and FMU states) with this standard's magic
 //! and state table ([`super::states`]). `fmi3InstantiateCoSimulation` is defined by
 //! [`crate::export_models!`] over its registry and calls [`instantiate`].
 //!
-//! Arrays: a variable of FMI 3.0 is a [`crate::fmi::variables::Block`] of the shared table; its
+//! Arrays: a variable of FMI 3.0 is a [`crate::fmu::variables::Block`] of the shared table; its
 //! value reference is that of its first element, and a get or set of it moves all its
 //! elements (`nValues` counts them). The elements' own value references are not FMI 3.0
 //! variables and are refused.
@@ -11,11 +11,9 @@
 
 use super::states::{Call, State};
 use super::types::*;
-use crate::fmi::ModelInfo;
-use crate::fmi::ffi::{self, put, slice, slice_mut, text};
-use crate::fmi::instance::{CallResult, Dialect, Failure, Instance, LogRules, Logger};
-use crate::fmi::types::Status;
-use crate::fmi::variables::Value;
+use crate::fmu::ffi::{self, put, slice, slice_mut, text};
+use crate::fmu::variables::Value;
+use crate::fmu::{CallResult, Dialect, Failure, Instance, LogRules, Logger, ModelInfo, Status};
 use std::ffi::{CString, c_char, c_void};
 use std::panic::catch_unwind;
 
@@ -38,38 +36,33 @@ static DIALECT: Dialect = Dialect {
     magic: INSTANCE_MAGIC,
     state_name: super::states::name_of,
     type_name,
-    logging: LogRules::Fmi3,
+    logging: LogRules::OnlyWhenOn,
 };
 
-/// The one guard of FMI 3.0: [`ffi::guarded`] with this layer's magic and state table.
+/// The one guard of FMI 3.0: [`ffi::guarded`] with this standard's magic and state table,
+/// its status as `fmi3Status`.
 fn guarded(
     c: Fmi3Instance,
     call: Call,
     function: &str,
     f: impl FnOnce(&mut Instance) -> CallResult,
 ) -> Fmi3Status {
-    ffi::guarded(
+    let s = ffi::guarded(
         c,
         INSTANCE_MAGIC,
         |p| call.legal_in(State::of(p)),
         function,
         f,
-    )
+    );
+    status(s)
 }
 
 /// The host's `fmi3LogMessageCallback` as the instance's [`Logger`].
 fn logger(env: *mut c_void, log: LogMessageCallback) -> Option<Logger> {
     let log = log?;
-    Some(Box::new(move |_name, status, category, message| {
+    Some(Box::new(move |_name, level, category, message| {
         // SAFETY: the host gave this callback and environment for this instance.
-        unsafe {
-            log(
-                env,
-                status as Fmi3Status,
-                category.as_ptr(),
-                message.as_ptr(),
-            )
-        }
+        unsafe { log(env, status(level), category.as_ptr(), message.as_ptr()) }
     }))
 }
 
@@ -313,8 +306,8 @@ fn through_values<T>(
     Ok(status)
 }
 
-/// The `read` of `fmi3GetFloat64`: straight into the host's array, as the FMI 2.0 layer's
-/// `fmi2GetReal` ([`Instance::get_reals`]), unless `time` is among the elements.
+/// The `read` of `fmi3GetFloat64`: straight into the host's array ([`Instance::get_reals`]),
+/// unless `time` is among the elements.
 fn reals(inst: &mut Instance, targets: &[u32], out: &mut [f64]) -> CallResult {
     if targets.contains(&TIME) {
         through_values(inst, targets, "Float64", out, |_, v, out| {
@@ -382,7 +375,7 @@ fn from_values<T: Copy>(
     inst.set(targets, values)
 }
 
-/// Writes values of a numeric type (the layer checked every value's type before).
+/// Writes values of a numeric type (the core checked every value's type before).
 fn numbers<T>(out: &mut [T], values: &[Value], convert: fn(&Value) -> Option<T>) {
     for (o, v) in out.iter_mut().zip(values) {
         if let Some(x) = convert(v) {
@@ -466,7 +459,7 @@ unsafe fn untyped(
 }
 
 /// The getter and setter of each numeric type. For a type the FMUs have variables of,
-/// `(read, make)`: `read` takes a value of the type (the layer checked every value
+/// `(read, make)`: `read` takes a value of the type (the core checked every value
 /// reference's type before), `make` builds one, or `reals` (Float64: the host's array
 /// directly); for the others, `none` ([`untyped`]).
 macro_rules! value_exports {

@@ -1,16 +1,16 @@
-//! The FMI 3.0 Co-Simulation layer, a sibling of the FMI 2.0 one ([`crate::fmi`]) over the same
-//! instance: the `fmi3*` exports ([`exports`]), the FMI 3.0 state table and its guard
-//! ([`states`]), the C types ([`types`]) and, with the feature `xml`, the model description
-//! written through rust-fmi's `fmi-schema` ([`xml`]).
+//! FMI 3.0 Co-Simulation over the core ([`crate::fmu`]), a sibling of FMI 2.0 (`fmi2`), which
+//! it does not name: the `fmi3*` exports ([`exports`]), the FMI 3.0 state table over the core's
+//! phases ([`states`]), the C types and the status mapping ([`types`]) and, with the feature
+//! `xml`, the model description written through rust-fmi's `fmi-schema` ([`xml`]).
 //!
-//! What is shared with FMI 2.0 and not written again here: the variable table and store, the
+//! What comes from the core and is not written again here: the variable table and store, the
 //! parameter validation (the models' `initialize`), the instance with its argument checks,
-//! logging categories, clock, FMU-state snapshots and their serialized format
-//! (`crate::fmi::instance`), and the C-side guard and pointer checks ([`crate::fmi::ffi`]).
-//! What is FMI 3.0's own: the states and their table, the type names (`Float64`, `Int32`),
-//! the non-variadic logger, the arrays ([`crate::fmi::variables::Blocks`] shown as variables
-//! with `<Dimension>`), `fmi3DoStep`'s outputs and the functions of the modes the FMUs do not
-//! have (Event, Configuration, clocks), which are illegal in every state.
+//! logging categories, clock, FMU-state snapshots and their serialized format, and the C-side
+//! guard and pointer checks ([`crate::fmu::ffi`]). What is FMI 3.0's own: the states and their
+//! table, the type names (`Float64`, `Int32`), the non-variadic logger, the arrays
+//! ([`crate::fmu::variables::Blocks`] shown as variables with `<Dimension>`), `fmi3DoStep`'s
+//! outputs and the functions of the modes the FMUs do not have (Event, Configuration, clocks),
+//! which are illegal in every state.
 pub mod exports;
 pub mod states;
 pub mod types;

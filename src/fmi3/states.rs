@@ -2,12 +2,11 @@
 //! 4.3, `hasEventMode="false"`: Step Mode follows Initialization Mode directly) and its one
 //! guard's view of the instance's phase.
 //!
-//! The shared instance keeps its phase as an FMI 2.0 Co-Simulation state ([`Phase`]); FMI 3.0
-//! names the same phases as [`State`]. Configuration, Reconfiguration, Event, Clock
+//! The core keeps an instance's [`Phase`]; FMI 3.0 names the phases as [`State`]s. Configuration, Reconfiguration, Event, Clock
 //! Activation and Intermediate Update Mode are never entered: the FMUs have no structural
 //! parameters, no clocks, no events and no intermediate updates, so every function that
 //! belongs to them is illegal in every state.
-use crate::fmi::states::State as Phase;
+use crate::fmu::Phase;
 
 /// The FMI 3.0 Co-Simulation states an instance can be in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -33,9 +32,9 @@ impl State {
     pub fn of(phase: Phase) -> State {
         match phase {
             Phase::Instantiated => State::Instantiated,
-            Phase::InitializationMode => State::InitializationMode,
-            Phase::StepComplete => State::StepMode,
-            Phase::StepFailed | Phase::StepCanceled => State::StepDiscarded,
+            Phase::Initialization => State::InitializationMode,
+            Phase::Stepping => State::StepMode,
+            Phase::Discarded | Phase::Canceled => State::StepDiscarded,
             Phase::Terminated => State::Terminated,
             Phase::Error => State::Error,
             Phase::Fatal => State::Fatal,
@@ -56,7 +55,7 @@ impl State {
     }
 }
 
-/// The name of the FMI 3.0 state of an instance in `phase` (the layer's dialect).
+/// The name of the FMI 3.0 state of an instance in `phase` (the standard's dialect).
 pub fn name_of(phase: Phase) -> &'static str {
     State::of(phase).name()
 }

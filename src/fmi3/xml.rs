@@ -1,5 +1,5 @@
 //! The FMI 3.0 `modelDescription.xml`, generated from the same variable tables as FMI 2.0's
-//! ([`crate::fmi::xml`]) and written through rust-fmi's typed model description
+//! and written through rust-fmi's typed model description
 //! (`fmi-schema`): no XML is assembled by hand here, the only text work is the indentation.
 //!
 //! Each [`Block`] of the table is one variable: an array (`u`, with `<Dimension start="8"/>`)
@@ -8,8 +8,8 @@
 //! the unit comes through a declared type: one `Float64Type` per unit, named after it
 //! ([`type_name`]).
 use super::exports::TIME_VR;
-use crate::fmi::variables::{Block, Causality as C, UNITS, Value, Variability as V, Variable};
-use crate::fmi::{LOG_CATEGORIES, ModelInfo};
+use crate::fmu::variables::{Block, Causality as C, UNITS, Value, Variability as V, Variable};
+use crate::fmu::{LOG_CATEGORIES, ModelInfo};
 use fmi_schema::fmi3::{
     BaseUnit, Category, Causality, DefaultExperiment, DependenciesKind, Dimension, Float64Type,
     Fmi3CoSimulation, Fmi3ModelDescription, Fmi3Unit, Fmi3Unknown, FmiBoolean, FmiFloat64,
@@ -224,8 +224,8 @@ pub fn description(info: &ModelInfo) -> Fmi3ModelDescription {
         description: Some(info.description.into()),
         author: Some("odin-fmu".into()),
         version: Some(env!("CARGO_PKG_VERSION").into()),
-        copyright: Some(crate::fmi::COPYRIGHT.into()),
-        license: Some(crate::fmi::LICENSE.into()),
+        copyright: Some(crate::fmu::COPYRIGHT.into()),
+        license: Some(crate::fmu::LICENSE.into()),
         generation_tool: Some("odin-fmu fmu-build".into()),
         variable_naming_convention: Some("structured".into()),
         co_simulation: Some(Fmi3CoSimulation {

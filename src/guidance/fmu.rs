@@ -1,8 +1,8 @@
 //! The `OdinGuidance` FMU: the paper's trajectory ([`Helix`]) as outputs, its three numbers as
 //! parameters (start values: the paper's).
-use crate::fmi::params::{self, Param, real};
-use crate::fmi::variables::{Store, VarTable, Variable};
-use crate::fmi::{HookResult, Model};
+use crate::fmu::params::{self, Param, real};
+use crate::fmu::variables::{Store, VarTable, Variable};
+use crate::fmu::{HookResult, Model};
 use crate::trajectory::Helix;
 
 /// First value references of the blocks.
@@ -111,7 +111,7 @@ impl Model for OdinGuidance {
     }
 
     fn do_step(&mut self, _v: &mut Store, _t: f64, _h: f64) -> HookResult {
-        // Nothing to integrate: the layer advances the clock, and the outputs at the new time
+        // Nothing to integrate: the core advances the clock, and the outputs at the new time
         // are calculated when they are read.
         Ok(None)
     }

@@ -1,9 +1,9 @@
 //! The `OdinAuv` FMU: the plant's variable table (names of `docs/interface.md`) and its model hooks.
 use super::{Plant, PlantParams, PlantState};
-use crate::fmi::encoding::{decode, encode};
-use crate::fmi::params::{self, Param, boolean, integer, real};
-use crate::fmi::variables::{Store, VarTable, Variable};
-use crate::fmi::{HookResult, Model};
+use crate::fmu::encoding::{decode, encode};
+use crate::fmu::params::{self, Param, boolean, integer, real};
+use crate::fmu::variables::{Store, VarTable, Variable};
+use crate::fmu::{HookResult, Model};
 use crate::marine::{Vector8, odin};
 
 /// First value references of the blocks (the table below is their only source).

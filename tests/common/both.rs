@@ -1,10 +1,10 @@
 //! One host for both standards: an instance of a model through the `fmi2*` or the `fmi3*` C
 //! API, with the same calls (init, step, get every Real, FMU states), and a logger that keeps
 //! what the FMU sent (and how often it called).
-use odin_fmu::fmi::ModelInfo;
-use odin_fmu::fmi::exports::*;
-use odin_fmu::fmi::types::CallbackFunctions;
+use odin_fmu::fmi2::exports::*;
+use odin_fmu::fmi2::types::CallbackFunctions;
 use odin_fmu::fmi3::exports::*;
+use odin_fmu::fmu::ModelInfo;
 use odin_fmu::{fmi2Instantiate, fmi3InstantiateCoSimulation, model};
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::ptr::{null, null_mut};
@@ -208,7 +208,7 @@ impl Inst {
             .filter(|b| {
                 matches!(
                     self.info.variables[b.first as usize].start,
-                    odin_fmu::fmi::variables::Value::Real(_)
+                    odin_fmu::fmu::variables::Value::Real(_)
                 )
             })
             .collect();

@@ -3,10 +3,10 @@
 #![allow(dead_code)]
 pub mod both;
 pub mod forge;
-use odin_fmu::fmi::ModelInfo;
-use odin_fmu::fmi::exports::*;
-use odin_fmu::fmi::types::{CallbackFunctions, Fmi2Component, Logger};
+use odin_fmu::fmi2::exports::*;
+use odin_fmu::fmi2::types::{CallbackFunctions, Fmi2Component, Logger};
 use odin_fmu::fmi2Instantiate;
+use odin_fmu::fmu::ModelInfo;
 use odin_fmu::model;
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::sync::Mutex;

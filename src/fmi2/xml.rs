@@ -1,7 +1,7 @@
 //! `modelDescription.xml` generated from a model's variable table (the single source), in the
 //! element order of `fmi2ModelDescription.xsd`.
-use super::variables::{Causality, UNITS, Value, Variability, Variable};
-use super::{LOG_CATEGORIES, ModelInfo};
+use crate::fmu::variables::{Causality, UNITS, Value, Variability, Variable};
+use crate::fmu::{COPYRIGHT, LICENSE, LOG_CATEGORIES, ModelInfo};
 use std::fmt::Write;
 
 /// Escapes text for an XML attribute.
@@ -115,8 +115,8 @@ pub fn model_description(info: &ModelInfo) -> String {
         info.guid,
         escape(info.description),
         env!("CARGO_PKG_VERSION"),
-        crate::fmi::COPYRIGHT,
-        crate::fmi::LICENSE
+        COPYRIGHT,
+        LICENSE
     );
     let _ = writeln!(
         out,

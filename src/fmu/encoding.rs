@@ -3,7 +3,7 @@
 //! limit, so that a garbage length cannot make a decoder allocate unboundedly.
 use serde::{Deserialize, Serialize};
 
-/// The codec, shared with the layer's own snapshot format.
+/// The codec, shared with the core's own snapshot format.
 pub(crate) fn codec() -> impl bincode::Options {
     use bincode::Options;
     bincode::DefaultOptions::new()

@@ -1,12 +1,12 @@
-//! FMU states: in-memory snapshots (`fmi2Get/Set/FreeFMUstate`) and their serialized form, a
+//! FMU states: in-memory snapshots (`Get/Set/FreeFMUstate` of both standards) and their serialized form, a
 //! checksummed, size-limited encoding that carries the GUID, so that garbage or another FMU's
 //! state is rejected with an error before anything is used.
 use super::clock;
-use super::{CallResult, Core, Failure, Instance, Model, State, Status, Value};
-use crate::fmi::encoding::{decode, encode};
+use super::{CallResult, Core, Failure, Instance, Model, Phase, Status, Value};
+use crate::fmu::encoding::{decode, encode};
 use serde::{Deserialize, Serialize};
 
-/// A saved FMU state (`fmi2FMUstate`).
+/// A saved FMU state (`fmi2FMUstate`, `fmi3FMUState`).
 pub struct Snapshot {
     core: Core,
     model: Box<dyn Model>,
@@ -48,7 +48,7 @@ impl Instance {
         !ptr.is_null() && self.snapshots.contains(&(ptr as usize))
     }
 
-    /// `fmi2GetFMUstate`: a new state, or `existing` overwritten.
+    /// `GetFMUstate`: a new state, or `existing` overwritten.
     pub fn get_fmu_state(&mut self, existing: *mut Snapshot) -> Result<*mut Snapshot, Failure> {
         if existing.is_null() {
             let ptr = Box::into_raw(Box::new(self.snapshot()));
@@ -65,7 +65,7 @@ impl Instance {
         Ok(existing)
     }
 
-    /// `fmi2SetFMUstate`.
+    /// `SetFMUstate`.
     pub fn set_fmu_state(&mut self, ptr: *mut Snapshot) -> CallResult {
         if !self.owns(ptr) {
             return Err(Failure::error(
@@ -79,7 +79,7 @@ impl Instance {
         Ok(Status::Ok)
     }
 
-    /// `fmi2FreeFMUstate`.
+    /// `FreeFMUstate`.
     pub fn free_fmu_state(&mut self, ptr: *mut Snapshot) -> CallResult {
         if ptr.is_null() {
             return Ok(Status::Ok);
@@ -126,7 +126,7 @@ impl Instance {
         Ok(out)
     }
 
-    /// `fmi2DeSerializeFMUstate`: checks magic, length, checksum and GUID before using anything.
+    /// `DeSerializeFMUstate`: checks magic, length, checksum and GUID before using anything.
     pub fn deserialize(
         &mut self,
         bytes: &[u8],
@@ -201,18 +201,18 @@ impl Instance {
 pub const MAX_RESTORED_TIME: f64 = 1e9;
 
 impl Instance {
-    /// Checks the layer's part of a decoded state before anything is used: the phase and its
+    /// Checks the core's part of a decoded state before anything is used: the phase and its
     /// flags, the clock against the start and stop times, and every Real of the variables
     /// (inputs and parameters as a setter would have taken them). The error names the field.
     fn check_core(&self, c: &Core) -> Result<(), String> {
         let phase = (self.dialect.state_name)(c.state);
         if !matches!(
             c.state,
-            State::Instantiated
-                | State::InitializationMode
-                | State::StepComplete
-                | State::Terminated
-                | State::Error
+            Phase::Instantiated
+                | Phase::Initialization
+                | Phase::Stepping
+                | Phase::Terminated
+                | Phase::Error
         ) {
             return Err(format!("its phase {phase} cannot be restored"));
         }
@@ -242,7 +242,7 @@ impl Instance {
         if c.params_dirty {
             if !matches!(
                 c.state,
-                State::Instantiated | State::InitializationMode | State::Error
+                Phase::Instantiated | Phase::Initialization | Phase::Error
             ) {
                 return Err(format!(
                     "its parameters are marked changed in phase {phase}, where they are fixed"
@@ -255,7 +255,7 @@ impl Instance {
                     c.start_time
                 ));
             }
-        } else if c.state == State::Instantiated {
+        } else if c.state == Phase::Instantiated {
             return Err(format!(
                 "its parameters are marked applied in phase {phase}, before initialization"
             ));

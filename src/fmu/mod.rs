@@ -1,30 +1,34 @@
-//! The one FMI 2.0 Co-Simulation layer shared by both FMUs: C exports, the state table and its
-//! guard, logging, the variable store, FMU state snapshots and the model description. The FMI
-//! 3.0 layer ([`crate::fmi3`]) shares everything here that is not FMI 2.0's own: the variables
-//! and their [`variables::Blocks`], [`params`], [`encoding`], the instance and [`ffi`].
+//! The standard-neutral FMU core, shared by the FMI 2.0 (`fmi2`) and FMI 3.0 (`fmi3`) exports
+//! as equal siblings: the [`Model`] a model fills and the
+//! [`ModelInfo`] it describes itself with, the instance (calling sequence in [`Phase`]s,
+//! argument checks, logging, clock, FMU-state snapshots and their serialized format), the
+//! C-side guard and pointer checks ([`ffi`]), the [`variables`] and their store, [`params`],
+//! [`encoding`] and the neutral [`Status`].
 //!
-//! The layer names no model. A model plugs in behind [`Model`], describes itself with a
-//! [`ModelInfo`] (its [`variables`] table, parameters through [`params`]) and encodes its state
-//! with [`encoding`]; with [`crate::model_info!`] for its `layout()` and `info()`, that is the
-//! whole model-facing API. The composition root registers the
-//! models with [`crate::export_models!`], which defines `fmi2Instantiate` over them (the
-//! body is [`exports::instantiate`]). The rest ([`exports`], `instance`, [`states`], [`xml`]) is the layer's own.
+//! The core names no standard and no model (`tests/layering.rs`). A model plugs in behind
+//! [`Model`], describes itself with a [`ModelInfo`] (its [`variables`] table, parameters through
+//! [`params`]) and encodes its state with [`encoding`]; with [`crate::model_info!`] for its
+//! `layout()` and `info()`, that is the whole model-facing API. A standard wraps the instance in
+//! its C exports with a [`Dialect`] (its names of phases and types, its instance magic, its
+//! rules of logging), its own table of legal calls over [`Phase`], and its own C status.
+//! Model Exchange, or another standard, would be one more sibling over the same instance.
 pub mod encoding;
-pub mod exports;
 pub mod ffi;
 pub(crate) mod instance;
 pub mod params;
-pub mod states;
-pub mod types;
+pub mod phase;
+pub mod status;
 pub mod variables;
-pub mod xml;
 
+pub(crate) use instance::{CallResult, Dialect, Failure, Instance, LogRules, Logger};
+pub use phase::Phase;
+pub use status::Status;
 use variables::{Store, Variable};
 
-/// What a model tells the layer: the result of a hook, with at most one warning to log.
+/// What a model tells the core: the result of a hook, with at most one warning to log.
 pub type HookResult = Result<Option<String>, String>;
 
-/// The hooks a model fills. The layer owns the variable [`Store`]; parameters and inputs are
+/// The hooks a model fills. The core owns the variable [`Store`]; parameters and inputs are
 /// read from it, outputs written to it. Every hook that fails must leave the model unchanged.
 pub trait Model: Send {
     /// (Re)builds the model from the parameters in `v` at start time `t0`: validates them
@@ -45,7 +49,7 @@ pub trait Model: Send {
     fn boxed_clone(&self) -> Box<dyn Model>;
 }
 
-/// Static facts about a model.
+/// Static facts about a model (what both standards' model descriptions say of it).
 pub struct ModelInfo {
     /// `modelIdentifier`, also the name of the binary in the `.fmu`.
     pub identifier: &'static str,
@@ -123,8 +127,8 @@ macro_rules! model_info {
         }
 
         /// The model's static facts.
-        pub fn info() -> $crate::fmi::ModelInfo {
-            $crate::fmi::ModelInfo::new(
+        pub fn info() -> $crate::fmu::ModelInfo {
+            $crate::fmu::ModelInfo::new(
                 $identifier,
                 $description,
                 $table().0,

@@ -1,8 +1,9 @@
-//! The calling-sequence table of FMI 2.0 Co-Simulation (standard section 4.2.4) and its one guard.
-use serde::{Deserialize, Serialize};
+//! The calling-sequence table of FMI 2.0 Co-Simulation (standard section 4.2.4) over the
+//! core's phases, for the one guard of [`super::exports`].
+use crate::fmu::Phase;
 
 /// The states of a co-simulation slave. `stepInProgress` never occurs: steps are synchronous.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum State {
     /// After `fmi2Instantiate` or `fmi2Reset`.
     Instantiated,
@@ -25,6 +26,20 @@ pub enum State {
 impl State {
     const fn bit(self) -> u16 {
         1 << self as u16
+    }
+
+    /// The FMI 2.0 state of an instance in `phase` (one state for each phase).
+    pub const fn of(phase: Phase) -> State {
+        match phase {
+            Phase::Instantiated => State::Instantiated,
+            Phase::Initialization => State::InitializationMode,
+            Phase::Stepping => State::StepComplete,
+            Phase::Discarded => State::StepFailed,
+            Phase::Canceled => State::StepCanceled,
+            Phase::Terminated => State::Terminated,
+            Phase::Error => State::Error,
+            Phase::Fatal => State::Fatal,
+        }
     }
 
     /// The name the standard uses, for log messages.
@@ -110,3 +125,8 @@ pub const ALL_STATES: [State; 8] = [
     State::Error,
     State::Fatal,
 ];
+
+/// The name of the FMI 2.0 state of an instance in `phase` (the standard's dialect).
+pub fn name_of(phase: Phase) -> &'static str {
+    State::of(phase).name()
+}

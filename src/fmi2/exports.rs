@@ -4,12 +4,11 @@
 //! else is exported.
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
-use super::ModelInfo;
-use super::ffi::{self, slice, slice_mut, text};
-use super::instance::{CallResult, Dialect, Failure, Instance, LogRules, Logger};
 use super::states::{Call, State};
 use super::types::*;
-use super::variables::Value;
+use crate::fmu::ffi::{self, slice, slice_mut, text};
+use crate::fmu::variables::Value;
+use crate::fmu::{CallResult, Dialect, Failure, Instance, LogRules, Logger, ModelInfo, Status};
 use std::ffi::{c_char, c_int};
 use std::panic::catch_unwind;
 
@@ -19,19 +18,27 @@ pub const INSTANCE_MAGIC: u64 = 0x4F44_494E_464D_5532;
 /// FMI 2.0's names for the instance: its state names and type names.
 static DIALECT: Dialect = Dialect {
     magic: INSTANCE_MAGIC,
-    state_name: State::name,
-    type_name: Value::type_name,
-    logging: LogRules::Fmi2,
+    state_name: super::states::name_of,
+    type_name,
+    logging: LogRules::ErrorsAlways,
 };
 
-/// The one guard of FMI 2.0: [`ffi::guarded`] with this layer's magic and state table.
+/// The one guard of FMI 2.0: [`ffi::guarded`] with this standard's magic and state table, its
+/// status as `fmi2Status`.
 fn guarded(
     c: Fmi2Component,
     call: Call,
     function: &str,
     f: impl FnOnce(&mut Instance) -> CallResult,
-) -> c_int {
-    ffi::guarded(c, INSTANCE_MAGIC, |s| call.legal_in(s), function, f)
+) -> Fmi2Status {
+    let s = ffi::guarded(
+        c,
+        INSTANCE_MAGIC,
+        |p| call.legal_in(State::of(p)),
+        function,
+        f,
+    );
+    status(s)
 }
 
 #[unsafe(no_mangle)]
@@ -50,7 +57,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     on: Fmi2Boolean,
     n: usize,
     categories: *const Fmi2String,
-) -> c_int {
+) -> Fmi2Status {
     guarded(
         c,
         Call::SetDebugLogging,
@@ -63,13 +70,13 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
 fn logger(functions: CallbackFunctions) -> Option<Logger> {
     let log = functions.logger?;
     let env = functions.component_environment;
-    Some(Box::new(move |name, status, category, message| {
+    Some(Box::new(move |name, level, category, message| {
         // SAFETY: the host gave this logger for this instance; "%s" with one C string argument.
         unsafe {
             log(
                 env,
                 name.as_ptr(),
-                status as c_int,
+                status(level),
                 category.as_ptr(),
                 c"%s".as_ptr(),
                 message.as_ptr(),
@@ -88,7 +95,7 @@ fn log_without_instance(functions: &CallbackFunctions, name: &str, message: &str
             logger(
                 functions.component_environment,
                 name.as_ptr(),
-                Status::Error as c_int,
+                FMI2_ERROR,
                 c"logStatusError".as_ptr(),
                 c"%s".as_ptr(),
                 msg.as_ptr(),
@@ -99,7 +106,7 @@ fn log_without_instance(functions: &CallbackFunctions, name: &str, message: &str
 
 /// The body of `fmi2Instantiate` over the models a library serves: the model with the host's
 /// GUID, Co-Simulation only. The export itself is defined by [`crate::export_models!`] at the
-/// composition root, which passes its registry here (so this layer names no model).
+/// composition root, which passes its registry here (so this standard names no model).
 ///
 /// # Safety
 /// The arguments of `fmi2Instantiate` as a host passes them: NULL or NUL-terminated strings,
@@ -152,7 +159,7 @@ pub unsafe fn instantiate(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
-    let legal = |s| Call::FreeInstance.legal_in(s);
+    let legal = |p| Call::FreeInstance.legal_in(State::of(p));
     unsafe { ffi::free_instance(c, INSTANCE_MAGIC, legal, "fmi2FreeInstance") }
 }
 
@@ -164,14 +171,14 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     start: f64,
     stop_defined: Fmi2Boolean,
     stop: f64,
-) -> c_int {
+) -> Fmi2Status {
     guarded(c, Call::SetupExperiment, "fmi2SetupExperiment", |inst| {
         inst.setup_experiment(start, (stop_defined != FMI2_FALSE).then_some(stop))
     })
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> c_int {
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2Status {
     guarded(
         c,
         Call::EnterInitializationMode,
@@ -181,7 +188,7 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> c_int 
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> c_int {
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Status {
     guarded(
         c,
         Call::ExitInitializationMode,
@@ -191,12 +198,12 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> c_int {
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> c_int {
+pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
     guarded(c, Call::Terminate, "fmi2Terminate", |i| i.terminate())
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> c_int {
+pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
     guarded(c, Call::Reset, "fmi2Reset", |i| i.reset())
 }
 
@@ -209,7 +216,7 @@ unsafe fn get<T>(
     n: usize,
     out: *mut T,
     convert: impl Fn(&mut Instance, Vec<Value>, &mut [T]),
-) -> c_int {
+) -> Fmi2Status {
     guarded(c, Call::Get, function, |inst| {
         let vrs = unsafe { slice(vr, n, "vr") }?;
         let out = unsafe { slice_mut(out, n, "value") }?;
@@ -227,7 +234,7 @@ unsafe fn set<T: Copy>(
     n: usize,
     value: *const T,
     convert: impl Fn(T) -> Result<Value, Failure>,
-) -> c_int {
+) -> Fmi2Status {
     guarded(c, Call::Set, function, |inst| {
         let vrs = unsafe { slice(vr, n, "vr") }?;
         let vals = unsafe { slice(value, n, "value") }?;
@@ -240,14 +247,14 @@ unsafe fn set<T: Copy>(
 }
 
 /// The body of the three scalar getters: `convert` takes a value of the getter's type (the
-/// layer checked the type of every value reference before).
+/// core checked the type of every value reference before).
 unsafe fn get_scalars<T>(
     c: Fmi2Component,
     function: &str,
     ty: &str,
     (vr, n, out): (*const u32, usize, *mut T),
     convert: fn(&Value) -> Option<T>,
-) -> c_int {
+) -> Fmi2Status {
     unsafe {
         get(c, function, ty, vr, n, out, |_, vals, out| {
             for (o, v) in out.iter_mut().zip(&vals) {
@@ -265,7 +272,7 @@ pub unsafe extern "C" fn fmi2GetReal(
     vr: *const u32,
     n: usize,
     value: *mut f64,
-) -> c_int {
+) -> Fmi2Status {
     guarded(c, Call::Get, "fmi2GetReal", |inst| {
         let vrs = unsafe { slice(vr, n, "vr") }?;
         let out = unsafe { slice_mut(value, n, "value") }?;
@@ -279,7 +286,7 @@ pub unsafe extern "C" fn fmi2GetInteger(
     vr: *const u32,
     n: usize,
     value: *mut Fmi2Integer,
-) -> c_int {
+) -> Fmi2Status {
     let integer = |v: &Value| v.as_integer();
     unsafe { get_scalars(c, "fmi2GetInteger", "Integer", (vr, n, value), integer) }
 }
@@ -290,7 +297,7 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     vr: *const u32,
     n: usize,
     value: *mut Fmi2Boolean,
-) -> c_int {
+) -> Fmi2Status {
     let boolean = |v: &Value| v.as_boolean().map(Fmi2Boolean::from);
     unsafe { get_scalars(c, "fmi2GetBoolean", "Boolean", (vr, n, value), boolean) }
 }
@@ -301,7 +308,7 @@ pub unsafe extern "C" fn fmi2GetString(
     vr: *const u32,
     n: usize,
     value: *mut Fmi2String,
-) -> c_int {
+) -> Fmi2Status {
     unsafe {
         get(
             c,
@@ -326,7 +333,7 @@ pub unsafe extern "C" fn fmi2SetReal(
     vr: *const u32,
     n: usize,
     value: *const f64,
-) -> c_int {
+) -> Fmi2Status {
     guarded(c, Call::Set, "fmi2SetReal", |inst| {
         let vrs = unsafe { slice(vr, n, "vr") }?;
         let vals = unsafe { slice(value, n, "value") }?;
@@ -340,7 +347,7 @@ pub unsafe extern "C" fn fmi2SetInteger(
     vr: *const u32,
     n: usize,
     value: *const Fmi2Integer,
-) -> c_int {
+) -> Fmi2Status {
     unsafe { set(c, "fmi2SetInteger", vr, n, value, |x| Ok(Value::Integer(x))) }
 }
 
@@ -350,7 +357,7 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     vr: *const u32,
     n: usize,
     value: *const Fmi2Boolean,
-) -> c_int {
+) -> Fmi2Status {
     unsafe {
         set(c, "fmi2SetBoolean", vr, n, value, |x| {
             Ok(Value::Boolean(x != FMI2_FALSE))
@@ -364,7 +371,7 @@ pub unsafe extern "C" fn fmi2SetString(
     vr: *const u32,
     n: usize,
     value: *const Fmi2String,
-) -> c_int {
+) -> Fmi2Status {
     unsafe {
         set(c, "fmi2SetString", vr, n, value, |s| {
             text(s)
@@ -389,7 +396,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _nz: usize,
     _dv: *const f64,
     _dz: *mut f64,
-) -> c_int {
+) -> Fmi2Status {
     guarded(
         c,
         Call::GetDirectionalDerivative,
@@ -409,7 +416,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     _n: usize,
     _order: *const Fmi2Integer,
     _value: *const f64,
-) -> c_int {
+) -> Fmi2Status {
     guarded(
         c,
         Call::SetRealInputDerivatives,
@@ -429,7 +436,7 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     _n: usize,
     _order: *const Fmi2Integer,
     _value: *mut f64,
-) -> c_int {
+) -> Fmi2Status {
     guarded(
         c,
         Call::GetRealOutputDerivatives,
@@ -448,12 +455,12 @@ pub unsafe extern "C" fn fmi2DoStep(
     t: f64,
     h: f64,
     _no_prior: Fmi2Boolean,
-) -> c_int {
+) -> Fmi2Status {
     guarded(c, Call::DoStep, "fmi2DoStep", |inst| inst.do_step(t, h))
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> c_int {
+pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
     guarded(c, Call::CancelStep, "fmi2CancelStep", |_| {
         Err(Failure::error("steps are synchronous"))
     })
@@ -487,7 +494,11 @@ fn status_value<T>(value: *mut T) -> Result<(), Failure> {
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, kind: c_int, value: *mut c_int) -> c_int {
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: Fmi2Component,
+    kind: c_int,
+    value: *mut c_int,
+) -> Fmi2Status {
     guarded(c, Call::GetStatus, "fmi2GetStatus", |_| {
         status_value(value)?;
         no_status("fmi2GetStatus", kind)
@@ -499,7 +510,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     c: Fmi2Component,
     kind: c_int,
     value: *mut f64,
-) -> c_int {
+) -> Fmi2Status {
     guarded(c, Call::GetStatus, "fmi2GetRealStatus", |inst| {
         status_value(value)?;
         if kind != FMI2_LAST_SUCCESSFUL_TIME {
@@ -515,7 +526,7 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     c: Fmi2Component,
     kind: c_int,
     value: *mut c_int,
-) -> c_int {
+) -> Fmi2Status {
     guarded(c, Call::GetStatus, "fmi2GetIntegerStatus", |_| {
         status_value(value)?;
         no_status("fmi2GetIntegerStatus", kind)
@@ -527,7 +538,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     c: Fmi2Component,
     kind: c_int,
     value: *mut Fmi2Boolean,
-) -> c_int {
+) -> Fmi2Status {
     guarded(c, Call::GetStatus, "fmi2GetBooleanStatus", |_| {
         status_value(value)?;
         if kind != FMI2_TERMINATED {
@@ -543,7 +554,7 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     c: Fmi2Component,
     kind: c_int,
     value: *mut Fmi2String,
-) -> c_int {
+) -> Fmi2Status {
     guarded(c, Call::GetStatus, "fmi2GetStringStatus", |_| {
         status_value(value)?;
         no_status("fmi2GetStringStatus", kind)

@@ -1,14 +1,13 @@
-//! One FMU instance: the safe methods behind the C exports of both standards. Arguments are
-//! checked here, the calling sequence by each layer's guard ([`super::ffi::guarded`] with the
-//! table of [`super::states`] or [`crate::fmi3::states`]); statuses only worsen.
+//! One FMU instance: the safe methods behind the C exports of every standard. Arguments are
+//! checked here, the calling sequence by each standard's guard ([`super::ffi::guarded`] with
+//! its own table of legal calls); statuses only worsen.
 //!
-//! The instance is the same for FMI 2.0 and 3.0: what differs is a [`Dialect`] (the
-//! standard's names of states and types, and its instance magic) and the host's logger, which
-//! each layer wraps in a [`Logger`]. The phase of the calling sequence is kept as an FMI 2.0
-//! Co-Simulation [`State`], the finer of the two tables (FMI 3.0 Co-Simulation without Event
-//! Mode has a subset of it, which `fmi3::states` maps).
-use super::states::State;
-use super::types::Status;
+//! The instance is the same for every standard: what differs is a [`Dialect`] (the standard's
+//! names of phases and types, its instance magic and its rules of logging) and the host's
+//! logger, which each standard wraps in a [`Logger`]. The calling sequence is kept as a
+//! neutral [`Phase`]; each standard maps it to its own states.
+use super::phase::Phase;
+use super::status::Status;
 use super::variables::{Causality, Store, Value, Variability, Variable};
 use super::{LOG_CATEGORIES, Model, ModelInfo};
 use serde::{Deserialize, Serialize};
@@ -23,7 +22,7 @@ pub struct Failure {
 }
 
 impl Failure {
-    /// An `fmi2Error` with `message`.
+    /// An error (`Status::Error`) with `message`.
     pub fn error(message: impl Into<String>) -> Self {
         Self {
             status: Status::Error,
@@ -35,13 +34,13 @@ impl Failure {
 /// A call's outcome: `Ok` or `Warning` (already logged), or a failure to log.
 pub type CallResult = Result<Status, Failure>;
 
-/// What one FMI standard calls things: the layer-specific part of an [`Instance`].
+/// What one FMI standard calls things: the standard's own part of an [`Instance`].
 pub struct Dialect {
-    /// Identifies a live instance of this standard's layer, so that a stale or foreign
-    /// pointer (or an instance of the other standard) is rejected, not used.
+    /// Identifies a live instance of this standard, so that a stale or foreign pointer (or an
+    /// instance of another standard) is rejected, not used.
     pub magic: u64,
-    /// The standard's name of a calling-sequence state, for log messages.
-    pub state_name: fn(State) -> &'static str,
+    /// The standard's name of the state an instance in a phase is in, for log messages.
+    pub state_name: fn(Phase) -> &'static str,
     /// The standard's name of a value's type (`Real` / `Float64`, ...).
     pub type_name: fn(&Value) -> &'static str,
     /// The standard's rules of logging.
@@ -61,17 +60,18 @@ pub(super) fn stop_after_start(start: f64, stop: Option<f64>) -> Result<(), Stri
 /// How a standard's logging works.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum LogRules {
-    /// FMI 2.0: errors reach the logger whatever the host switched off (`loggingOn` and
-    /// `fmi2SetDebugLogging` read as the switches of debug logging, the layer's behaviour since
-    /// its start, which the project's masters rely on); the categories decide the rest (the
-    /// status categories on by default); `fmi2Reset` restores the logging of the instantiation.
-    Fmi2,
-    /// FMI 3.0 (section 2.3.1): with logging off, `logMessage` is never called; with it on,
-    /// only the enabled categories are sent; the host's settings survive `fmi3Reset`.
-    Fmi3,
+    /// Errors reach the logger whatever the host switched off (`loggingOn` and
+    /// `SetDebugLogging` read as the switches of debug logging); the categories decide the rest
+    /// (the status categories on by default); a reset restores the logging of the
+    /// instantiation. FMI 2.0's, as the exports have behaved since their start and the
+    /// project's masters rely on.
+    ErrorsAlways,
+    /// With logging off the logger is never called; with it on, only the enabled categories
+    /// are sent; the host's settings survive a reset. FMI 3.0's (its section 2.3.1).
+    OnlyWhenOn,
 }
 
-/// The host's logger as the layer wraps it: (instance name, status, category, message).
+/// The host's logger as a standard wraps it: (instance name, status, category, message).
 pub type Logger = Box<dyn Fn(&CStr, Status, &CStr, &CStr)>;
 
 mod clock;
@@ -82,7 +82,8 @@ pub use snapshot::Snapshot;
 /// Everything of an instance but the model that an FMU state restores.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 struct Core {
-    state: State,
+    /// Serialized first, by position ([`Phase`]'s order is part of the state format).
+    state: Phase,
     clock: Clock,
     start_time: f64,
     stop_time: Option<f64>,
@@ -100,7 +101,8 @@ pub struct Instance {
     logger: Option<Logger>,
     /// `loggingOn` of the instantiation.
     logging_at_start: bool,
-    /// Whether the logger may be called at all (FMI 3.0's `loggingOn`; always true in FMI 2.0,
+    /// Whether the logger may be called at all (`loggingOn` under [`LogRules::OnlyWhenOn`];
+    /// always true under [`LogRules::ErrorsAlways`],
     /// whose categories alone decide).
     logging_on: bool,
     categories: [bool; LOG_CATEGORIES.len()],
@@ -139,7 +141,7 @@ impl Instance {
 
     fn fresh_core(info: &ModelInfo) -> Core {
         Core {
-            state: State::Instantiated,
+            state: Phase::Instantiated,
             clock: Clock::at(0.0),
             start_time: 0.0,
             stop_time: None,
@@ -149,24 +151,25 @@ impl Instance {
         }
     }
 
-    /// The logging of instantiation (again after a reset). FMI 2.0: the status categories on
-    /// whatever `loggingOn` says, every category with it. FMI 3.0: every category with
+    /// The logging of instantiation (again after a reset). [`LogRules::ErrorsAlways`]: the
+    /// status categories on whatever `loggingOn` says, every category with it.
+    /// [`LogRules::OnlyWhenOn`]: every category with
     /// `loggingOn`, nothing without it.
     fn reset_logging(&mut self) {
         let on = self.logging_at_start;
-        self.logging_on = on || self.fmi2_logging();
+        self.logging_on = on || self.errors_always();
         for (i, (cat, _)) in LOG_CATEGORIES.iter().enumerate() {
-            self.categories[i] = on || (self.fmi2_logging() && cat.starts_with("logStatus"));
+            self.categories[i] = on || (self.errors_always() && cat.starts_with("logStatus"));
         }
     }
 
-    /// Whether the FMI 2.0 rules of logging apply ([`LogRules`]).
-    fn fmi2_logging(&self) -> bool {
-        self.dialect.logging == LogRules::Fmi2
+    /// Whether errors are logged whatever the host switched off ([`LogRules::ErrorsAlways`]).
+    fn errors_always(&self) -> bool {
+        self.dialect.logging == LogRules::ErrorsAlways
     }
 
-    /// The current state of the calling sequence.
-    pub fn state(&self) -> State {
+    /// The current phase of the calling sequence.
+    pub fn phase(&self) -> Phase {
         self.core.state
     }
 
@@ -175,16 +178,16 @@ impl Instance {
         self.info
     }
 
-    /// The standard's name of the current state.
+    /// The standard's name of the state of the current phase.
     pub fn state_name(&self) -> &'static str {
         (self.dialect.state_name)(self.core.state)
     }
 
-    /// Moves to a worse state after a failure (statuses only worsen).
+    /// Moves to a worse phase after a failure (statuses only worsen).
     pub fn fail_to(&mut self, status: Status) {
         match status {
-            Status::Fatal => self.core.state = State::Fatal,
-            Status::Error if self.core.state != State::Fatal => self.core.state = State::Error,
+            Status::Fatal => self.core.state = Phase::Fatal,
+            Status::Error if self.core.state != Phase::Fatal => self.core.state = Phase::Error,
             _ => {}
         }
     }
@@ -199,7 +202,7 @@ impl Instance {
         let Some(logger) = &self.logger else {
             return;
         };
-        let always = self.fmi2_logging() && matches!(status, Status::Error | Status::Fatal);
+        let always = self.errors_always() && matches!(status, Status::Error | Status::Fatal);
         let on = always
             || (self.logging_on
                 && LOG_CATEGORIES
@@ -231,14 +234,14 @@ impl Instance {
                 || self.categories[LOG_CATEGORIES.len() - 1])
     }
 
-    /// `fmi2SetDebugLogging` / `fmi3SetDebugLogging`: `categories` empty means all. FMI 2.0:
-    /// the listed categories switched on or off. FMI 3.0: on with categories enables exactly
+    /// `SetDebugLogging`: `categories` empty means all. [`LogRules::ErrorsAlways`]: the listed
+    /// categories switched on or off. [`LogRules::OnlyWhenOn`]: on with categories enables exactly
     /// those (the others off); off with categories switches those off, and logging with the
     /// last of them; off without categories stops every call of the logger.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> CallResult {
         if categories.is_empty() {
             self.categories = [on; LOG_CATEGORIES.len()];
-            self.logging_on = on || self.fmi2_logging();
+            self.logging_on = on || self.errors_always();
             return Ok(Status::Ok);
         }
         let mut idx = Vec::new();
@@ -248,19 +251,20 @@ impl Instance {
                 None => return Err(Failure::error(format!("unknown log category \"{c}\""))),
             }
         }
-        if !self.fmi2_logging() && on {
+        if !self.errors_always() && on {
             self.categories = [false; LOG_CATEGORIES.len()];
         }
         for i in idx {
             self.categories[i] = on;
         }
-        if !self.fmi2_logging() {
+        if !self.errors_always() {
             self.logging_on = self.categories.iter().any(|&c| c);
         }
         Ok(Status::Ok)
     }
 
-    /// `fmi2SetupExperiment` (in FMI 3.0 part of `fmi3EnterInitializationMode`).
+    /// The experiment's times (FMI 2.0's `fmi2SetupExperiment`, part of FMI 3.0's
+    /// `fmi3EnterInitializationMode`).
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> CallResult {
         if !start.is_finite() {
             return Err(Failure::error(format!(
@@ -274,9 +278,9 @@ impl Instance {
         Ok(Status::Ok)
     }
 
-    /// `fmi2EnterInitializationMode`.
+    /// Enters initialization.
     pub fn enter_initialization_mode(&mut self) -> CallResult {
-        self.core.state = State::InitializationMode;
+        self.core.state = Phase::Initialization;
         Ok(Status::Ok)
     }
 
@@ -293,11 +297,11 @@ impl Instance {
     }
 
     /// Recomputes the outputs if an input, a parameter or the state changed: in every state
-    /// in which they can be read (after a step, `fmi2Terminate`, a rejected call that left the
+    /// in which they can be read (after a step, terminate, a rejected call that left the
     /// instance in the Error state, a restored FMU state), so that a getter always reports the
     /// values at the instance's own time.
     fn refresh_outputs(&mut self) -> CallResult {
-        if self.core.state == State::Fatal {
+        if self.core.state == Phase::Fatal {
             return Ok(Status::Ok);
         }
         self.ensure_initialized()?;
@@ -322,26 +326,26 @@ impl Instance {
         }
     }
 
-    /// `fmi2ExitInitializationMode`: parameters are validated here.
+    /// Leaves initialization: parameters are validated here.
     pub fn exit_initialization_mode(&mut self) -> CallResult {
         self.ensure_initialized()?;
         let status = self.refresh_outputs()?;
-        self.core.state = State::StepComplete;
+        self.core.state = Phase::Stepping;
         Ok(status)
     }
 
-    /// `fmi2Terminate`.
+    /// Terminates the run.
     pub fn terminate(&mut self) -> CallResult {
-        self.core.state = State::Terminated;
+        self.core.state = Phase::Terminated;
         Ok(Status::Ok)
     }
 
-    /// `fmi2Reset`: exactly the state after `fmi2Instantiate`.
+    /// Reset: exactly the instance after instantiation.
     pub fn reset(&mut self) -> CallResult {
         self.core = Self::fresh_core(self.info);
         self.model = (self.info.new)();
         self.strings.clear();
-        if self.fmi2_logging() {
+        if self.errors_always() {
             self.reset_logging();
         }
         Ok(Status::Ok)
@@ -364,7 +368,7 @@ impl Instance {
         Ok(v)
     }
 
-    /// Reads values of type `ty` (`fmi2GetReal`, `fmi3GetFloat64` and friends).
+    /// Reads values of type `ty` (the standard's name of it) for the getters.
     pub fn get(&mut self, vrs: &[u32], ty: &str) -> Result<(Status, Vec<Value>), Failure> {
         for &vr in vrs {
             self.variable(vr, ty)?;
@@ -383,7 +387,7 @@ impl Instance {
         Ok((status, values))
     }
 
-    /// Keeps C copies of strings for `fmi2GetString` until the next call.
+    /// Keeps C copies of strings for a string getter until the next call.
     pub fn hold_strings(&mut self, values: &[Value]) -> &[CString] {
         self.strings = values
             .iter()
@@ -404,7 +408,7 @@ impl Instance {
         }
     }
 
-    /// `fmi2GetReal`: [`Self::get`] for Reals, written straight into the host's array.
+    /// [`Self::get`] for Reals, written straight into the host's array.
     pub fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> CallResult {
         for &vr in vrs {
             self.real_variable(vr)?;
@@ -418,12 +422,12 @@ impl Instance {
 
     /// Whether `v` can be set in `state` (inputs always, tunable parameters always, fixed
     /// parameters before initialization ends).
-    fn settable(&self, v: &Variable, vr: u32, state: State) -> Result<(), Failure> {
+    fn settable(&self, v: &Variable, vr: u32, state: Phase) -> Result<(), Failure> {
         let settable = match (v.causality, v.variability) {
             (Causality::Input, _) => true,
             (Causality::Parameter, Variability::Tunable) => true,
             (Causality::Parameter, Variability::Fixed) => {
-                matches!(state, State::Instantiated | State::InitializationMode)
+                matches!(state, Phase::Instantiated | Phase::Initialization)
             }
             _ => false,
         };
@@ -450,7 +454,7 @@ impl Instance {
         }
     }
 
-    /// Writes values (`fmi2SetInteger` and friends). All are checked before any is written, so
+    /// Writes values for the setters. All are checked before any is written, so
     /// a rejected call changes nothing.
     pub fn set(&mut self, vrs: &[u32], values: Vec<Value>) -> CallResult {
         let state = self.core.state;
@@ -469,7 +473,7 @@ impl Instance {
         Ok(Status::Ok)
     }
 
-    /// `fmi2SetReal`: [`Self::set`] for Reals, read straight from the host's array.
+    /// [`Self::set`] for Reals, read straight from the host's array.
     pub fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
         let state = self.core.state;
         for (&vr, &x) in vrs.iter().zip(values) {
@@ -492,7 +496,7 @@ impl Instance {
         }
     }
 
-    /// `fmi2DoStep`.
+    /// One communication step from `t` to `t + h`.
     pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
         if !t.is_finite() || !h.is_finite() {
             return Err(Failure::error(format!(

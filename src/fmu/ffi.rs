@@ -1,55 +1,55 @@
-//! The C side shared by the FMI 2.0 and 3.0 exports: the guard that every call with an
-//! instance runs through, the checks of the host's pointers and arrays, and the FMU-state
-//! functions, whose C signatures are the same in both standards. Each layer passes its own
-//! instance magic and its own state table ([`super::states`], `fmi3::states`).
+//! The C side every standard's exports share: the guard that every call with an instance runs
+//! through, the checks of the host's pointers and arrays, and the FMU-state functions, whose C
+//! signatures are the same in FMI 2.0 and 3.0. Each standard passes its own instance magic and
+//! its own table of legal calls, and turns the [`Status`] into its C enum.
 use super::ModelInfo;
 use super::instance::{CallResult, Failure, Instance, Snapshot};
-use super::states::State;
-use super::types::Status;
-use std::ffi::{CStr, c_char, c_int, c_void};
+use super::phase::Phase;
+use super::status::Status;
+use std::ffi::{CStr, c_char, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
-/// The guard: a live instance of the layer (`magic`), a legal state for the call (`legal`, the
-/// layer's table), no panic escaping, not even one from the logging around the call. Returns
-/// the status as the C enum.
+/// The guard: a live instance of the standard (`magic`), a legal phase for the call (`legal`,
+/// the standard's table), no panic escaping, not even one from the logging around the call.
+/// Returns the status, which the standard converts to its C enum.
 pub fn guarded(
     c: *mut c_void,
     magic: u64,
-    legal: impl FnOnce(State) -> bool,
+    legal: impl FnOnce(Phase) -> bool,
     function: &str,
     f: impl FnOnce(&mut Instance) -> CallResult,
-) -> c_int {
+) -> Status {
     if c.is_null() {
-        return Status::Error as c_int;
+        return Status::Error;
     }
-    // SAFETY: the host passes an instance from its layer's instantiate. The magic is read
+    // SAFETY: the host passes an instance from its standard's instantiate. The magic is read
     // through the raw pointer, before any reference to the instance exists, and rejects most
     // misuse (a freed instance, the other standard's instance, garbage).
     let found = unsafe { std::ptr::addr_of!((*(c as *const Instance)).magic).read() };
     if found != magic {
-        return Status::Error as c_int;
+        return Status::Error;
     }
-    // SAFETY: a live instance of this layer (the magic), used by one call at a time.
+    // SAFETY: a live instance of this standard (the magic), used by one call at a time.
     let inst = unsafe { &mut *(c as *mut Instance) };
     let call = catch_unwind(AssertUnwindSafe(|| {
-        if !legal(inst.state()) {
+        if !legal(inst.phase()) {
             let f = Failure::error(format!(
                 "illegal call sequence in state {}",
                 inst.state_name()
             ));
             inst.log_failure(function, &f);
             inst.fail_to(Status::Error);
-            return Status::Error as c_int;
+            return Status::Error;
         }
         if inst.tracing() {
             inst.log(Status::Ok, "logCalls", function);
         }
         match f(&mut *inst) {
-            Ok(status) => status as c_int,
+            Ok(status) => status,
             Err(failure) => {
                 inst.log_failure(function, &failure);
                 inst.fail_to(failure.status);
-                failure.status as c_int
+                failure.status
             }
         }
     }));
@@ -68,7 +68,7 @@ pub fn guarded(
             // Should the logging itself panic again, the instance is still Fatal.
             let _ = catch_unwind(AssertUnwindSafe(|| inst.log_failure(function, &failure)));
             inst.fail_to(Status::Fatal);
-            Status::Fatal as c_int
+            Status::Fatal
         }
     }
 }
@@ -76,11 +76,12 @@ pub fn guarded(
 /// Frees an instance after the guard found it live and `FreeInstance` legal.
 ///
 /// # Safety
-/// `c` came from `Box::into_raw` in the layer's instantiate.
+/// `c` is NULL or came from `Box::into_raw` in the standard's instantiate (the guard rejects
+/// anything else whose first word is not `magic`).
 pub unsafe fn free_instance(
     c: *mut c_void,
     magic: u64,
-    legal: impl FnOnce(State) -> bool,
+    legal: impl FnOnce(Phase) -> bool,
     function: &str,
 ) {
     let mut ok = false;
@@ -306,8 +307,9 @@ pub unsafe fn deserialize(
     Ok(Status::Ok)
 }
 
-/// The six FMU-state exports of a layer, whose C signatures are the same in FMI 2.0 and 3.0:
-/// `guard` is the layer's guard, `call` its table's row for them, `byte` its byte type.
+/// The six FMU-state exports of a standard, whose C signatures are the same in FMI 2.0 and 3.0:
+/// `guard` is the standard's guard (returning its C status), `call` its table's row for them,
+/// `byte` its byte type.
 macro_rules! fmu_state_exports {
     (
         $guard:ident, $call:expr, $byte:ty,
@@ -319,7 +321,7 @@ macro_rules! fmu_state_exports {
             state: *mut *mut ::std::ffi::c_void,
         ) -> ::std::ffi::c_int {
             $guard(c, $call, stringify!($get), |inst| unsafe {
-                $crate::fmi::ffi::get_fmu_state(inst, state)
+                $crate::fmu::ffi::get_fmu_state(inst, state)
             })
         }
 
@@ -329,7 +331,7 @@ macro_rules! fmu_state_exports {
             state: *mut ::std::ffi::c_void,
         ) -> ::std::ffi::c_int {
             $guard(c, $call, stringify!($set), |inst| {
-                inst.set_fmu_state(state as *mut $crate::fmi::instance::Snapshot)
+                inst.set_fmu_state(state as *mut $crate::fmu::instance::Snapshot)
             })
         }
 
@@ -339,7 +341,7 @@ macro_rules! fmu_state_exports {
             state: *mut *mut ::std::ffi::c_void,
         ) -> ::std::ffi::c_int {
             $guard(c, $call, stringify!($free), |inst| unsafe {
-                $crate::fmi::ffi::free_fmu_state(inst, state)
+                $crate::fmu::ffi::free_fmu_state(inst, state)
             })
         }
 
@@ -350,7 +352,7 @@ macro_rules! fmu_state_exports {
             size: *mut usize,
         ) -> ::std::ffi::c_int {
             $guard(c, $call, stringify!($size), |inst| unsafe {
-                $crate::fmi::ffi::serialized_size(inst, state, size)
+                $crate::fmu::ffi::serialized_size(inst, state, size)
             })
         }
 
@@ -362,7 +364,7 @@ macro_rules! fmu_state_exports {
             size: usize,
         ) -> ::std::ffi::c_int {
             $guard(c, $call, stringify!($serialize), |inst| unsafe {
-                $crate::fmi::ffi::serialize(inst, state, out as *mut u8, size)
+                $crate::fmu::ffi::serialize(inst, state, out as *mut u8, size)
             })
         }
 
@@ -374,7 +376,7 @@ macro_rules! fmu_state_exports {
             state: *mut *mut ::std::ffi::c_void,
         ) -> ::std::ffi::c_int {
             $guard(c, $call, stringify!($deserialize), |inst| unsafe {
-                $crate::fmi::ffi::deserialize(inst, bytes as *const u8, size, state)
+                $crate::fmu::ffi::deserialize(inst, bytes as *const u8, size, state)
             })
         }
     };

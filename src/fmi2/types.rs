@@ -1,11 +1,13 @@
 //! The C types of the FMI 2.0 headers (`fmi2TypesPlatform.h`, `fmi2FunctionTypes.h`).
+use crate::fmu::Status;
+use crate::fmu::variables::Value;
 use std::ffi::{c_char, c_int, c_void};
 
-/// `fmi2Component`: an opaque pointer to an [`super::instance::Instance`].
+/// `fmi2Component`: an opaque pointer to the core's instance.
 pub type Fmi2Component = *mut c_void;
 /// `fmi2ComponentEnvironment`.
 pub type Fmi2ComponentEnvironment = *mut c_void;
-/// `fmi2FMUstate`: an opaque pointer to a [`super::instance::Snapshot`].
+/// `fmi2FMUstate`: an opaque pointer to one of the core's snapshots.
 pub type Fmi2FmuState = *mut c_void;
 /// `fmi2ValueReference`.
 pub type Fmi2ValueReference = u32;
@@ -24,22 +26,40 @@ pub const FMI2_TRUE: Fmi2Boolean = 1;
 /// `fmi2False`.
 pub const FMI2_FALSE: Fmi2Boolean = 0;
 
-/// `fmi2Status`, ordered from best to worst.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
-pub enum Status {
-    /// `fmi2OK`.
-    Ok = 0,
-    /// `fmi2Warning`.
-    Warning = 1,
-    /// `fmi2Discard`.
-    Discard = 2,
-    /// `fmi2Error`.
-    Error = 3,
-    /// `fmi2Fatal`.
-    Fatal = 4,
-    /// `fmi2Pending` (never returned: no asynchronous steps).
-    Pending = 5,
+/// `fmi2Status` (a C enum): the core's [`Status`] has its first five values.
+pub type Fmi2Status = c_int;
+/// `fmi2OK`.
+pub const FMI2_OK: Fmi2Status = 0;
+/// `fmi2Warning`.
+pub const FMI2_WARNING: Fmi2Status = 1;
+/// `fmi2Discard`.
+pub const FMI2_DISCARD: Fmi2Status = 2;
+/// `fmi2Error`.
+pub const FMI2_ERROR: Fmi2Status = 3;
+/// `fmi2Fatal`.
+pub const FMI2_FATAL: Fmi2Status = 4;
+/// `fmi2Pending` (never returned: no asynchronous steps).
+pub const FMI2_PENDING: Fmi2Status = 5;
+
+/// The `fmi2Status` of a core status.
+pub const fn status(s: Status) -> Fmi2Status {
+    match s {
+        Status::Ok => FMI2_OK,
+        Status::Warning => FMI2_WARNING,
+        Status::Discard => FMI2_DISCARD,
+        Status::Error => FMI2_ERROR,
+        Status::Fatal => FMI2_FATAL,
+    }
+}
+
+/// FMI 2.0's type names of the core's values (the core's own names).
+pub fn type_name(v: &Value) -> &'static str {
+    match v {
+        Value::Real(_) => "Real",
+        Value::Integer(_) => "Integer",
+        Value::Boolean(_) => "Boolean",
+        Value::String(_) => "String",
+    }
 }
 
 /// `fmi2Type`.
