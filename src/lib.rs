@@ -47,6 +47,17 @@
 //! `trajectory` (one formula, not a copy), and [`harness`] (the in-process closed loop, feature
 //! `harness`, not in the shipped library) is the one module that uses plant and controller
 //! together.
+// The unsafe boundary written down: every unsafe block says why it holds, every public unsafe
+// function states its contract, and every allowed lint says why.
+#![deny(
+    clippy::undocumented_unsafe_blocks,
+    clippy::missing_safety_doc,
+    clippy::allow_attributes_without_reason
+)]
+#[allow(
+    clippy::allow_attributes_without_reason,
+    reason = "the controller's allows give their reasons in comments, not yet in the attribute"
+)]
 pub mod controller;
 pub mod fmi2;
 pub mod fmi3;
@@ -85,7 +96,7 @@ macro_rules! export_models {
         ///
         /// # Safety
         /// As FMI 2.0 says: NULL or NUL-terminated strings, `functions` NULL or valid.
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, reason = "the C name of the FMI 2.0 standard")]
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn fmi2Instantiate(
             instance_name: $crate::fmi2::types::Fmi2String,
@@ -96,7 +107,8 @@ macro_rules! export_models {
             visible: $crate::fmi2::types::Fmi2Boolean,
             logging_on: $crate::fmi2::types::Fmi2Boolean,
         ) -> $crate::fmi2::types::Fmi2Component {
-            // SAFETY: the host's arguments, passed on unchanged.
+            // SAFETY: the host's arguments, passed on unchanged: the contract of `instantiate`
+            // is this function's.
             unsafe {
                 $crate::fmi2::exports::instantiate(
                     models(),
@@ -116,7 +128,11 @@ macro_rules! export_models {
         ///
         /// # Safety
         /// As FMI 3.0 says: NULL or NUL-terminated strings, arrays of the given lengths.
-        #[allow(non_snake_case, clippy::too_many_arguments)]
+        #[allow(
+            non_snake_case,
+            clippy::too_many_arguments,
+            reason = "the C name and signature of the FMI 3.0 standard"
+        )]
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
             instance_name: $crate::fmi3::types::Fmi3String,
@@ -132,7 +148,8 @@ macro_rules! export_models {
             log: $crate::fmi3::types::LogMessageCallback,
             intermediate_update: *const ::std::ffi::c_void,
         ) -> $crate::fmi3::types::Fmi3Instance {
-            // SAFETY: the host's arguments, passed on unchanged.
+            // SAFETY: the host's arguments, passed on unchanged: the contract of `instantiate`
+            // is this function's.
             unsafe {
                 $crate::fmi3::exports::instantiate(
                     models(),

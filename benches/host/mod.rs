@@ -2,7 +2,10 @@
 //! `python/tests/native/host.c` wires them (shared by `benches/c_abi.rs` and `examples/c_abi_loop.rs`):
 //! the controller reads the plant's `eta_meas`, `nu_meas`, the plant reads the controller's
 //! `u[1..8]`, then each does its `fmi2DoStep`. All disturbances on (the plant's defaults).
-#![allow(dead_code)]
+#![allow(
+    dead_code,
+    reason = "a module of each bench binary, each using a part of it"
+)]
 use odin_fmu::controller::ControllerParams;
 use odin_fmu::controller::fmu::PARAMETERS;
 use odin_fmu::fmi2::exports::*;

@@ -19,7 +19,10 @@
 //! - [`calls`]: a list of calls with arguments decoded from the input ([`Op`]);
 //! - [`params`]: parameter and input values set in Initialization Mode, then
 //!   `ExitInitializationMode`, one step and the gets.
-#![allow(dead_code, clippy::missing_safety_doc)]
+#![allow(
+    dead_code,
+    reason = "shared by the fuzz targets, a regression test and an example, each using a part"
+)]
 
 use arbitrary::{Arbitrary, Unstructured};
 use odin_fmu::fmi2::types::{CallbackFunctions, Logger};

@@ -2,7 +2,16 @@
 //! panics and convert results to `fmi2Status`. 33 are here; the 34th, `fmi2Instantiate`, is
 //! defined by [`crate::export_models!`] over its registry and calls [`instantiate`]. Nothing
 //! else is exported.
-#![allow(non_snake_case, clippy::missing_safety_doc)]
+//!
+//! The contract of every export that takes an instance (its `# Safety`): `c` is NULL or a
+//! pointer the host got from `fmi2Instantiate` (a freed one, another standard's instance or
+//! garbage whose first word is not this standard's magic is refused, not used; a freed one
+//! whose memory was reused with the same first word is the one misuse the FMU cannot detect),
+//! and no other call uses it at the same time. Every array argument is NULL only with a length
+//! of 0, and otherwise points to as many valid elements as its length says; every string is
+//! NULL or NUL-terminated. The functions check what they can (NULL, the magic, implausible
+//! lengths) and fail with `fmi2Error` and a logged reason.
+#![allow(non_snake_case, reason = "the C names of the FMI 2.0 standard")]
 
 use super::states::{Call, State};
 use super::types::*;
@@ -41,16 +50,22 @@ fn guarded(
     status(s)
 }
 
+/// `fmi2GetTypesPlatform`: "default".
 #[unsafe(no_mangle)]
 pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
     c"default".as_ptr()
 }
 
+/// `fmi2GetVersion`: "2.0".
 #[unsafe(no_mangle)]
 pub extern "C" fn fmi2GetVersion() -> *const c_char {
     c"2.0".as_ptr()
 }
 
+/// `fmi2SetDebugLogging`: the log categories on or off (all of them when `n` is 0).
+///
+/// # Safety
+/// `categories` is NULL or points to `n` strings, each NULL or NUL-terminated.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetDebugLogging(
     c: Fmi2Component,
@@ -62,6 +77,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
         c,
         Call::SetDebugLogging,
         "fmi2SetDebugLogging",
+        // SAFETY: `categories` as this function's contract says.
         |inst| unsafe { ffi::set_debug_logging(inst, on != FMI2_FALSE, n, categories) },
     )
 }
@@ -111,7 +127,10 @@ fn log_without_instance(functions: &CallbackFunctions, name: &str, message: &str
 /// # Safety
 /// The arguments of `fmi2Instantiate` as a host passes them: NULL or NUL-terminated strings,
 /// `functions` NULL or a valid callback struct.
-#[allow(clippy::too_many_arguments)]
+#[allow(
+    clippy::too_many_arguments,
+    reason = "the arguments of fmi2Instantiate and the registry"
+)]
 pub unsafe fn instantiate(
     models: &'static [ModelInfo],
     instance_name: Fmi2String,
@@ -128,12 +147,14 @@ pub unsafe fn instantiate(
         }
         // SAFETY: the host's callback struct; copied, as the standard requires.
         let functions = unsafe { *functions };
+        // SAFETY: `instance_name` NULL or NUL-terminated (the contract of `instantiate`).
         let named = unsafe { ffi::instance_name(instance_name) };
         let name = named.clone().unwrap_or_default();
         let fail = |msg: String| {
             log_without_instance(&functions, &name, &format!("fmi2Instantiate: {msg}"));
             std::ptr::null_mut()
         };
+        // SAFETY: `guid` NULL or NUL-terminated (the contract of `instantiate`).
         let info = match ffi::identify(models, named, unsafe { text(guid) }, "GUID") {
             Ok(info) => info,
             Err(why) => return fail(why),
@@ -157,12 +178,21 @@ pub unsafe fn instantiate(
     made.unwrap_or(std::ptr::null_mut())
 }
 
+/// `fmi2FreeInstance`: the instance and every FMU state it made are freed.
+///
+/// # Safety
+/// `c` is not used again by the host.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
     let legal = |p| Call::FreeInstance.legal_in(State::of(p));
+    // SAFETY: `c` as this function's contract says; the guard checks it before it is freed.
     unsafe { ffi::free_instance(c, INSTANCE_MAGIC, legal, "fmi2FreeInstance") }
 }
 
+/// `fmi2SetupExperiment`: the start and, if defined, the stop time.
+///
+/// # Safety
+/// Nothing beyond the module's contract.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetupExperiment(
     c: Fmi2Component,
@@ -177,6 +207,10 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     })
 }
 
+/// `fmi2EnterInitializationMode`.
+///
+/// # Safety
+/// Nothing beyond the module's contract.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2Status {
     guarded(
@@ -187,6 +221,10 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2St
     )
 }
 
+/// `fmi2ExitInitializationMode`: the parameters are validated and the model built.
+///
+/// # Safety
+/// Nothing beyond the module's contract.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Status {
     guarded(
@@ -197,17 +235,29 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Sta
     )
 }
 
+/// `fmi2Terminate`.
+///
+/// # Safety
+/// Nothing beyond the module's contract.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
     guarded(c, Call::Terminate, "fmi2Terminate", |i| i.terminate())
 }
 
+/// `fmi2Reset`: the instance as after `fmi2Instantiate`.
+///
+/// # Safety
+/// Nothing beyond the module's contract.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
     guarded(c, Call::Reset, "fmi2Reset", |i| i.reset())
 }
 
 /// The shared body of the four getters: `convert` writes one value.
+///
+/// # Safety
+/// `vr` is NULL or points to `n` readable value references, `out` NULL or to `n` writable
+/// values (NULL only when `n` is 0).
 unsafe fn get<T>(
     c: Fmi2Component,
     function: &str,
@@ -218,7 +268,9 @@ unsafe fn get<T>(
     convert: impl Fn(&mut Instance, Vec<Value>, &mut [T]),
 ) -> Fmi2Status {
     guarded(c, Call::Get, function, |inst| {
+        // SAFETY: `vr` NULL or `n` readable value references (the contract of `get`).
         let vrs = unsafe { slice(vr, n, "vr") }?;
+        // SAFETY: `out` NULL or `n` writable values (the contract of `get`).
         let out = unsafe { slice_mut(out, n, "value") }?;
         let (status, values) = inst.get(vrs, ty)?;
         convert(inst, values, out);
@@ -227,6 +279,10 @@ unsafe fn get<T>(
 }
 
 /// The shared body of the four setters: `convert` reads one value.
+///
+/// # Safety
+/// `vr` is NULL or points to `n` readable value references, `value` NULL or to `n` readable
+/// values (NULL only when `n` is 0).
 unsafe fn set<T: Copy>(
     c: Fmi2Component,
     function: &str,
@@ -236,7 +292,9 @@ unsafe fn set<T: Copy>(
     convert: impl Fn(T) -> Result<Value, Failure>,
 ) -> Fmi2Status {
     guarded(c, Call::Set, function, |inst| {
+        // SAFETY: `vr` NULL or `n` readable value references (the contract of `set`).
         let vrs = unsafe { slice(vr, n, "vr") }?;
+        // SAFETY: `value` NULL or `n` readable values (the contract of `set`).
         let vals = unsafe { slice(value, n, "value") }?;
         let values = vals
             .iter()
@@ -248,6 +306,9 @@ unsafe fn set<T: Copy>(
 
 /// The body of the three scalar getters: `convert` takes a value of the getter's type (the
 /// core checked the type of every value reference before).
+///
+/// # Safety
+/// As [`get`].
 unsafe fn get_scalars<T>(
     c: Fmi2Component,
     function: &str,
@@ -255,6 +316,7 @@ unsafe fn get_scalars<T>(
     (vr, n, out): (*const u32, usize, *mut T),
     convert: fn(&Value) -> Option<T>,
 ) -> Fmi2Status {
+    // SAFETY: the contract of `get_scalars` is `get`'s.
     unsafe {
         get(c, function, ty, vr, n, out, |_, vals, out| {
             for (o, v) in out.iter_mut().zip(&vals) {
@@ -266,6 +328,10 @@ unsafe fn get_scalars<T>(
     }
 }
 
+/// `fmi2GetReal`: `n` values of the Reals at `vr` into `value`.
+///
+/// # Safety
+/// `vr` points to `n` readable value references, `value` to `n` writable doubles (either NULL only when `n` is 0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetReal(
     c: Fmi2Component,
@@ -274,12 +340,18 @@ pub unsafe extern "C" fn fmi2GetReal(
     value: *mut f64,
 ) -> Fmi2Status {
     guarded(c, Call::Get, "fmi2GetReal", |inst| {
+        // SAFETY: `vr` NULL or `n` readable value references (this function's contract).
         let vrs = unsafe { slice(vr, n, "vr") }?;
+        // SAFETY: `value` NULL or `n` writable values (this function's contract).
         let out = unsafe { slice_mut(value, n, "value") }?;
         inst.get_reals(vrs, out)
     })
 }
 
+/// `fmi2GetInteger`.
+///
+/// # Safety
+/// As [`fmi2GetReal`], with `n` writable `fmi2Integer`s.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetInteger(
     c: Fmi2Component,
@@ -288,9 +360,14 @@ pub unsafe extern "C" fn fmi2GetInteger(
     value: *mut Fmi2Integer,
 ) -> Fmi2Status {
     let integer = |v: &Value| v.as_integer();
+    // SAFETY: this function's contract is `get_scalars`'.
     unsafe { get_scalars(c, "fmi2GetInteger", "Integer", (vr, n, value), integer) }
 }
 
+/// `fmi2GetBoolean`.
+///
+/// # Safety
+/// As [`fmi2GetReal`], with `n` writable `fmi2Boolean`s.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetBoolean(
     c: Fmi2Component,
@@ -299,9 +376,14 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     value: *mut Fmi2Boolean,
 ) -> Fmi2Status {
     let boolean = |v: &Value| v.as_boolean().map(Fmi2Boolean::from);
+    // SAFETY: this function's contract is `get_scalars`'.
     unsafe { get_scalars(c, "fmi2GetBoolean", "Boolean", (vr, n, value), boolean) }
 }
 
+/// `fmi2GetString`: the pointers stay valid until the next call with this instance.
+///
+/// # Safety
+/// As [`fmi2GetReal`], with `n` writable string pointers.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetString(
     c: Fmi2Component,
@@ -309,6 +391,7 @@ pub unsafe extern "C" fn fmi2GetString(
     n: usize,
     value: *mut Fmi2String,
 ) -> Fmi2Status {
+    // SAFETY: this function's contract is `get`'s.
     unsafe {
         get(
             c,
@@ -327,6 +410,10 @@ pub unsafe extern "C" fn fmi2GetString(
     }
 }
 
+/// `fmi2SetReal`: all values are checked before any is set.
+///
+/// # Safety
+/// `vr` points to `n` readable value references, `value` to `n` readable doubles (either NULL only when `n` is 0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetReal(
     c: Fmi2Component,
@@ -335,12 +422,18 @@ pub unsafe extern "C" fn fmi2SetReal(
     value: *const f64,
 ) -> Fmi2Status {
     guarded(c, Call::Set, "fmi2SetReal", |inst| {
+        // SAFETY: `vr` NULL or `n` readable value references (this function's contract).
         let vrs = unsafe { slice(vr, n, "vr") }?;
+        // SAFETY: `value` NULL or `n` readable values (this function's contract).
         let vals = unsafe { slice(value, n, "value") }?;
         inst.set_reals(vrs, vals)
     })
 }
 
+/// `fmi2SetInteger`.
+///
+/// # Safety
+/// As [`fmi2SetReal`], with `n` readable `fmi2Integer`s.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetInteger(
     c: Fmi2Component,
@@ -348,9 +441,14 @@ pub unsafe extern "C" fn fmi2SetInteger(
     n: usize,
     value: *const Fmi2Integer,
 ) -> Fmi2Status {
+    // SAFETY: this function's contract is `set`'s.
     unsafe { set(c, "fmi2SetInteger", vr, n, value, |x| Ok(Value::Integer(x))) }
 }
 
+/// `fmi2SetBoolean`.
+///
+/// # Safety
+/// As [`fmi2SetReal`], with `n` readable `fmi2Boolean`s.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetBoolean(
     c: Fmi2Component,
@@ -358,6 +456,7 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     n: usize,
     value: *const Fmi2Boolean,
 ) -> Fmi2Status {
+    // SAFETY: this function's contract is `set`'s.
     unsafe {
         set(c, "fmi2SetBoolean", vr, n, value, |x| {
             Ok(Value::Boolean(x != FMI2_FALSE))
@@ -365,6 +464,10 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     }
 }
 
+/// `fmi2SetString`.
+///
+/// # Safety
+/// As [`fmi2SetReal`], with `n` readable string pointers, each NULL or NUL-terminated.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetString(
     c: Fmi2Component,
@@ -372,6 +475,7 @@ pub unsafe extern "C" fn fmi2SetString(
     n: usize,
     value: *const Fmi2String,
 ) -> Fmi2Status {
+    // SAFETY: this function's contract is `set`'s; `text` reads each string NULL or NUL-terminated.
     unsafe {
         set(c, "fmi2SetString", vr, n, value, |s| {
             text(s)
@@ -387,6 +491,10 @@ ffi::fmu_state_exports! {
     fmi2SerializedFMUstateSize, fmi2SerializeFMUstate, fmi2DeSerializeFMUstate
 }
 
+/// `fmi2GetDirectionalDerivative`: not provided, an error.
+///
+/// # Safety
+/// Nothing beyond the module's contract: no array is read.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: Fmi2Component,
@@ -409,6 +517,10 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     )
 }
 
+/// `fmi2SetRealInputDerivatives`: not provided, an error.
+///
+/// # Safety
+/// Nothing beyond the module's contract: no array is read.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     c: Fmi2Component,
@@ -429,6 +541,10 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     )
 }
 
+/// `fmi2GetRealOutputDerivatives`: not provided, an error.
+///
+/// # Safety
+/// Nothing beyond the module's contract: no array is written.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     c: Fmi2Component,
@@ -449,6 +565,10 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     )
 }
 
+/// `fmi2DoStep`: one communication step from `t` to `t + h`.
+///
+/// # Safety
+/// Nothing beyond the module's contract.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2DoStep(
     c: Fmi2Component,
@@ -459,6 +579,10 @@ pub unsafe extern "C" fn fmi2DoStep(
     guarded(c, Call::DoStep, "fmi2DoStep", |inst| inst.do_step(t, h))
 }
 
+/// `fmi2CancelStep`: steps are synchronous, never legal.
+///
+/// # Safety
+/// Nothing beyond the module's contract.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
     guarded(c, Call::CancelStep, "fmi2CancelStep", |_| {
@@ -493,6 +617,10 @@ fn status_value<T>(value: *mut T) -> Result<(), Failure> {
     }
 }
 
+/// `fmi2GetStatus`: no kind is provided.
+///
+/// # Safety
+/// `value` is NULL or writable.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetStatus(
     c: Fmi2Component,
@@ -505,6 +633,10 @@ pub unsafe extern "C" fn fmi2GetStatus(
     })
 }
 
+/// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime` only.
+///
+/// # Safety
+/// `value` is NULL or writable.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetRealStatus(
     c: Fmi2Component,
@@ -516,11 +648,16 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
         if kind != FMI2_LAST_SUCCESSFUL_TIME {
             return no_status("fmi2GetRealStatus", kind);
         }
+        // SAFETY: `value` is writable (this function's contract) and not NULL (`status_value`).
         unsafe { *value = inst.time() };
         Ok(Status::Ok)
     })
 }
 
+/// `fmi2GetIntegerStatus`: no kind is provided.
+///
+/// # Safety
+/// `value` is NULL or writable.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetIntegerStatus(
     c: Fmi2Component,
@@ -533,6 +670,10 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     })
 }
 
+/// `fmi2GetBooleanStatus`: `fmi2Terminated` only (always false).
+///
+/// # Safety
+/// `value` is NULL or writable.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetBooleanStatus(
     c: Fmi2Component,
@@ -544,11 +685,16 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
         if kind != FMI2_TERMINATED {
             return no_status("fmi2GetBooleanStatus", kind);
         }
+        // SAFETY: `value` is writable (this function's contract) and not NULL (`status_value`).
         unsafe { *value = FMI2_FALSE };
         Ok(Status::Ok)
     })
 }
 
+/// `fmi2GetStringStatus`: no kind is provided.
+///
+/// # Safety
+/// `value` is NULL or writable.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetStringStatus(
     c: Fmi2Component,

@@ -7,7 +7,21 @@
 //! value reference is that of its first element, and a get or set of it moves all its
 //! elements (`nValues` counts them). The elements' own value references are not FMI 3.0
 //! variables and are refused.
-#![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
+//!
+//! The contract of every export that takes an instance (its `# Safety`): `instance` is NULL or
+//! a pointer the host got from `fmi3InstantiateCoSimulation` (a freed one, another standard's
+//! instance or garbage whose first word is not this standard's magic is refused, not used; a
+//! freed one whose memory was reused with the same first word is the one misuse the FMU cannot
+//! detect), and no other call uses it at the same time. Every array argument is NULL only with
+//! a length of 0, and otherwise points to as many valid elements as its length says (for
+//! values: `nValues`); every string is NULL or NUL-terminated. The functions check what they
+//! can (NULL, the magic, implausible lengths, `nValues` against the variables) and fail with
+//! `fmi3Error` and a logged reason.
+#![allow(non_snake_case, reason = "the C names of the FMI 3.0 standard")]
+#![allow(
+    clippy::too_many_arguments,
+    reason = "the C signatures of the FMI 3.0 standard"
+)]
 
 use super::states::{Call, State};
 use super::types::*;
@@ -101,8 +115,10 @@ pub unsafe fn instantiate(
         let on = logging_on != FMI3_FALSE;
         let fail =
             |msg: String| refuse(env, log, on, &format!("fmi3InstantiateCoSimulation: {msg}"));
+        // SAFETY: `instance_name` NULL or NUL-terminated (the contract of `instantiate`).
         let named = unsafe { ffi::instance_name(instance_name) };
         let name = named.clone().unwrap_or_default();
+        // SAFETY: `token` NULL or NUL-terminated (the contract of `instantiate`).
         let info = match ffi::identify(models, named, unsafe { text(token) }, "instantiationToken")
         {
             Ok(info) => info,
@@ -115,6 +131,8 @@ pub unsafe fn instantiate(
             ));
         }
         // No intermediate update is ever made, so the requested variables are only checked.
+        // SAFETY: `required_intermediate` NULL or `n_required_intermediate` readable value
+        // references (the contract of `instantiate`).
         if let Err(f) = unsafe {
             slice(
                 required_intermediate,
@@ -132,6 +150,9 @@ pub unsafe fn instantiate(
 }
 
 /// Model Exchange and Scheduled Execution are not provided: NULL, and the log says why.
+///
+/// # Safety
+/// `log` is NULL or the host's callback, to be called with `env`.
 unsafe fn not_provided(
     function: &str,
     env: *mut c_void,
@@ -146,6 +167,11 @@ unsafe fn not_provided(
 /// arguments, then each one's own (unused).
 macro_rules! instantiate_not_provided {
     ($($name:ident($($arg:ident: $ty:ty),*);)*) => {$(
+        /// Not provided: NULL, and the log says why (if logging is on).
+        ///
+        /// # Safety
+        /// `log` is NULL or the host's callback, to be called with `env`; no other argument
+        /// is read.
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $name(
             _instance_name: Fmi3String,
@@ -158,6 +184,7 @@ macro_rules! instantiate_not_provided {
             $($arg: $ty),*
         ) -> Fmi3Instance {
             $(let _ = $arg;)*
+            // SAFETY: `log` and `env` the host's (this function's contract).
             unsafe { not_provided(stringify!($name), env, log, logging_on != FMI3_FALSE) }
         }
     )*};
@@ -169,11 +196,16 @@ instantiate_not_provided! {
         unlock: *const c_void);
 }
 
+/// `fmi3GetVersion`: "3.0".
 #[unsafe(no_mangle)]
 pub extern "C" fn fmi3GetVersion() -> *const c_char {
     c"3.0".as_ptr()
 }
 
+/// `fmi3SetDebugLogging`.
+///
+/// # Safety
+/// `categories` is NULL or points to `n` strings, each NULL or NUL-terminated.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetDebugLogging(
     c: Fmi3Instance,
@@ -185,18 +217,27 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
         c,
         Call::SetDebugLogging,
         "fmi3SetDebugLogging",
+        // SAFETY: `categories` as this function's contract says.
         |inst| unsafe { ffi::set_debug_logging(inst, on != FMI3_FALSE, n, categories) },
     )
 }
 
+/// `fmi3FreeInstance`: the instance and every FMU state it made are freed.
+///
+/// # Safety
+/// `c` is not used again by the host.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3FreeInstance(c: Fmi3Instance) {
     let legal = |p| Call::FreeInstance.legal_in(State::of(p));
+    // SAFETY: `c` as this function's contract says; the guard checks it before it is freed.
     unsafe { ffi::free_instance(c, INSTANCE_MAGIC, legal, "fmi3FreeInstance") }
 }
 
 /// `fmi3EnterInitializationMode`: the experiment (FMI 2.0's `fmi2SetupExperiment`) and the
 /// change of state in one call.
+///
+/// # Safety
+/// Nothing beyond the module's contract.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3EnterInitializationMode(
     c: Fmi3Instance,
@@ -218,6 +259,10 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
     )
 }
 
+/// `fmi3ExitInitializationMode`: the parameters are validated and the model built.
+///
+/// # Safety
+/// Nothing beyond the module's contract.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3ExitInitializationMode(c: Fmi3Instance) -> Fmi3Status {
     guarded(
@@ -228,11 +273,19 @@ pub unsafe extern "C" fn fmi3ExitInitializationMode(c: Fmi3Instance) -> Fmi3Stat
     )
 }
 
+/// `fmi3Terminate`.
+///
+/// # Safety
+/// Nothing beyond the module's contract.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3Terminate(c: Fmi3Instance) -> Fmi3Status {
     guarded(c, Call::Terminate, "fmi3Terminate", |i| i.terminate())
 }
 
+/// `fmi3Reset`: the instance as after instantiation (the host's logging kept).
+///
+/// # Safety
+/// Nothing beyond the module's contract.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3Reset(c: Fmi3Instance) -> Fmi3Status {
     guarded(c, Call::Reset, "fmi3Reset", |i| i.reset())
@@ -274,6 +327,10 @@ fn elements(inst: &Instance, vrs: &[u32], n_values: usize) -> Result<Vec<u32>, F
 type Values<T> = (*const u32, usize, T, usize);
 
 /// The body of the getters: `read` writes the values of the elements into the host's array.
+///
+/// # Safety
+/// `vr` is NULL or points to `n` readable value references, `out` NULL or to `n_values`
+/// writable values (NULL only when the length is 0).
 unsafe fn get<T>(
     c: Fmi3Instance,
     function: &str,
@@ -281,7 +338,9 @@ unsafe fn get<T>(
     read: impl FnOnce(&mut Instance, &[u32], &mut [T]) -> CallResult,
 ) -> Fmi3Status {
     guarded(c, Call::Get, function, |inst| {
+        // SAFETY: `vr` NULL or `n` readable value references (the contract of `get`).
         let vrs = unsafe { slice(vr, n, "valueReferences") }?;
+        // SAFETY: `out` NULL or `n_values` writable values (the contract of `get`).
         let out = unsafe { slice_mut(out, n_values, "values") }?;
         let targets = elements(inst, vrs, n_values)?;
         read(inst, &targets, out)
@@ -345,6 +404,10 @@ fn with_time(
 
 /// The body of the setters: `write` stores the host's values in the elements. A rejected
 /// call changes nothing.
+///
+/// # Safety
+/// `vr` is NULL or points to `n` readable value references, `value` NULL or to `n_values`
+/// readable values (NULL only when the length is 0).
 unsafe fn set<T: Copy>(
     c: Fmi3Instance,
     function: &str,
@@ -352,7 +415,9 @@ unsafe fn set<T: Copy>(
     write: impl FnOnce(&mut Instance, &[u32], &[T]) -> CallResult,
 ) -> Fmi3Status {
     guarded(c, Call::Set, function, |inst| {
+        // SAFETY: `vr` NULL or `n` readable value references (the contract of `set`).
         let vrs = unsafe { slice(vr, n, "valueReferences") }?;
+        // SAFETY: `value` NULL or `n_values` readable values (the contract of `set`).
         let vals = unsafe { slice(value, n_values, "values") }?;
         let targets = elements(inst, vrs, n_values)?;
         if targets.contains(&TIME) {
@@ -384,6 +449,10 @@ fn numbers<T>(out: &mut [T], values: &[Value], convert: fn(&Value) -> Option<T>)
     }
 }
 
+/// `fmi3GetString`: the pointers stay valid until the next call with this instance.
+///
+/// # Safety
+/// `vr` points to `n` readable value references, `values` to `n_values` writable string pointers (either NULL only when its length is 0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetString(
     c: Fmi3Instance,
@@ -393,6 +462,7 @@ pub unsafe extern "C" fn fmi3GetString(
     n_values: usize,
 ) -> Fmi3Status {
     let io = (vr, n, values, n_values);
+    // SAFETY: this function's contract is `get`'s.
     unsafe {
         get(c, "fmi3GetString", io, |inst, targets, out| {
             through_values(inst, targets, "String", out, |inst, v, out| {
@@ -404,6 +474,10 @@ pub unsafe extern "C" fn fmi3GetString(
     }
 }
 
+/// `fmi3SetString`.
+///
+/// # Safety
+/// `vr` points to `n` readable value references, `values` to `n_values` readable string pointers, each NULL or NUL-terminated (either array NULL only when its length is 0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetString(
     c: Fmi3Instance,
@@ -413,6 +487,8 @@ pub unsafe extern "C" fn fmi3SetString(
     n_values: usize,
 ) -> Fmi3Status {
     let io = (vr, n, values, n_values);
+    // SAFETY: this function's contract is `set`'s; `text` reads each string NULL or
+    // NUL-terminated.
     unsafe {
         set(c, "fmi3SetString", io, |inst, targets, vals| {
             from_values(inst, targets, vals, |s| {
@@ -443,6 +519,10 @@ fn none_of_type(inst: &Instance, vrs: &[u32], ty: &str) -> CallResult {
 
 /// A get or set of type `ty`, which no variable has ([`none_of_type`]); `values` checks the
 /// host's value array.
+///
+/// # Safety
+/// `vr` is NULL or points to `n` readable value references; `values` checks the host's value
+/// array within its own contract.
 unsafe fn untyped(
     c: Fmi3Instance,
     call: Call,
@@ -452,6 +532,7 @@ unsafe fn untyped(
     values: impl FnOnce() -> Result<(), Failure>,
 ) -> Fmi3Status {
     guarded(c, call, function, |inst| {
+        // SAFETY: `vr` NULL or `n` readable value references (the contract of `untyped`).
         let vrs = unsafe { slice(vr, n, "valueReferences") }?;
         values()?;
         none_of_type(inst, vrs, ty)
@@ -464,6 +545,11 @@ unsafe fn untyped(
 /// directly); for the others, `none` ([`untyped`]).
 macro_rules! value_exports {
     ($($get:ident, $set:ident, $t:ty, $ty:literal, $kind:tt;)*) => {$(
+        /// The getter of the type: `n` value references, `n_values` values (arrays whole).
+        ///
+        /// # Safety
+        /// `vr` points to `n` readable value references, `values` to `n_values` writable
+        /// values (either NULL only when its length is 0).
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $get(
             c: Fmi3Instance,
@@ -473,9 +559,15 @@ macro_rules! value_exports {
             n_values: usize,
         ) -> Fmi3Status {
             let io = (vr, n, values, n_values);
+            // SAFETY: this function's contract is that of `get` (`set` in the setter) and `untyped`.
             unsafe { value_exports!(@get $kind, c, stringify!($get), $ty, io) }
         }
 
+        /// The setter of the type: all values are checked before any is set.
+        ///
+        /// # Safety
+        /// `vr` points to `n` readable value references, `values` to `n_values` readable
+        /// values (either NULL only when its length is 0).
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $set(
             c: Fmi3Instance,
@@ -485,6 +577,7 @@ macro_rules! value_exports {
             n_values: usize,
         ) -> Fmi3Status {
             let io = (vr, n, values, n_values);
+            // SAFETY: this function's contract is that of `set` and `untyped`.
             unsafe { value_exports!(@set $kind, c, stringify!($set), $ty, io) }
         }
     )*};
@@ -533,6 +626,10 @@ value_exports! {
     fmi3GetUInt64, fmi3SetUInt64, u64, "UInt64", none;
 }
 
+/// `fmi3GetBinary`: no variable is a Binary; an error for any value reference.
+///
+/// # Safety
+/// `vr` is NULL or points to `n` readable value references, `values` NULL or to `n_values` writable pointers.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetBinary(
     c: Fmi3Instance,
@@ -542,10 +639,16 @@ pub unsafe extern "C" fn fmi3GetBinary(
     values: *mut *const u8,
     n_values: usize,
 ) -> Fmi3Status {
+    // SAFETY: `values` NULL or `n_values` writable pointers (this function's contract).
     let values = || unsafe { slice_mut(values, n_values, "values") }.map(drop);
+    // SAFETY: `vr` NULL or `n` readable value references (this function's contract).
     unsafe { untyped(c, Call::Get, "fmi3GetBinary", (vr, n), "Binary", values) }
 }
 
+/// `fmi3SetBinary`: no variable is a Binary; an error for any value reference.
+///
+/// # Safety
+/// `vr` is NULL or points to `n` readable value references, `values` NULL or to `n_values` readable pointers.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetBinary(
     c: Fmi3Instance,
@@ -555,7 +658,9 @@ pub unsafe extern "C" fn fmi3SetBinary(
     values: *const *const u8,
     n_values: usize,
 ) -> Fmi3Status {
+    // SAFETY: `values` NULL or `n_values` readable pointers (this function's contract).
     let values = || unsafe { slice(values, n_values, "values") }.map(drop);
+    // SAFETY: `vr` NULL or `n` readable value references (this function's contract).
     unsafe { untyped(c, Call::Set, "fmi3SetBinary", (vr, n), "Binary", values) }
 }
 
@@ -565,6 +670,10 @@ ffi::fmu_state_exports! {
     fmi3SerializedFMUStateSize, fmi3SerializeFMUState, fmi3DeserializeFMUState
 }
 
+/// `fmi3DoStep`: one communication step; no event, no early return, never a request to terminate.
+///
+/// # Safety
+/// Each of the four output pointers is NULL or writable.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3DoStep(
     c: Fmi3Instance,
@@ -576,6 +685,8 @@ pub unsafe extern "C" fn fmi3DoStep(
     early_return: *mut Fmi3Boolean,
     last_successful_time: *mut f64,
 ) -> Fmi3Status {
+    // SAFETY: each output pointer is NULL or writable (this function's contract); none is
+    // written before all were found not NULL.
     guarded(c, Call::DoStep, "fmi3DoStep", |inst| unsafe {
         // Every output pointer is checked before any is written: a NULL one leaves the others
         // as they were.
@@ -603,6 +714,10 @@ macro_rules! not_provided {
     (@why ME) => { "a Model Exchange function: these FMUs provide Co-Simulation only" };
     (@why $why:literal) => { $why };
     ($($name:ident($($arg:ident: $ty:ty),*) => $call:ident, $why:tt;)*) => {$(
+        /// Not provided: an error with the reason, in the states its group is legal in.
+        ///
+        /// # Safety
+        /// Nothing beyond the module's contract: no other argument is read.
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $name(c: Fmi3Instance, $($arg: $ty),*) -> Fmi3Status {
             $(let _ = $arg;)*

@@ -223,13 +223,18 @@ pub unsafe fn set_debug_logging(
     n: usize,
     categories: *const *const c_char,
 ) -> CallResult {
+    // SAFETY: the caller's contract: NULL or `n` readable string pointers.
     let cats = unsafe { slice(categories, n, "categories") }?;
+    // SAFETY: each of them NULL or NUL-terminated (the caller's contract).
     let names: Option<Vec<String>> = cats.iter().map(|&s| unsafe { text(s) }).collect();
     let names = names.ok_or_else(|| Failure::error("a category is NULL or not UTF-8"))?;
     inst.set_debug_logging(on, &names)
 }
 
 /// Reads the FMU-state pointer the host passes by address; NULL is an error.
+///
+/// # Safety
+/// `state` is NULL or readable.
 unsafe fn state_in(state: *mut *mut c_void) -> Result<*mut Snapshot, Failure> {
     if state.is_null() {
         return Err(Failure::error("FMUstate is NULL"));
@@ -243,7 +248,9 @@ unsafe fn state_in(state: *mut *mut c_void) -> Result<*mut Snapshot, Failure> {
 /// # Safety
 /// `state` is NULL or points to a state pointer the host owns.
 pub unsafe fn get_fmu_state(inst: &mut Instance, state: *mut *mut c_void) -> CallResult {
+    // SAFETY: `state` is NULL or readable (the caller's contract).
     let ptr = inst.get_fmu_state(unsafe { state_in(state) }?)?;
+    // SAFETY: `state_in` found it not NULL, and the host owns it: writable.
     unsafe { *state = ptr as *mut c_void };
     Ok(Status::Ok)
 }
@@ -253,7 +260,9 @@ pub unsafe fn get_fmu_state(inst: &mut Instance, state: *mut *mut c_void) -> Cal
 /// # Safety
 /// As [`get_fmu_state`].
 pub unsafe fn free_fmu_state(inst: &mut Instance, state: *mut *mut c_void) -> CallResult {
+    // SAFETY: `state` is NULL or readable (the caller's contract).
     inst.free_fmu_state(unsafe { state_in(state) }?)?;
+    // SAFETY: `state_in` found it not NULL, and the host owns it: writable.
     unsafe { *state = std::ptr::null_mut() };
     Ok(Status::Ok)
 }
@@ -264,6 +273,7 @@ pub unsafe fn free_fmu_state(inst: &mut Instance, state: *mut *mut c_void) -> Ca
 /// `size` is NULL or writable.
 pub unsafe fn serialized_size(inst: &Instance, state: *mut c_void, size: *mut usize) -> CallResult {
     let bytes = inst.serialize(state as *mut Snapshot)?;
+    // SAFETY: `size` is NULL or writable (the caller's contract); `put` checks NULL.
     unsafe { put(size, bytes.len(), "size") }?;
     Ok(Status::Ok)
 }
@@ -285,6 +295,8 @@ pub unsafe fn serialize(
             bytes.len()
         )));
     }
+    // SAFETY: `out` has `size` writable bytes (the caller's contract), and `size` is at least
+    // `bytes.len()` (checked above).
     let out = unsafe { slice_mut(out, bytes.len(), "serializedState") }?;
     out.copy_from_slice(&bytes);
     Ok(Status::Ok)
@@ -300,9 +312,12 @@ pub unsafe fn deserialize(
     size: usize,
     state: *mut *mut c_void,
 ) -> CallResult {
+    // SAFETY: `state` is NULL or readable (the caller's contract).
     let existing = unsafe { state_in(state) }?;
+    // SAFETY: `bytes` is NULL or has `size` readable bytes (the caller's contract).
     let data = unsafe { slice(bytes, size, "serializedState") }?;
     let ptr = inst.deserialize(data, existing)?;
+    // SAFETY: `state_in` found it not NULL, and the host owns it: writable.
     unsafe { *state = ptr as *mut c_void };
     Ok(Status::Ok)
 }
@@ -315,16 +330,27 @@ macro_rules! fmu_state_exports {
         $guard:ident, $call:expr, $byte:ty,
         $get:ident, $set:ident, $free:ident, $size:ident, $serialize:ident, $deserialize:ident
     ) => {
+        /// Saves the instance's state (`GetFMUstate`): a new one, or `*state` overwritten.
+        ///
+        /// # Safety
+        /// `c` is NULL or an instance of this standard; `state` is NULL or points to NULL or
+        /// to a state of this instance.
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $get(
             c: *mut ::std::ffi::c_void,
             state: *mut *mut ::std::ffi::c_void,
         ) -> ::std::ffi::c_int {
+            // SAFETY: the host's `state`, as this function's contract says.
             $guard(c, $call, stringify!($get), |inst| unsafe {
                 $crate::fmu::ffi::get_fmu_state(inst, state)
             })
         }
 
+        /// Restores a saved state (`SetFMUstate`).
+        ///
+        /// # Safety
+        /// `c` is NULL or an instance of this standard; `state` is any pointer (only a live
+        /// state of this instance is used).
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $set(
             c: *mut ::std::ffi::c_void,
@@ -335,27 +361,42 @@ macro_rules! fmu_state_exports {
             })
         }
 
+        /// Frees a saved state (`FreeFMUstate`) and sets `*state` to NULL.
+        ///
+        /// # Safety
+        /// As the getter's.
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $free(
             c: *mut ::std::ffi::c_void,
             state: *mut *mut ::std::ffi::c_void,
         ) -> ::std::ffi::c_int {
+            // SAFETY: the host's `state`, as this function's contract says.
             $guard(c, $call, stringify!($free), |inst| unsafe {
                 $crate::fmu::ffi::free_fmu_state(inst, state)
             })
         }
 
+        /// The size of a saved state's bytes (`SerializedFMUstateSize`).
+        ///
+        /// # Safety
+        /// `c` is NULL or an instance of this standard; `size` is NULL or writable.
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $size(
             c: *mut ::std::ffi::c_void,
             state: *mut ::std::ffi::c_void,
             size: *mut usize,
         ) -> ::std::ffi::c_int {
+            // SAFETY: the host's `size`, as this function's contract says.
             $guard(c, $call, stringify!($size), |inst| unsafe {
                 $crate::fmu::ffi::serialized_size(inst, state, size)
             })
         }
 
+        /// A saved state's bytes (`SerializeFMUstate`).
+        ///
+        /// # Safety
+        /// `c` is NULL or an instance of this standard; `out` is NULL or has `size` writable
+        /// bytes.
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $serialize(
             c: *mut ::std::ffi::c_void,
@@ -363,11 +404,17 @@ macro_rules! fmu_state_exports {
             out: *mut $byte,
             size: usize,
         ) -> ::std::ffi::c_int {
+            // SAFETY: the host's `out` and `size`, as this function's contract says.
             $guard(c, $call, stringify!($serialize), |inst| unsafe {
                 $crate::fmu::ffi::serialize(inst, state, out as *mut u8, size)
             })
         }
 
+        /// A state from its bytes (`DeSerializeFMUstate`): a new one, or `*state` overwritten.
+        ///
+        /// # Safety
+        /// `c` is NULL or an instance of this standard; `bytes` is NULL or has `size` readable
+        /// bytes; `state` as the getter's.
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $deserialize(
             c: *mut ::std::ffi::c_void,
@@ -375,6 +422,7 @@ macro_rules! fmu_state_exports {
             size: usize,
             state: *mut *mut ::std::ffi::c_void,
         ) -> ::std::ffi::c_int {
+            // SAFETY: the host's `bytes`, `size` and `state`, as this function's contract says.
             $guard(c, $call, stringify!($deserialize), |inst| unsafe {
                 $crate::fmu::ffi::deserialize(inst, bytes as *const u8, size, state)
             })

@@ -32,7 +32,10 @@ pub fn sin(x: f64) -> f64 {
 /// msun's `__kernel_sin(x, 0, 0)` on `[-pi/4, pi/4]`: `x + S1 x^3 + .. + S6 x^13`, error
 /// below `2^-58` relative to `sin x`.
 #[inline]
-#[allow(clippy::excessive_precision)] // msun's constants as printed (the same doubles)
+#[allow(
+    clippy::excessive_precision,
+    reason = "msun's constants as printed (the same doubles)"
+)]
 fn k_sin(x: f64) -> f64 {
     const S1: f64 = -1.66666666666666324348e-01;
     const S2: f64 = 8.33333333332248946124e-03;
@@ -50,7 +53,10 @@ fn k_sin(x: f64) -> f64 {
 /// msun's `__kernel_cos(x, 0)` on `[-pi/4, pi/4]`: `1 - x^2/2 + C1 x^4 + .. + C6 x^14`,
 /// summed so that `1 - x^2/2` loses nothing.
 #[inline]
-#[allow(clippy::excessive_precision)] // msun's constants as printed (the same doubles)
+#[allow(
+    clippy::excessive_precision,
+    reason = "msun's constants as printed (the same doubles)"
+)]
 fn k_cos(x: f64) -> f64 {
     const C1: f64 = 4.16666666666666019037e-02;
     const C2: f64 = -1.38888888888741095749e-03;

@@ -182,7 +182,7 @@ impl PlantParams {
                 self.fault.thruster
             ));
         }
-        #[allow(clippy::neg_cmp_op_on_partial_ord)] // also rejects NaN
+        #[allow(clippy::neg_cmp_op_on_partial_ord, reason = "also rejects NaN")]
         if !(self.fault.t_full > self.fault.t_start) {
             return Err(format!(
                 "parameter fault_t_full = {} must exceed fault_t_start = {}",

@@ -1,6 +1,9 @@
 //! A small in-process FMI host for the tests: calls the exported `fmi2*` functions of the
 //! library directly and collects what the FMU logs.
-#![allow(dead_code)]
+#![allow(
+    dead_code,
+    reason = "a module of every test binary, each using a part of it"
+)]
 pub mod both;
 pub mod forge;
 use odin_fmu::fmi2::exports::*;

@@ -32,9 +32,11 @@ fn fnv1a(bytes: &[u8]) -> u64 {
 // bytes carried a second copy); every field is validated before a state is taken.
 const STATE_MAGIC: &[u8; 8] = b"ODINST03";
 
-// Raw pointers from the host are dereferenced only after `owns` found them among the live
-// snapshots this instance made, so a stale or foreign pointer is an error, never a read.
-#[allow(clippy::not_unsafe_ptr_arg_deref)]
+#[allow(
+    clippy::not_unsafe_ptr_arg_deref,
+    reason = "a host's pointer is dereferenced only after `owns` found it among the live \
+              snapshots this instance made: a stale or foreign one is an error, never a read"
+)]
 impl Instance {
     fn snapshot(&self) -> Snapshot {
         Snapshot {
