@@ -1,8 +1,10 @@
 """Co-simulation master for the ODIN AUV plant and the region-tracking controller.
 
-Couples `dist/OdinAuv.fmu` and `dist/RegionTrackingController.fmu` (FMI 2.0 Co-Simulation)
-on `fmpy.fmi2.FMU2Slave` exactly as docs/interface.md (variables and wiring) says, and
-records every output of both FMUs at every communication point.
+Couples `dist/OdinAuv.fmu` and `dist/RegionTrackingController.fmu` (Co-Simulation; FMI 2.0,
+or with `fmi=3` dist/fmi3/'s FMI 3.0 ones) exactly as docs/interface.md (variables and wiring)
+says, and records every output of both FMUs at every communication point. It speaks to the
+FMUs through `odin_fmu.slave.BaseSlave` only: variables by name (`u`, `eta_meas`, `u_s`), whose
+FMI 3.0 arrays stay arrays, and a `Block` of them per exchange.
 
     from odin_fmu import CoSim, run
     res = run(case=2, method=1, seed=3)          # FMUs from dist/ by default (odin_fmu.paths)
@@ -34,32 +36,32 @@ simulate_ssp do: the FMUs step from their own clocks, so both give the same resu
 Sample k of the record is therefore the state of the coupled system at t_k, N + 1 samples
 from start to stop inclusive.
 
-Initialisation (FMI 2.0 state machine, as fmpy's own `simulate_fmu` does it): instantiate,
-`setupExperiment(start, stop)`, set the parameters whose `initial` is exact/approx (all
-parameters), `enterInitializationMode`, set those only settable there, `exitInitializationMode`.
+Initialisation (`BaseSlave.initialize`, each standard's state machine, as fmpy's own
+`simulate_fmu` does it): FMI 2.0 instantiate, `setupExperiment(start, stop)`, set the
+parameters whose `initial` is exact/approx (all parameters), `enterInitializationMode`, set
+those only settable there, `exitInitializationMode`; FMI 3.0 the same with the times given to
+`enterInitializationMode`.
 
 Speed: each step makes 7-9 foreign calls, each bound once per run as an `odin_fmu.slave.Port`
 (the entry point declared without argument types, and its arguments as ctypes objects: the
-instance, the value-reference array and its count, one `c_void_p` for the values); a step
+instance, the Block's value-reference array and its count, one `c_void_p` for the values, and
+in FMI 3.0 the number of values); a step
 sets the values pointer to a row of the preallocated record arrays, and the communication
 point on the step's `c_double`, so the FMUs write straight into the records and ctypes
-converts nothing. The same loop runs either standard: `Slave3`'s ports are the FMI 3.0
-functions with their extra arguments. The loop is one function for timed and untimed runs:
+converts nothing. The same loop runs either standard. The loop is one function for timed and untimed runs:
 timing wraps each port's function in one that adds its call time to a group, so the untimed
 loop is the plain one.
 """
+
 from __future__ import annotations
 
-import argparse
-import sys
 import time
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 
 from . import paths
-from .slave import STATUS, CoSimError, OutputBlock, Slave, split_name
+from .slave import STATUS, BaseSlave, CoSimError, slave_class
 
 __all__ = ["CASES", "METHODS", "TIMES", "CoSim", "CoSimError", "Result", "run"]
 
@@ -69,10 +71,12 @@ refs. 28 and 31 (docs/controller.md)."""
 
 CASES = {
     1: {},  # Case 1 = the controller's defaults
-    2: dict(rho_final=0.2, rho_init=1.2, theta_t=0.1, epsilon=0.4, k1=1.5, k2=5.0),
+    2: dict(rho_final=0.2, rho_init=1.2, theta_t=0.1, epsilon=0.4, k1=1.5, k2=5.0, adapt_omega=2.5),
 }
-"""Controller parameters of the paper's two cases (doi 10.3390/jmse11112119, Section 4.1), as
-overrides of the FMU's start values."""
+"""Controller parameters of the paper's two cases (doi 10.3390/jmse11112119, Section 4.2), as
+overrides of the FMU's start values. `adapt_omega` (R28's adaptation loop, ours: k2/2, critically
+damped, docs/controller.md) follows Case 2's k2 = 5 as the controller's own Case 2 does; the
+FMU's start value 1.5 is Case 1's."""
 
 TIMES = ("computed", "summed")
 """How the master forms its communication points: `t_k = start + k h`, or `t_k = t_{k-1} + h`."""
@@ -106,15 +110,20 @@ class Result:
     def __getattr__(self, name):
         if name.startswith("_"):
             raise AttributeError(name)
-        for d in (self.__dict__.get("ctrl", {}), self.__dict__.get("plant", {}),
-                  self.__dict__.get("guidance", {})):
+        for d in (
+            self.__dict__.get("ctrl", {}),
+            self.__dict__.get("plant", {}),
+            self.__dict__.get("guidance", {}),
+        ):
             if name in d:
                 return d[name]
         raise AttributeError(name)
 
     def __repr__(self):
-        return (f"Result(case={self.case}, method={self.method_name}, seed={self.seed}, "
-                f"{len(self.t)} samples {self.t[0]:g}..{self.t[-1]:g} s, wall {self.wall_s:.2f} s)")
+        return (
+            f"Result(case={self.case}, method={self.method_name}, seed={self.seed}, "
+            f"{len(self.t)} samples {self.t[0]:g}..{self.t[-1]:g} s, wall {self.wall_s:.2f} s)"
+        )
 
     @property
     def method_name(self) -> str:
@@ -126,51 +135,57 @@ class CoSim:
     """The plant and controller instances (and a guidance FMU's, if given), kept between runs
     (fmi2Reset), and the value-reference tables of the wiring."""
 
-    def __init__(self, plant_fmu=None, ctrl_fmu=None, logging_on: bool = False, dist=None,
-                 guidance_fmu=None, fmi: int = 2):
+    def __init__(
+        self,
+        plant_fmu=None,
+        ctrl_fmu=None,
+        logging_on: bool = False,
+        dist=None,
+        guidance_fmu=None,
+        fmi: int = 2,
+    ):
         """`plant_fmu`, `ctrl_fmu`: paths; either left out comes from `dist` (a directory,
         default `odin_fmu.paths.dist_dir()`: ODIN_DIST or the checkout's dist/; its `fmi3/`
         with `fmi=3`). `guidance_fmu`: a path (e.g. `paths.guidance_path()`) to feed the
         controller's reference inputs from, or None (the controller's own reference); of the
         same standard as the other two (`paths.guidance_path(dist / "fmi3")` with `fmi=3`).
-        `fmi`: the standard, 2 (`Slave`) or 3 (`odin_fmu.slave3.Slave3`), for all the FMUs."""
-        if fmi not in (2, 3):
-            raise ValueError(f"fmi={fmi!r}: 2 or 3")
+        `fmi`: the standard, 2 (`odin_fmu.slave2.Slave2`) or 3 (`odin_fmu.slave3.Slave3`), for
+        all the FMUs; the master speaks to either through `odin_fmu.slave.BaseSlave` alone."""
+        slave = slave_class(fmi)
         if plant_fmu is None or ctrl_fmu is None:
             p_def, c_def = paths.require_fmus(paths.dist_dir(dist) / "fmi3" if fmi == 3 else dist)
             plant_fmu, ctrl_fmu = plant_fmu or p_def, ctrl_fmu or c_def
-        slave = Slave
-        if fmi == 3:
-            from .slave3 import Slave3 as slave  # the same interface
         self.plant = slave(plant_fmu, "plant", logging_on)
         self.ctrl = slave(ctrl_fmu, "controller", logging_on)
         p, c = self.plant, self.ctrl
-        meas = p.names("eta_meas") + p.names("nu_meas")
-        if meas != c.names("eta_meas") + c.names("nu_meas") or len(meas) != 12:
+        meas = ("eta_meas", "nu_meas")
+        if [p.size(n) for n in meas] != [c.size(n) for n in meas] or sum(p.size(n) for n in meas) != 12:
             raise ValueError("eta_meas/nu_meas differ between plant and controller")
-        if p.names("u") != c.names("u") or len(p.names("u")) != 8:
+        if p.size("u") != c.size("u") or p.size("u") != 8:
             raise ValueError("u[1..8] differ between plant and controller")
-        self.n_meas, self.n_u = len(meas), 8
-        self.c_meas_vr = c.vr_array(meas)
-        self.p_u_vr = p.vr_array(p.names("u"))
+        self.n_meas, self.n_u = 12, 8
+        # One Block per exchange: the value references of one get/set call, in this order.
+        self.c_meas = c.block(meas)
+        self.p_u = p.block(["u"])
         p_real = p.outputs(("Real",))
-        is_meas = lambda v: split_name(v.name)[0] in ("eta_meas", "nu_meas")  # noqa: E731
-        self.p_meas = OutputBlock([v for v in p_real if is_meas(v)], first=("eta_meas", "nu_meas"))
-        self.p_rest = OutputBlock([v for v in p_real if not is_meas(v)])
-        self.c_real = OutputBlock(c.outputs(("Real",)), first=("u",))
-        self.p_bool = OutputBlock(p.outputs(("Boolean",)))
-        self.c_bool = OutputBlock(c.outputs(("Boolean",)))
+        self.p_meas = p.block([v for v in p_real if v.name in meas], first=meas)
+        self.p_rest = p.block([v for v in p_real if v.name not in meas])
+        self.c_real = c.block(c.outputs(("Real",)), first=("u",))
+        self.p_bool = p.block(p.outputs(("Boolean",)))
+        self.c_bool = c.block(c.outputs(("Boolean",)))
         self.guidance = None
         if guidance_fmu is not None:
             g = self.guidance = slave(guidance_fmu, "guidance", logging_on)
-            outs = [n for o, _ in REFERENCE_WIRING for n in g.names(o)]
-            ins = [n for _, i in REFERENCE_WIRING for n in c.names(i)]
-            if len(outs) != 18 or len(ins) != 18:
+            outs, ins = [o for o, _ in REFERENCE_WIRING], [i for _, i in REFERENCE_WIRING]
+            known = all(n in g.variables for n in outs) and all(n in c.variables for n in ins)
+            if not known or [g.size(n) for n in outs] != [6] * 3 or [c.size(n) for n in ins] != [6] * 3:
                 g.free()
-                raise ValueError("the guidance's eta_d, eta_d_dot, eta_d_ddot [1..6] do not match "
-                                 "the controller's eta_d_in, eta_d_dot_in, eta_d_ddot_in [1..6]")
-            self.g_ref = OutputBlock([g.vars[n] for n in outs], first=[o for o, _ in REFERENCE_WIRING])
-            self.c_ref_vr = c.vr_array(ins)
+                raise ValueError(
+                    "the guidance's eta_d, eta_d_dot, eta_d_ddot [1..6] do not match "
+                    "the controller's eta_d_in, eta_d_dot_in, eta_d_ddot_in [1..6]"
+                )
+            self.g_ref = g.block(outs)
+            self.c_ref = c.block(ins)
         self._methods: dict[int, str] | None = None
 
     def __enter__(self):
@@ -189,7 +204,7 @@ class CoSim:
     def ctrl_params(self, case: int | None = 1, method: int = 1, overrides: dict | None = None) -> dict:
         """The controller parameters a run sets: case values, method, user overrides."""
         out = dict(CASES[case]) if case is not None else {}
-        if "method" in self.ctrl.vars or method != 1:
+        if "method" in self.ctrl.variables or method != 1:
             out["method"] = method
         if self.guidance is not None:
             out["reference"] = 2  # the guidance's outputs are what the controller tracks
@@ -207,7 +222,7 @@ class CoSim:
         one-step run, and kept unless initialisation or the step returns an error."""
         if self._methods is not None:
             return self._methods
-        v = self.ctrl.vars.get("method")
+        v = self.ctrl.variables.get("method")
         if v is None:
             self._methods = {1: METHODS[1]}
             return self._methods
@@ -227,10 +242,21 @@ class CoSim:
         return found
 
     # -- running
-    def run(self, case: int | None = 1, method: int = 1, seed: int = 1, stop: float = 100.0,
-            step: float = 0.01, start: float = 0.0, plant_params: dict | None = None,
-            ctrl_params: dict | None = None, progress: bool = False, timing: bool = False,
-            times: str = "computed", guidance_params: dict | None = None) -> Result:
+    def run(
+        self,
+        case: int | None = 1,
+        method: int = 1,
+        seed: int = 1,
+        stop: float = 100.0,
+        step: float = 0.01,
+        start: float = 0.0,
+        plant_params: dict | None = None,
+        ctrl_params: dict | None = None,
+        progress: bool = False,
+        timing: bool = False,
+        times: str = "computed",
+        guidance_params: dict | None = None,
+    ) -> Result:
         """Co-simulate one case from `start` to `stop` with communication step `step`.
         `timing=True` times the FMU calls and fills `Result.timing` (seconds per call group);
         the timed loop is a little slower than the plain one (a wrapper per call).
@@ -259,17 +285,25 @@ class CoSim:
             self.guidance.initialize(gp, start, stop)
         t_init = time.perf_counter() - wall0
 
-        recs = dict(pm=np.empty((n + 1, self.p_meas.n)), pr=np.empty((n + 1, self.p_rest.n)),
-                    cr=np.empty((n + 1, self.c_real.n)),
-                    pi=np.zeros((n + 1, self.p_bool.n), self.plant.bool_dtype),
-                    ci=np.zeros((n + 1, self.c_bool.n), self.ctrl.bool_dtype),
-                    gr=np.empty((n + 1, self.g_ref.n if self.guidance is not None else 0)))
+        recs = dict(
+            pm=np.empty((n + 1, self.p_meas.n)),
+            pr=np.empty((n + 1, self.p_rest.n)),
+            cr=np.empty((n + 1, self.c_real.n)),
+            pi=np.zeros((n + 1, self.p_bool.n), self.plant.bool_dtype),
+            ci=np.zeros((n + 1, self.c_bool.n), self.ctrl.bool_dtype),
+            gr=np.empty((n + 1, self.g_ref.n if self.guidance is not None else 0)),
+        )
         chunk = max(1, (n + 1) // 100) if progress else n + 1
         bar = None
         if progress:
             from tqdm import tqdm
-            bar = tqdm(total=n, desc=f"case {case} {METHODS.get(method, method)} seed {seed}",
-                       unit="step", leave=False)
+
+            bar = tqdm(
+                total=n,
+                desc=f"case {case} {METHODS.get(method, method)} seed {seed}",
+                unit="step",
+                leave=False,
+            )
         tm = {"fmi_get_set": 0.0, "doStep_plant": 0.0, "doStep_ctrl": 0.0} if timing else None
         loop0 = time.perf_counter()
         try:
@@ -280,9 +314,10 @@ class CoSim:
                     bar.update(min(k1, n) - min(k0, n))
         except CoSimError as exc:
             # the record up to the failure, for plots and diagnosis: exc.result
-            recs = {k: v[:exc.rows] for k, v in recs.items()}
-            exc.result = self._result(recs, exc.rows, ts, case, method, seed, cp, pp, gp,
-                                      time.perf_counter() - wall0, None)
+            recs = {k: v[: exc.rows] for k, v in recs.items()}
+            exc.result = self._result(
+                recs, exc.rows, ts, case, method, seed, cp, pp, gp, time.perf_counter() - wall0, None
+            )
             exc.result.failed_at = exc.t
             raise
         finally:
@@ -295,30 +330,44 @@ class CoSim:
         if timing:
             tm.update(init=t_init, loop=t_loop, steps=n, record_rows=n + 1)
             tm["python_overhead"] = t_loop - tm["fmi_get_set"] - tm["doStep_plant"] - tm["doStep_ctrl"]
-        return self._result(recs, n + 1, ts, case, method, seed, cp, pp, gp,
-                            time.perf_counter() - wall0, tm)
+        return self._result(recs, n + 1, ts, case, method, seed, cp, pp, gp, time.perf_counter() - wall0, tm)
 
     def _result(self, recs, rows, ts, case, method, seed, cp, pp, gp, wall, tm) -> Result:
         t = np.array(ts[:rows])
-        plant = {**self.p_meas.split(recs["pm"]), **self.p_rest.split(recs["pr"]),
-                 **_bools(self.plant, self.p_bool.split(recs["pi"]))}
+        plant = {
+            **self.p_meas.split(recs["pm"]),
+            **self.p_rest.split(recs["pr"]),
+            **_bools(self.plant, self.p_bool.split(recs["pi"])),
+        }
         ctrl = {**self.c_real.split(recs["cr"]), **_bools(self.ctrl, self.c_bool.split(recs["ci"]))}
         g = self.guidance
         guidance = {} if g is None else self.g_ref.split(recs["gr"])
         log = list(self.plant.log) + list(self.ctrl.log) + (list(g.log) if g is not None else [])
-        res = Result(t=t, plant=plant, ctrl=ctrl, case=case, method=method, seed=seed,
-                     params={**self.ctrl.start_values(), **cp},
-                     plant_params={**self.plant.start_values(), **pp}, guidance=guidance,
-                     guidance_params={} if g is None else {**g.start_values(), **gp},
-                     wall_s=wall, timing=tm, log=log)
+        res = Result(
+            t=t,
+            plant=plant,
+            ctrl=ctrl,
+            case=case,
+            method=method,
+            seed=seed,
+            params={**self.ctrl.start_values(), **cp},
+            plant_params={**self.plant.start_values(), **pp},
+            guidance=guidance,
+            guidance_params={} if g is None else {**g.start_values(), **gp},
+            wall_s=wall,
+            timing=tm,
+            log=log,
+        )
         return res
 
-    def _fail(self, slave: Slave, what: str, status: int, rows: int, t: float):
+    def _fail(self, slave: BaseSlave, what: str, status: int, rows: int, t: float):
         """Raise CoSimError for the call `what` ("DoStep", ...: its name without the standard's
         prefix); `rows` = how many record rows are complete (for `exc.result`)."""
         slave.state = "error"
-        exc = CoSimError(f"{slave.md.modelName}: {slave.prefix}{what} returned {STATUS[min(status, 5)]} "
-                         f"at t = {t:.6g}: {slave.last_messages()}")
+        exc = CoSimError(
+            f"{slave.md.modelName}: {slave.prefix}{what} returned {STATUS[min(status, 5)]} "
+            f"at t = {t:.6g}: {slave.last_messages()}"
+        )
         exc.rows, exc.t = rows, t
         raise exc
 
@@ -328,18 +377,18 @@ class CoSim:
         its group: fmi_get_set, doStep_plant, doStep_ctrl (the guidance's with the plant's)."""
         p, c, g = self.plant, self.ctrl, self.guidance
         # One port per exchange (odin_fmu.slave.Port): the entry point and its ctypes arguments.
-        pm = p.port("get_real", self.p_meas.vr, self.p_meas.n)
-        cm = c.port("set_real", self.c_meas_vr, self.n_meas)
-        cr = c.port("get_real", self.c_real.vr, self.c_real.n)
-        pu = p.port("set_real", self.p_u_vr, self.n_u)
-        pr = p.port("get_real", self.p_rest.vr, self.p_rest.n)
-        pb = p.port("get_bool", self.p_bool.vr, self.p_bool.n) if self.p_bool.n else None
-        cb = c.port("get_bool", self.c_bool.vr, self.c_bool.n) if self.c_bool.n else None
+        pm = p.port("get_real", self.p_meas)
+        cm = c.port("set_real", self.c_meas)
+        cr = c.port("get_real", self.c_real)
+        pu = p.port("set_real", self.p_u)
+        pr = p.port("get_real", self.p_rest)
+        pb = p.port("get_bool", self.p_bool) if self.p_bool.n else None
+        cb = c.port("get_bool", self.c_bool) if self.c_bool.n else None
         ps, cs = p.step_port(h), c.step_port(h)
         gr = cref = gs = None
         if g is not None:
-            gr, gs = g.port("get_real", self.g_ref.vr, self.g_ref.n), g.step_port(h)
-            cref = c.port("set_real", self.c_ref_vr, self.g_ref.n)
+            gr, gs = g.port("get_real", self.g_ref), g.step_port(h)
+            cref = c.port("set_real", self.c_ref)
         if tm is not None:
             for q in (pm, cm, cr, pu, pr, pb, cb, gr, cref):
                 if q is not None:
@@ -425,125 +474,56 @@ def _timed(f, tm: dict, key: str):
         s = f(*args)
         tm[key] += clock() - c0
         return s
+
     return timed
 
 
-def _bools(slave: Slave, d: dict) -> dict:
-    """The Boolean outputs (read as fmi2Boolean = C int) as bool arrays."""
-    out = {}
-    for name, a in d.items():
-        v = slave.vars.get(name) or slave.vars.get(slave.names(name)[0])
-        out[name] = a.astype(bool) if v.type == "Boolean" else a
-    return out
+def _bools(slave: BaseSlave, d: dict) -> dict:
+    """The Boolean outputs (read as the standard's Boolean: a C int, or a byte) as bool arrays."""
+    return {name: a.astype(bool) if slave.var(name).type == "Boolean" else a for name, a in d.items()}
 
 
-def run(plant_fmu=None, ctrl_fmu=None, case: int | None = 1, method: int = 1, seed: int = 1,
-        stop: float = 100.0, step: float = 0.01, plant_params: dict | None = None,
-        ctrl_params: dict | None = None, progress: bool = False, timing: bool = False,
-        dist=None, times: str = "computed", guidance_fmu=None, fmi: int = 2) -> Result:
+def run(
+    plant_fmu=None,
+    ctrl_fmu=None,
+    case: int | None = 1,
+    method: int = 1,
+    seed: int = 1,
+    stop: float = 100.0,
+    step: float = 0.01,
+    plant_params: dict | None = None,
+    ctrl_params: dict | None = None,
+    progress: bool = False,
+    timing: bool = False,
+    dist=None,
+    times: str = "computed",
+    guidance_fmu=None,
+    fmi: int = 2,
+) -> Result:
     """One co-simulation with fresh instances (use `CoSim` for many runs)."""
     with CoSim(plant_fmu, ctrl_fmu, dist=dist, guidance_fmu=guidance_fmu, fmi=fmi) as cs:
-        return cs.run(case=case, method=method, seed=seed, stop=stop, step=step,
-                      plant_params=plant_params, ctrl_params=ctrl_params, progress=progress,
-                      timing=timing, times=times)
+        return cs.run(
+            case=case,
+            method=method,
+            seed=seed,
+            stop=stop,
+            step=step,
+            plant_params=plant_params,
+            ctrl_params=ctrl_params,
+            progress=progress,
+            timing=timing,
+            times=times,
+        )
 
 
 def ffi_overhead(cs: CoSim, calls: int = 100_000) -> float:
     """Seconds per foreign call of an empty GetReal (no value references) through the plant's
     port, as the stepping loop makes it: the fixed cost of one call."""
     buf = np.empty(1)
-    q = cs.plant.port("get_real", cs.p_meas.vr, 0)
+    q = cs.plant.port("get_real", cs.plant.block([]))
     q.values.value = buf.ctypes.data
     f, args = q.fn, q.args
     t0 = time.perf_counter()
     for _ in range(calls):
         f(*args)
     return (time.perf_counter() - t0) / calls
-
-
-def add_arguments(ap: argparse.ArgumentParser) -> argparse.ArgumentParser:
-    """The options of `odin-fmu simulate`."""
-    ap.add_argument("--case", type=int, default=1, choices=sorted(CASES))
-    ap.add_argument("--method", type=int, default=1)
-    ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--stop", type=float, default=100.0)
-    ap.add_argument("--step", type=float, default=0.01)
-    ap.add_argument("--repeat", type=int, default=3, help="timed runs after one warm-up")
-    ap.add_argument("--timing", action="store_true", help="also run the instrumented loop")
-    ap.add_argument("--dist", type=Path, default=None,
-                    help="directory of the two FMUs (default: ODIN_DIST, else the checkout's dist/)")
-    ap.add_argument("--no-build", action="store_true", help="do not rebuild stale FMUs")
-    ap.add_argument("--fmi", type=int, default=2, choices=(2, 3),
-                    help="the standard: DIST/*.fmu (FMI 2.0) or DIST/fmi3/*.fmu (FMI 3.0)")
-    ap.add_argument("--plant", action="append", default=[], metavar="NAME=VALUE",
-                    help="a plant parameter, e.g. --plant noise_enabled=false (repeatable)")
-    ap.add_argument("--ctrl", action="append", default=[], metavar="NAME=VALUE",
-                    help="a controller parameter, e.g. --ctrl r5=1 (repeatable)")
-    ap.add_argument("--times", choices=TIMES, default="computed",
-                    help="communication points t_k = k h (default) or t += h")
-    ap.add_argument("--guidance", action="store_true",
-                    help="feed the controller's reference from OdinGuidance.fmu (reference = 2; "
-                         "DIST/fmi3/OdinGuidance.fmu with --fmi 3)")
-    return ap
-
-
-def _assignments(items: list[str], option: str) -> dict[str, str]:
-    """`NAME=VALUE` strings as a dict; the FMU's variable type converts the value."""
-    out = {}
-    for item in items:
-        name, sep, value = item.partition("=")
-        if not sep or not name:
-            raise SystemExit(f"{option} {item!r}: expected NAME=VALUE")
-        out[name.strip()] = value.strip()
-    return out
-
-
-def simulate(a: argparse.Namespace) -> int:
-    """`odin-fmu simulate`: one case, its wall time and metrics."""
-    from . import metrics
-    if not a.no_build:
-        paths.build_fmus(dist=a.dist)
-    overrides = dict(plant_params=_assignments(a.plant, "--plant"),
-                     ctrl_params=_assignments(a.ctrl, "--ctrl"), times=a.times)
-    guidance = None
-    if a.guidance:  # the guidance FMU of the same standard
-        guidance = paths.guidance_path(paths.dist_dir(a.dist) / "fmi3" if a.fmi == 3 else a.dist)
-    with CoSim(dist=a.dist, guidance_fmu=guidance, fmi=a.fmi) as cs:
-        print("methods:", cs.methods())
-        # warm-up; a run the FMUs refuse (a bad parameter) ends here with their own message
-        r = cs.run(case=a.case, method=a.method, seed=a.seed, stop=a.stop, step=a.step, **overrides)
-        walls = []
-        for _ in range(a.repeat):
-            r = cs.run(case=a.case, method=a.method, seed=a.seed, stop=a.stop, step=a.step, **overrides)
-            walls.append(r.wall_s)
-        print(f"{len(r.t) - 1} steps: wall {min(walls):.3f} s best, {np.mean(walls):.3f} s mean "
-              f"of {a.repeat}")
-        if a.timing:
-            r = cs.run(case=a.case, method=a.method, seed=a.seed, stop=a.stop, step=a.step,
-                       timing=True, **overrides)
-            tm = r.timing
-            print("instrumented run (s): " + ", ".join(
-                f"{k} {v:.4f}" for k, v in tm.items() if isinstance(v, float)))
-            ov = ffi_overhead(cs)
-            print(f"one empty ctypes call: {ov * 1e6:.2f} us "
-                  f"(x ~9 calls/step = {9 * ov * tm['steps']:.3f} s per run)")
-        m = metrics.summarize(r)
-        print(f"SCIS total {m['scis_total']:.0f} N, SSCS {m['sscs']:.3f} 1e7 N^2, "
-              f"funnel margin {m['funnel_margin']:.3f}")
-        ratio = np.abs(r.e) / r.rho[:, None]
-        worst = ratio.max(axis=1)
-        left = np.flatnonzero(worst > 1.0)
-        print(f"max |e|/rho {worst.max():.4g} (at t = {r.t[int(worst.argmax())]:.2f} s), "
-              + (f"first out of the funnel at t = {r.t[left[0]]:.2f} s, " if left.size else
-                 "the funnel holds, ")
-              + f"max |tau_c| {np.abs(r.ctrl['tau_c']).max():.3g} N")
-    return 0
-
-
-def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description="Run one co-simulation and report timings.")
-    return simulate(add_arguments(ap).parse_args(argv))
-
-
-if __name__ == "__main__":
-    sys.exit(main())
