@@ -11,7 +11,7 @@ replaced the previous one process-wide; with two slaves (plant, then controller)
 messages went to the controller's log, and the plant's errors read "(no log messages)"; a
 freed slave's callback would even stay registered. fmi2CallbackLogger is C-variadic, and
 ctypes cannot read variadic arguments portably; our FMUs always call it with the format "%s"
-and one string (docs/fmi.md, logging; src/fmi/types.rs), so the callback is declared with that
+and one string (docs/fmi.md, logging; src/fmi2/types.rs), so the callback is declared with that
 string as a sixth fixed argument, which is how the x86-64 System V and AArch64 Linux ABIs pass
 it (the FMUs are built for linux64 only). Another format string is recorded as it is,
 unformatted, and its arguments are not read. FMI 2.0 lets an FMU log errors with logging off,

@@ -7,7 +7,7 @@ and fault on), `eta` and `u` at every communication point (docs/interface.md's w
 3. fmpy 0.3.32's `simulate_ssp` on the project's SSP package (`SystemStructure.ssd`, Case 1),
    which also adds its step up.
 
-1 and 2 agree bitwise: the FMUs step from their own clocks (src/fmi/instance/clock.rs).
+1 and 2 agree bitwise: the FMUs step from their own clocks (src/fmu/instance/clock.rs).
 
 3 cannot agree, and the tests below show why, in three steps:
 
