@@ -1,12 +1,15 @@
 //! A small in-process FMI host for the tests: calls the exported `fmi2*` functions of the
 //! library directly and collects what the FMU logs.
-#![allow(dead_code)]
+#![allow(
+    dead_code,
+    reason = "a module of every test binary, each using a part of it"
+)]
 pub mod both;
 pub mod forge;
-use odin_fmu::fmi::ModelInfo;
-use odin_fmu::fmi::exports::*;
-use odin_fmu::fmi::types::{CallbackFunctions, Fmi2Component, Logger};
+use odin_fmu::fmi2::exports::*;
+use odin_fmu::fmi2::types::{CallbackFunctions, Fmi2Component, Logger};
 use odin_fmu::fmi2Instantiate;
+use odin_fmu::fmu::ModelInfo;
 use odin_fmu::model;
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::sync::Mutex;

@@ -1,55 +1,55 @@
-//! The C side shared by the FMI 2.0 and 3.0 exports: the guard that every call with an
-//! instance runs through, the checks of the host's pointers and arrays, and the FMU-state
-//! functions, whose C signatures are the same in both standards. Each layer passes its own
-//! instance magic and its own state table ([`super::states`], `fmi3::states`).
+//! The C side every standard's exports share: the guard that every call with an instance runs
+//! through, the checks of the host's pointers and arrays, and the FMU-state functions, whose C
+//! signatures are the same in FMI 2.0 and 3.0. Each standard passes its own instance magic and
+//! its own table of legal calls, and turns the [`Status`] into its C enum.
 use super::ModelInfo;
 use super::instance::{CallResult, Failure, Instance, Snapshot};
-use super::states::State;
-use super::types::Status;
-use std::ffi::{CStr, c_char, c_int, c_void};
+use super::phase::Phase;
+use super::status::Status;
+use std::ffi::{CStr, c_char, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
-/// The guard: a live instance of the layer (`magic`), a legal state for the call (`legal`, the
-/// layer's table), no panic escaping, not even one from the logging around the call. Returns
-/// the status as the C enum.
+/// The guard: a live instance of the standard (`magic`), a legal phase for the call (`legal`,
+/// the standard's table), no panic escaping, not even one from the logging around the call.
+/// Returns the status, which the standard converts to its C enum.
 pub fn guarded(
     c: *mut c_void,
     magic: u64,
-    legal: impl FnOnce(State) -> bool,
+    legal: impl FnOnce(Phase) -> bool,
     function: &str,
     f: impl FnOnce(&mut Instance) -> CallResult,
-) -> c_int {
+) -> Status {
     if c.is_null() {
-        return Status::Error as c_int;
+        return Status::Error;
     }
-    // SAFETY: the host passes an instance from its layer's instantiate. The magic is read
+    // SAFETY: the host passes an instance from its standard's instantiate. The magic is read
     // through the raw pointer, before any reference to the instance exists, and rejects most
     // misuse (a freed instance, the other standard's instance, garbage).
     let found = unsafe { std::ptr::addr_of!((*(c as *const Instance)).magic).read() };
     if found != magic {
-        return Status::Error as c_int;
+        return Status::Error;
     }
-    // SAFETY: a live instance of this layer (the magic), used by one call at a time.
+    // SAFETY: a live instance of this standard (the magic), used by one call at a time.
     let inst = unsafe { &mut *(c as *mut Instance) };
     let call = catch_unwind(AssertUnwindSafe(|| {
-        if !legal(inst.state()) {
+        if !legal(inst.phase()) {
             let f = Failure::error(format!(
                 "illegal call sequence in state {}",
                 inst.state_name()
             ));
             inst.log_failure(function, &f);
             inst.fail_to(Status::Error);
-            return Status::Error as c_int;
+            return Status::Error;
         }
         if inst.tracing() {
             inst.log(Status::Ok, "logCalls", function);
         }
         match f(&mut *inst) {
-            Ok(status) => status as c_int,
+            Ok(status) => status,
             Err(failure) => {
                 inst.log_failure(function, &failure);
                 inst.fail_to(failure.status);
-                failure.status as c_int
+                failure.status
             }
         }
     }));
@@ -68,7 +68,7 @@ pub fn guarded(
             // Should the logging itself panic again, the instance is still Fatal.
             let _ = catch_unwind(AssertUnwindSafe(|| inst.log_failure(function, &failure)));
             inst.fail_to(Status::Fatal);
-            Status::Fatal as c_int
+            Status::Fatal
         }
     }
 }
@@ -76,11 +76,12 @@ pub fn guarded(
 /// Frees an instance after the guard found it live and `FreeInstance` legal.
 ///
 /// # Safety
-/// `c` came from `Box::into_raw` in the layer's instantiate.
+/// `c` is NULL or came from `Box::into_raw` in the standard's instantiate (the guard rejects
+/// anything else whose first word is not `magic`).
 pub unsafe fn free_instance(
     c: *mut c_void,
     magic: u64,
-    legal: impl FnOnce(State) -> bool,
+    legal: impl FnOnce(Phase) -> bool,
     function: &str,
 ) {
     let mut ok = false;
@@ -222,13 +223,18 @@ pub unsafe fn set_debug_logging(
     n: usize,
     categories: *const *const c_char,
 ) -> CallResult {
+    // SAFETY: the caller's contract: NULL or `n` readable string pointers.
     let cats = unsafe { slice(categories, n, "categories") }?;
+    // SAFETY: each of them NULL or NUL-terminated (the caller's contract).
     let names: Option<Vec<String>> = cats.iter().map(|&s| unsafe { text(s) }).collect();
     let names = names.ok_or_else(|| Failure::error("a category is NULL or not UTF-8"))?;
     inst.set_debug_logging(on, &names)
 }
 
 /// Reads the FMU-state pointer the host passes by address; NULL is an error.
+///
+/// # Safety
+/// `state` is NULL or readable.
 unsafe fn state_in(state: *mut *mut c_void) -> Result<*mut Snapshot, Failure> {
     if state.is_null() {
         return Err(Failure::error("FMUstate is NULL"));
@@ -242,7 +248,9 @@ unsafe fn state_in(state: *mut *mut c_void) -> Result<*mut Snapshot, Failure> {
 /// # Safety
 /// `state` is NULL or points to a state pointer the host owns.
 pub unsafe fn get_fmu_state(inst: &mut Instance, state: *mut *mut c_void) -> CallResult {
+    // SAFETY: `state` is NULL or readable (the caller's contract).
     let ptr = inst.get_fmu_state(unsafe { state_in(state) }?)?;
+    // SAFETY: `state_in` found it not NULL, and the host owns it: writable.
     unsafe { *state = ptr as *mut c_void };
     Ok(Status::Ok)
 }
@@ -252,7 +260,9 @@ pub unsafe fn get_fmu_state(inst: &mut Instance, state: *mut *mut c_void) -> Cal
 /// # Safety
 /// As [`get_fmu_state`].
 pub unsafe fn free_fmu_state(inst: &mut Instance, state: *mut *mut c_void) -> CallResult {
+    // SAFETY: `state` is NULL or readable (the caller's contract).
     inst.free_fmu_state(unsafe { state_in(state) }?)?;
+    // SAFETY: `state_in` found it not NULL, and the host owns it: writable.
     unsafe { *state = std::ptr::null_mut() };
     Ok(Status::Ok)
 }
@@ -263,6 +273,7 @@ pub unsafe fn free_fmu_state(inst: &mut Instance, state: *mut *mut c_void) -> Ca
 /// `size` is NULL or writable.
 pub unsafe fn serialized_size(inst: &Instance, state: *mut c_void, size: *mut usize) -> CallResult {
     let bytes = inst.serialize(state as *mut Snapshot)?;
+    // SAFETY: `size` is NULL or writable (the caller's contract); `put` checks NULL.
     unsafe { put(size, bytes.len(), "size") }?;
     Ok(Status::Ok)
 }
@@ -284,6 +295,8 @@ pub unsafe fn serialize(
             bytes.len()
         )));
     }
+    // SAFETY: `out` has `size` writable bytes (the caller's contract), and `size` is at least
+    // `bytes.len()` (checked above).
     let out = unsafe { slice_mut(out, bytes.len(), "serializedState") }?;
     out.copy_from_slice(&bytes);
     Ok(Status::Ok)
@@ -299,61 +312,91 @@ pub unsafe fn deserialize(
     size: usize,
     state: *mut *mut c_void,
 ) -> CallResult {
+    // SAFETY: `state` is NULL or readable (the caller's contract).
     let existing = unsafe { state_in(state) }?;
+    // SAFETY: `bytes` is NULL or has `size` readable bytes (the caller's contract).
     let data = unsafe { slice(bytes, size, "serializedState") }?;
     let ptr = inst.deserialize(data, existing)?;
+    // SAFETY: `state_in` found it not NULL, and the host owns it: writable.
     unsafe { *state = ptr as *mut c_void };
     Ok(Status::Ok)
 }
 
-/// The six FMU-state exports of a layer, whose C signatures are the same in FMI 2.0 and 3.0:
-/// `guard` is the layer's guard, `call` its table's row for them, `byte` its byte type.
+/// The six FMU-state exports of a standard, whose C signatures are the same in FMI 2.0 and 3.0:
+/// `guard` is the standard's guard (returning its C status), `call` its table's row for them,
+/// `byte` its byte type.
 macro_rules! fmu_state_exports {
     (
         $guard:ident, $call:expr, $byte:ty,
         $get:ident, $set:ident, $free:ident, $size:ident, $serialize:ident, $deserialize:ident
     ) => {
+        /// Saves the instance's state (`GetFMUstate`): a new one, or `*state` overwritten.
+        ///
+        /// # Safety
+        /// `c` is NULL or an instance of this standard; `state` is NULL or points to NULL or
+        /// to a state of this instance.
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $get(
             c: *mut ::std::ffi::c_void,
             state: *mut *mut ::std::ffi::c_void,
         ) -> ::std::ffi::c_int {
+            // SAFETY: the host's `state`, as this function's contract says.
             $guard(c, $call, stringify!($get), |inst| unsafe {
-                $crate::fmi::ffi::get_fmu_state(inst, state)
+                $crate::fmu::ffi::get_fmu_state(inst, state)
             })
         }
 
+        /// Restores a saved state (`SetFMUstate`).
+        ///
+        /// # Safety
+        /// `c` is NULL or an instance of this standard; `state` is any pointer (only a live
+        /// state of this instance is used).
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $set(
             c: *mut ::std::ffi::c_void,
             state: *mut ::std::ffi::c_void,
         ) -> ::std::ffi::c_int {
             $guard(c, $call, stringify!($set), |inst| {
-                inst.set_fmu_state(state as *mut $crate::fmi::instance::Snapshot)
+                inst.set_fmu_state(state as *mut $crate::fmu::instance::Snapshot)
             })
         }
 
+        /// Frees a saved state (`FreeFMUstate`) and sets `*state` to NULL.
+        ///
+        /// # Safety
+        /// As the getter's.
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $free(
             c: *mut ::std::ffi::c_void,
             state: *mut *mut ::std::ffi::c_void,
         ) -> ::std::ffi::c_int {
+            // SAFETY: the host's `state`, as this function's contract says.
             $guard(c, $call, stringify!($free), |inst| unsafe {
-                $crate::fmi::ffi::free_fmu_state(inst, state)
+                $crate::fmu::ffi::free_fmu_state(inst, state)
             })
         }
 
+        /// The size of a saved state's bytes (`SerializedFMUstateSize`).
+        ///
+        /// # Safety
+        /// `c` is NULL or an instance of this standard; `size` is NULL or writable.
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $size(
             c: *mut ::std::ffi::c_void,
             state: *mut ::std::ffi::c_void,
             size: *mut usize,
         ) -> ::std::ffi::c_int {
+            // SAFETY: the host's `size`, as this function's contract says.
             $guard(c, $call, stringify!($size), |inst| unsafe {
-                $crate::fmi::ffi::serialized_size(inst, state, size)
+                $crate::fmu::ffi::serialized_size(inst, state, size)
             })
         }
 
+        /// A saved state's bytes (`SerializeFMUstate`).
+        ///
+        /// # Safety
+        /// `c` is NULL or an instance of this standard; `out` is NULL or has `size` writable
+        /// bytes.
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $serialize(
             c: *mut ::std::ffi::c_void,
@@ -361,11 +404,17 @@ macro_rules! fmu_state_exports {
             out: *mut $byte,
             size: usize,
         ) -> ::std::ffi::c_int {
+            // SAFETY: the host's `out` and `size`, as this function's contract says.
             $guard(c, $call, stringify!($serialize), |inst| unsafe {
-                $crate::fmi::ffi::serialize(inst, state, out as *mut u8, size)
+                $crate::fmu::ffi::serialize(inst, state, out as *mut u8, size)
             })
         }
 
+        /// A state from its bytes (`DeSerializeFMUstate`): a new one, or `*state` overwritten.
+        ///
+        /// # Safety
+        /// `c` is NULL or an instance of this standard; `bytes` is NULL or has `size` readable
+        /// bytes; `state` as the getter's.
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $deserialize(
             c: *mut ::std::ffi::c_void,
@@ -373,8 +422,9 @@ macro_rules! fmu_state_exports {
             size: usize,
             state: *mut *mut ::std::ffi::c_void,
         ) -> ::std::ffi::c_int {
+            // SAFETY: the host's `bytes`, `size` and `state`, as this function's contract says.
             $guard(c, $call, stringify!($deserialize), |inst| unsafe {
-                $crate::fmi::ffi::deserialize(inst, bytes as *const u8, size, state)
+                $crate::fmu::ffi::deserialize(inst, bytes as *const u8, size, state)
             })
         }
     };
