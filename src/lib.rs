@@ -54,10 +54,6 @@
     clippy::missing_safety_doc,
     clippy::allow_attributes_without_reason
 )]
-#[allow(
-    clippy::allow_attributes_without_reason,
-    reason = "the controller's allows give their reasons in comments, not yet in the attribute"
-)]
 pub mod controller;
 pub mod fmi2;
 pub mod fmi3;

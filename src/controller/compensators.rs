@@ -130,7 +130,10 @@ mod tests {
     use approx::assert_relative_eq;
 
     /// [`rates`] with the blocks taken from the 6x6 `J`.
-    #[allow(clippy::too_many_arguments)]
+    #[allow(
+        clippy::too_many_arguments,
+        reason = "a test helper spelling out every input of `rates` from a 6x6 J"
+    )]
     fn rates6(
         j: &Matrix6,
         r2: &Vector6,

@@ -79,7 +79,10 @@ impl Transformation {
 
     /// Transforms the error `e` with offset `c` against the funnel `rho`, `rho_dot`.
     #[inline(always)]
-    #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN goes inside
+    #[allow(
+        clippy::neg_cmp_op_on_partial_ord,
+        reason = "the negated comparisons send a NaN error inside the funnel branch on purpose"
+    )]
     pub fn apply(&self, e: f64, c: f64, rho: f64, rho_dot: f64) -> Transformed {
         let scale = 2.0 / ((1.0 + self.delta) * rho); // d theta / d e
         let raw = e * scale + c;

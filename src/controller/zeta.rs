@@ -54,7 +54,10 @@ impl Zeta {
     /// result returned through memory and read back in other pieces than it was written
     /// stalls the loads (store forwarding fails).
     #[inline(always)]
-    #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN goes the large way, as in `eval`
+    #[allow(
+        clippy::neg_cmp_op_on_partial_ord,
+        reason = "`!(x < a)` sends NaN the large way, as in `eval`; `x >= a` would not"
+    )]
     pub fn eval6(&self, x: &Vector6) -> Vector6 {
         let y: [f64; 6] = std::array::from_fn(|i| (x[i] * self.inv_omega).abs());
         let (mut any_large, mut all_large) = (false, true);
