@@ -234,6 +234,17 @@ impl Current {
         }
         (self.v, self.psi)
     }
+
+    /// `(V_c, psi_c)` of the sample the process holds, without advancing (Model Exchange
+    /// reads the held value between its time events).
+    pub fn held(&self) -> (f64, f64) {
+        (self.v, self.psi)
+    }
+
+    /// The index of the sample the process holds.
+    pub fn sample(&self) -> u64 {
+        self.k
+    }
 }
 
 /// Checks a sample count `k` decoded from an FMU state against the time `t` of its plant
@@ -337,6 +348,12 @@ impl Noise {
             }
             self.k += 1;
         }
+        self.held(p)
+    }
+
+    /// `[n_eta; n_nu]` of the sample the filter holds (the channels `p` silences at 0),
+    /// without advancing: what Model Exchange reads between its time events.
+    pub fn held(&self, p: &NoiseParams) -> [f64; 12] {
         let mut out = self.n;
         for (i, n) in out.iter_mut().enumerate() {
             if p.channels & (1 << i) == 0 {
@@ -344,6 +361,11 @@ impl Noise {
             }
         }
         out
+    }
+
+    /// The index of the sample the filter holds.
+    pub fn sample(&self) -> u64 {
+        self.k
     }
 }
 

@@ -3,6 +3,7 @@
 pub mod dynamics;
 pub mod environment;
 pub mod fmu;
+pub mod me;
 pub mod thrusters;
 
 pub use fmu::OdinAuv;
@@ -224,6 +225,9 @@ pub struct Plant {
     /// `k_f` at the RK4 stages of a step (a scratch buffer and its table, not state).
     stage_fault: StageFault,
     state: PlantState,
+    /// Where Model Exchange holds the body-frame current and expands the attitude from
+    /// ([`me`]); CS does not read it.
+    anchor: me::Anchor,
 }
 
 /// The part of a [`Plant`] that changes in time (what an FMU state snapshot holds).
@@ -255,13 +259,16 @@ impl Plant {
             noise: Noise::new(seed),
             time: 0.0,
         };
-        Self {
+        let mut plant = Self {
             params: params.clone(),
             model,
             noise_coefficients: params.noise.filter_coefficients(),
             stage_fault: StageFault::default(),
             state,
-        }
+            anchor: me::Anchor::default(),
+        };
+        plant.anchor_here();
+        plant
     }
 
     /// The parameters.
@@ -277,6 +284,7 @@ impl Plant {
     /// Replaces the time-varying state (FMU state restore).
     pub fn set_state(&mut self, s: PlantState) {
         self.state = s;
+        self.anchor_here();
     }
 
     /// Checks a state decoded from an FMU state for this plant at the instance's time `t`:
@@ -348,22 +356,15 @@ impl Plant {
             return Vector3::zeros();
         }
         let (v, psi) = self.state.current.at(&self.params.current, t);
-        let [n_x, n_y] = match *ned {
+        let n = match *ned {
             Some((key, n)) if key == (v, psi) => n,
             _ => {
-                let (s, c) = sin_cos(psi);
-                let n = [v * c, v * s];
+                let n = current_ned(v, psi);
                 *ned = Some(((v, psi), n));
                 n
             }
         };
-        // R_zyx^T (n_x, n_y, 0): the first two rows of R_zyx, the zero's products left out.
-        let r = att.rzyx();
-        Vector3::new(
-            r[(0, 0)] * n_x + r[(1, 0)] * n_y,
-            r[(0, 1)] * n_x + r[(1, 1)] * n_y,
-            r[(0, 2)] * n_x + r[(1, 2)] * n_y,
-        )
+        current_to_body(att, n)
     }
 
     /// Integrates from `t` to `t + h` with RK4 at the solver step, `u` held. The current is
@@ -425,6 +426,24 @@ impl Plant {
     pub fn set_time(&mut self, t: f64) {
         self.state.time = t;
     }
+}
+
+/// The current's horizontal NED velocity `V_c (cos psi_c, sin psi_c)`.
+#[inline(always)]
+fn current_ned(v: f64, psi: f64) -> [f64; 2] {
+    let (s, c) = sin_cos(psi);
+    [v * c, v * s]
+}
+
+/// `R_zyx^T (n_x, n_y, 0)`: the first two rows of `R_zyx`, the zero's products left out.
+#[inline(always)]
+fn current_to_body(att: &Attitude, [n_x, n_y]: [f64; 2]) -> Vector3 {
+    let r = att.rzyx();
+    Vector3::new(
+        r[(0, 0)] * n_x + r[(1, 0)] * n_y,
+        r[(0, 1)] * n_x + r[(1, 1)] * n_y,
+        r[(0, 2)] * n_x + r[(1, 2)] * n_y,
+    )
 }
 
 /// The plant's right-hand side at the RK4 stages of one solver step from `t_k`: the thrust at
