@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OdinAuv" guid="{62c063e5-47f5-91d1-5c62-e500b3c5a7ce}" description="ODIN AUV, 6 DOF (Fossen), eight thrusters with dead zone, saturation and a T2 fault, ocean current and measurement noise" author="odin-fmu" version="0.1.0" copyright="Copyright (c) 2026 the odin-fmu authors" license="MIT" generationTool="odin-fmu fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="OdinAuv" guid="{df70fe91-0208-d545-c5fd-67c69fcf89a2}" description="ODIN AUV, 6 DOF (Fossen), eight thrusters with dead zone, saturation and a T2 fault, ocean current and measurement noise" author="odin-fmu" version="0.1.0" copyright="Copyright (c) 2026 the odin-fmu authors" license="MIT" generationTool="odin-fmu fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="OdinAuv" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="OdinAuv" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -25,6 +26,9 @@
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
     </Unit>
     <Unit name="kg">
       <BaseUnit kg="1"/>
@@ -524,6 +528,54 @@
     <ScalarVariable name="noise_filter" valueReference="114" description="Low-pass discretisation: 1 exact for a held input, 2 explicit Euler (interpretation)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="der(eta[1])" valueReference="115" description="Time derivative of eta[1]" causality="local" variability="continuous">
+      <Real derivative="9" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="der(eta[2])" valueReference="116" description="Time derivative of eta[2]" causality="local" variability="continuous">
+      <Real derivative="10" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="der(eta[3])" valueReference="117" description="Time derivative of eta[3]" causality="local" variability="continuous">
+      <Real derivative="11" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="der(eta[4])" valueReference="118" description="Time derivative of eta[4]" causality="local" variability="continuous">
+      <Real derivative="12" unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="der(eta[5])" valueReference="119" description="Time derivative of eta[5]" causality="local" variability="continuous">
+      <Real derivative="13" unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="der(eta[6])" valueReference="120" description="Time derivative of eta[6]" causality="local" variability="continuous">
+      <Real derivative="14" unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="der(nu[1])" valueReference="121" description="Time derivative of nu[1]" causality="local" variability="continuous">
+      <Real derivative="15" unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="der(nu[2])" valueReference="122" description="Time derivative of nu[2]" causality="local" variability="continuous">
+      <Real derivative="16" unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="der(nu[3])" valueReference="123" description="Time derivative of nu[3]" causality="local" variability="continuous">
+      <Real derivative="17" unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="der(nu[4])" valueReference="124" description="Time derivative of nu[4]" causality="local" variability="continuous">
+      <Real derivative="18" unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="der(nu[5])" valueReference="125" description="Time derivative of nu[5]" causality="local" variability="continuous">
+      <Real derivative="19" unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable name="der(nu[6])" valueReference="126" description="Time derivative of nu[6]" causality="local" variability="continuous">
+      <Real derivative="20" unit="rad/s2"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -560,6 +612,20 @@
       <Unknown index="39" dependencies="7" dependenciesKind="dependent"/>
       <Unknown index="40" dependencies="8" dependenciesKind="dependent"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="116" dependencies="12 13 14 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="117" dependencies="12 13 14 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="118" dependencies="12 13 14 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="119" dependencies="12 13 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="120" dependencies="12 13 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="121" dependencies="12 13 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="122" dependencies="12 13 14 15 16 17 18 19 20 1 2 3 4 5 6 7 8" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="123" dependencies="12 13 14 15 16 17 18 19 20 1 2 3 4 5 6 7 8" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="124" dependencies="12 13 14 15 16 17 18 19 20 1 2 3 4 5 6 7 8" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="125" dependencies="12 13 14 15 16 17 18 19 20 1 2 3 4 5 6 7 8" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="126" dependencies="12 13 14 15 16 17 18 19 20 1 2 3 4 5 6 7 8" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="127" dependencies="12 13 14 15 16 17 18 19 20 1 2 3 4 5 6 7 8" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="9"/>
       <Unknown index="10"/>
@@ -593,6 +659,18 @@
       <Unknown index="38"/>
       <Unknown index="39"/>
       <Unknown index="40"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

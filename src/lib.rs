@@ -164,6 +164,40 @@ macro_rules! export_models {
                 )
             }
         }
+
+        /// `fmi3InstantiateModelExchange`: the registered model with the host's
+        /// `instantiationToken`, if it provides Model Exchange
+        /// ([`fmi3::me::instantiate`]($crate::fmi3::me::instantiate)).
+        ///
+        /// # Safety
+        /// As FMI 3.0 says: NULL or NUL-terminated strings, `log` NULL or the host's callback
+        /// to be called with `env`.
+        #[allow(non_snake_case, reason = "the C name of the FMI 3.0 standard")]
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn fmi3InstantiateModelExchange(
+            instance_name: $crate::fmi3::types::Fmi3String,
+            token: $crate::fmi3::types::Fmi3String,
+            resource_path: $crate::fmi3::types::Fmi3String,
+            visible: $crate::fmi3::types::Fmi3Boolean,
+            logging_on: $crate::fmi3::types::Fmi3Boolean,
+            env: *mut ::std::ffi::c_void,
+            log: $crate::fmi3::types::LogMessageCallback,
+        ) -> $crate::fmi3::types::Fmi3Instance {
+            // SAFETY: the host's arguments, passed on unchanged: the contract of `instantiate`
+            // is this function's.
+            unsafe {
+                $crate::fmi3::me::instantiate(
+                    models(),
+                    instance_name,
+                    token,
+                    resource_path,
+                    visible,
+                    logging_on,
+                    env,
+                    log,
+                )
+            }
+        }
     };
 }
 

@@ -45,7 +45,12 @@ fn in_state(state: State) -> Option<Host> {
             h.init(|_| {});
             assert_eq!(h.step(5.0, 0.01), ERROR);
         }
-        State::StepFailed | State::StepCanceled | State::Fatal => return None,
+        // Model Exchange's modes: a Co-Simulation instance never enters them (tests/me_c_api.rs).
+        State::StepFailed
+        | State::StepCanceled
+        | State::Fatal
+        | State::EventMode
+        | State::ContinuousTimeMode => return None,
     }
     Some(h)
 }
@@ -93,6 +98,8 @@ fn call(h: &Host, which: Call) -> c_int {
             Call::DoStep => fmi2DoStep(h.c, h_time(h), 0.01, 1),
             Call::CancelStep => fmi2CancelStep(h.c),
             Call::GetStatus => fmi2GetRealStatus(h.c, 2, x.as_mut_ptr()),
+            Call::SetReal => fmi2SetReal(h.c, vr.as_ptr(), 1, x.as_ptr()),
+            _ => unreachable!("the Model Exchange calls are tests/me_c_api.rs's"),
         }
     }
 }
@@ -165,9 +172,12 @@ fn wrong_guid_or_type_gives_null_and_a_message() {
             .iter()
             .any(|m| m.2.contains("unknown GUID {not-a-guid}"))
     );
-    let guid = std::ffi::CString::new(odin_fmu::model("OdinAuv").unwrap().guid).unwrap();
-    let c = unsafe { fmi2Instantiate(c"x".as_ptr(), 0, guid.as_ptr(), std::ptr::null(), &f, 0, 0) };
+    // The controller is Co-Simulation only (the plant and the guidance also Model Exchange).
+    let ctrl = odin_fmu::model("RegionTrackingController").unwrap().guid;
+    let ctrl = std::ffi::CString::new(ctrl).unwrap();
+    let c = unsafe { fmi2Instantiate(c"x".as_ptr(), 0, ctrl.as_ptr(), std::ptr::null(), &f, 0, 0) };
     assert!(c.is_null());
+    let guid = std::ffi::CString::new(odin_fmu::model("OdinAuv").unwrap().guid).unwrap();
     assert!(
         log.lock()
             .unwrap()

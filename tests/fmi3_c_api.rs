@@ -130,7 +130,10 @@ fn in_state(state: State) -> Option<Fmu> {
             assert_eq!(unsafe { fmi3Terminate(f.c) }, OK);
         }
         State::Error => assert_eq!(unsafe { fmi3ExitInitializationMode(f.c) }, ERROR),
-        State::StepDiscarded | State::Fatal => return None,
+        // A Co-Simulation instance never enters Model Exchange's modes (tests/me_c_api.rs).
+        State::StepDiscarded | State::Fatal | State::EventMode | State::ContinuousTimeMode => {
+            return None;
+        }
     }
     Some(f)
 }
@@ -165,10 +168,11 @@ fn call(f: &Fmu, call: Call) -> c_int {
             Call::GetOutputDerivatives => {
                 fmi3GetOutputDerivatives(f.c, null(), 0, null(), null_mut(), 0)
             }
-            Call::EventMode => fmi3EnterEventMode(f.c),
+            Call::EventMode => fmi3EnterStepMode(f.c),
             Call::ConfigurationMode => fmi3EnterConfigurationMode(f.c),
             Call::Clocks => fmi3GetShiftDecimal(f.c, null(), 0, null_mut()),
-            Call::OtherInterfaces => fmi3SetTime(f.c, 0.0),
+            Call::OtherInterfaces => fmi3ActivateModelPartition(f.c, 0, 0.0),
+            _ => unreachable!("the Model Exchange calls are tests/me_c_api.rs's"),
         }
     }
 }

@@ -4,8 +4,7 @@
 //! unchanged: its errors reach the logger whatever the categories say.
 mod common;
 use common::both::*;
-use odin_fmu::fmi3::exports::*;
-use odin_fmu::{fmi3InstantiateCoSimulation, model};
+use odin_fmu::{fmi3InstantiateCoSimulation, fmi3InstantiateModelExchange, model};
 use std::ffi::{CString, c_void};
 use std::ptr::null;
 

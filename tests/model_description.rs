@@ -116,7 +116,14 @@ fn committed_fmi3_xml_matches_the_variable_tables() {
             .filter(|b| info.variables[b.first as usize].causality == Causality::Output)
             .count();
         assert_eq!(md.model_structure.outputs().count(), outputs);
-        assert_eq!(md.model_structure.initial_unknowns().count(), outputs);
+        // Model Exchange: the state derivatives, also among the initial unknowns.
+        let nx = info.continuous_states();
+        assert_eq!(
+            md.model_structure.continuous_state_derivatives().count(),
+            nx
+        );
+        assert_eq!(md.model_structure.initial_unknowns().count(), outputs + nx);
+        assert_eq!(md.model_exchange.is_some(), info.model_exchange);
         for f in md.model_variables.float64() {
             if f.name != "time" {
                 let unit = info.variables[f.value_reference as usize].unit;

@@ -55,13 +55,18 @@ pub fn index_html(info: &ModelInfo, fmi3: bool) -> String {
             rows.push_str(&row(&name, vr, causality, &start, unit, &v.description));
         }
     }
+    let interfaces = if info.model_exchange {
+        "Model Exchange and Co-Simulation"
+    } else {
+        "Co-Simulation"
+    };
     let standard = if fmi3 {
         format!(
-            "FMI 3.0 Co-Simulation, instantiation token <code>{}</code>",
+            "FMI 3.0 {interfaces}, instantiation token <code>{}</code>",
             info.guid
         )
     } else {
-        format!("FMI 2.0 Co-Simulation, GUID <code>{}</code>", info.guid)
+        format!("FMI 2.0 {interfaces}, GUID <code>{}</code>", info.guid)
     };
     format!(
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\"><title>{id}</title>\n\

@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="OdinAuv" instantiationToken="{62c063e5-47f5-91d1-5c62-e500b3c5a7ce}" description="ODIN AUV, 6 DOF (Fossen), eight thrusters with dead zone, saturation and a T2 fault, ocean current and measurement noise" author="odin-fmu" version="0.1.0" copyright="Copyright (c) 2026 the odin-fmu authors" license="MIT" generationTool="odin-fmu fmu-build" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="OdinAuv" instantiationToken="{df70fe91-0208-d545-c5fd-67c69fcf89a2}" description="ODIN AUV, 6 DOF (Fossen), eight thrusters with dead zone, saturation and a T2 fault, ocean current and measurement noise" author="odin-fmu" version="0.1.0" copyright="Copyright (c) 2026 the odin-fmu authors" license="MIT" generationTool="odin-fmu fmu-build" variableNamingConvention="structured">
+  <ModelExchange modelIdentifier="OdinAuv" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="OdinAuv" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -25,6 +26,9 @@
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
     </Unit>
     <Unit name="kg">
       <BaseUnit kg="1"/>
@@ -63,6 +67,7 @@
     <Float64Type name="Float64_m_per_s" unit="m/s"/>
     <Float64Type name="Float64_m_per_s2" unit="m/s2"/>
     <Float64Type name="Float64_rad_per_s" unit="rad/s"/>
+    <Float64Type name="Float64_rad_per_s2" unit="rad/s2"/>
     <Float64Type name="Float64_kg" unit="kg"/>
     <Float64Type name="Float64_kg_m2" unit="kg.m2"/>
     <Float64Type name="Float64_N" unit="N"/>
@@ -189,6 +194,18 @@
     <Int32 name="noise_reading" valueReference="112" description="What the noise variances mean: 1 variance of each white sample, 2 spectral density, 3 variance of the filtered noise (interpretation)" causality="parameter" variability="fixed" start="1" initial="exact" min="1" max="3"/>
     <Int32 name="noise_channels" valueReference="113" description="Signals that carry noise, bit i-1 for eta[i] (i &lt;= 6) and bit i+5 for nu[i] (4095: all)" causality="parameter" variability="fixed" start="4095" initial="exact" min="0" max="4095"/>
     <Int32 name="noise_filter" valueReference="114" description="Low-pass discretisation: 1 exact for a held input, 2 explicit Euler (interpretation)" causality="parameter" variability="fixed" start="1" initial="exact" min="1" max="2"/>
+    <Float64 name="der(eta[1])" valueReference="115" description="Time derivative of eta[1]" causality="local" variability="continuous" declaredType="Float64_m_per_s" derivative="8"/>
+    <Float64 name="der(eta[2])" valueReference="116" description="Time derivative of eta[2]" causality="local" variability="continuous" declaredType="Float64_m_per_s" derivative="9"/>
+    <Float64 name="der(eta[3])" valueReference="117" description="Time derivative of eta[3]" causality="local" variability="continuous" declaredType="Float64_m_per_s" derivative="10"/>
+    <Float64 name="der(eta[4])" valueReference="118" description="Time derivative of eta[4]" causality="local" variability="continuous" declaredType="Float64_rad_per_s" derivative="11"/>
+    <Float64 name="der(eta[5])" valueReference="119" description="Time derivative of eta[5]" causality="local" variability="continuous" declaredType="Float64_rad_per_s" derivative="12"/>
+    <Float64 name="der(eta[6])" valueReference="120" description="Time derivative of eta[6]" causality="local" variability="continuous" declaredType="Float64_rad_per_s" derivative="13"/>
+    <Float64 name="der(nu[1])" valueReference="121" description="Time derivative of nu[1]" causality="local" variability="continuous" declaredType="Float64_m_per_s2" derivative="14"/>
+    <Float64 name="der(nu[2])" valueReference="122" description="Time derivative of nu[2]" causality="local" variability="continuous" declaredType="Float64_m_per_s2" derivative="15"/>
+    <Float64 name="der(nu[3])" valueReference="123" description="Time derivative of nu[3]" causality="local" variability="continuous" declaredType="Float64_m_per_s2" derivative="16"/>
+    <Float64 name="der(nu[4])" valueReference="124" description="Time derivative of nu[4]" causality="local" variability="continuous" declaredType="Float64_rad_per_s2" derivative="17"/>
+    <Float64 name="der(nu[5])" valueReference="125" description="Time derivative of nu[5]" causality="local" variability="continuous" declaredType="Float64_rad_per_s2" derivative="18"/>
+    <Float64 name="der(nu[6])" valueReference="126" description="Time derivative of nu[6]" causality="local" variability="continuous" declaredType="Float64_rad_per_s2" derivative="19"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="8" dependencies="" dependenciesKind=""/>
@@ -216,6 +233,18 @@
     <Output valueReference="30" dependencies="" dependenciesKind=""/>
     <Output valueReference="31" dependencies="" dependenciesKind=""/>
     <Output valueReference="32" dependencies="0" dependenciesKind="dependent"/>
+    <ContinuousStateDerivative valueReference="115" dependencies="11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="116" dependencies="11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="117" dependencies="11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="118" dependencies="11 12 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="119" dependencies="11 12 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="120" dependencies="11 12 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="121" dependencies="11 12 13 14 15 16 17 18 19 0 1000000" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="122" dependencies="11 12 13 14 15 16 17 18 19 0 1000000" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="123" dependencies="11 12 13 14 15 16 17 18 19 0 1000000" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="124" dependencies="11 12 13 14 15 16 17 18 19 0 1000000" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="125" dependencies="11 12 13 14 15 16 17 18 19 0 1000000" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="126" dependencies="11 12 13 14 15 16 17 18 19 0 1000000" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="8"/>
     <InitialUnknown valueReference="9"/>
     <InitialUnknown valueReference="10"/>
@@ -241,5 +270,17 @@
     <InitialUnknown valueReference="30"/>
     <InitialUnknown valueReference="31"/>
     <InitialUnknown valueReference="32"/>
+    <InitialUnknown valueReference="115"/>
+    <InitialUnknown valueReference="116"/>
+    <InitialUnknown valueReference="117"/>
+    <InitialUnknown valueReference="118"/>
+    <InitialUnknown valueReference="119"/>
+    <InitialUnknown valueReference="120"/>
+    <InitialUnknown valueReference="121"/>
+    <InitialUnknown valueReference="122"/>
+    <InitialUnknown valueReference="123"/>
+    <InitialUnknown valueReference="124"/>
+    <InitialUnknown valueReference="125"/>
+    <InitialUnknown valueReference="126"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -34,7 +34,7 @@ static DIALECT: Dialect = Dialect {
 
 /// The one guard of FMI 2.0: [`ffi::guarded`] with this standard's magic and state table, its
 /// status as `fmi2Status`.
-fn guarded(
+pub(super) fn guarded(
     c: Fmi2Component,
     call: Call,
     function: &str,
@@ -159,20 +159,29 @@ pub unsafe fn instantiate(
             Ok(info) => info,
             Err(why) => return fail(why),
         };
-        if fmu_type != FMI2_CO_SIMULATION {
+        let me = fmu_type == FMI2_MODEL_EXCHANGE && info.model_exchange;
+        if fmu_type != FMI2_CO_SIMULATION && !me {
             return fail(format!(
-                "{} supports Co-Simulation only (fmuType = {fmu_type})",
-                info.identifier
+                "{} supports {} (fmuType = {fmu_type})",
+                info.identifier,
+                if info.model_exchange {
+                    "Model Exchange (0) and Co-Simulation (1)"
+                } else {
+                    "Co-Simulation only"
+                }
             ));
         }
         // The models need no resources: `fmuResourceLocation` is not read.
-        let inst = Instance::new(
+        let mut inst = Instance::new(
             info,
             &DIALECT,
             &name,
             logger(functions),
             logging_on != FMI2_FALSE,
         );
+        if me {
+            inst.enter_model_exchange();
+        }
         Box::into_raw(Box::new(inst)) as Fmi2Component
     });
     made.unwrap_or(std::ptr::null_mut())
@@ -421,7 +430,7 @@ pub unsafe extern "C" fn fmi2SetReal(
     n: usize,
     value: *const f64,
 ) -> Fmi2Status {
-    guarded(c, Call::Set, "fmi2SetReal", |inst| {
+    guarded(c, Call::SetReal, "fmi2SetReal", |inst| {
         // SAFETY: `vr` NULL or `n` readable value references (this function's contract).
         let vrs = unsafe { slice(vr, n, "vr") }?;
         // SAFETY: `value` NULL or `n` readable values (this function's contract).

@@ -21,6 +21,10 @@ pub enum State {
     Error,
     /// After `fmi2Fatal`: only free.
     Fatal,
+    /// Model Exchange: Event Mode (after initialization and `fmi2EnterEventMode`).
+    EventMode,
+    /// Model Exchange: Continuous-Time Mode (the importer integrates).
+    ContinuousTimeMode,
 }
 
 impl State {
@@ -39,6 +43,8 @@ impl State {
             Phase::Terminated => State::Terminated,
             Phase::Error => State::Error,
             Phase::Fatal => State::Fatal,
+            Phase::EventMode => State::EventMode,
+            Phase::ContinuousTimeMode => State::ContinuousTimeMode,
         }
     }
 
@@ -53,6 +59,8 @@ impl State {
             State::Terminated => "terminated",
             State::Error => "error",
             State::Fatal => "fatal",
+            State::EventMode => "eventMode",
+            State::ContinuousTimeMode => "continuousTimeMode",
         }
     }
 }
@@ -65,6 +73,8 @@ const CANCELED: u16 = State::StepCanceled.bit();
 const TERM: u16 = State::Terminated.bit();
 const ERROR: u16 = State::Error.bit();
 const FATAL: u16 = State::Fatal.bit();
+const EVENT: u16 = State::EventMode.bit();
+const CONT: u16 = State::ContinuousTimeMode.bit();
 
 /// Every function that takes an instance, with the states it may be called in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -85,22 +95,47 @@ pub enum Call {
     DoStep,
     CancelStep,
     GetStatus,
+    /// `fmi2SetReal`: inputs also in Continuous-Time Mode (Model Exchange).
+    SetReal,
+    // Model Exchange (standard section 3.2.3).
+    EnterEventMode,
+    NewDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
+    SetTime,
+    SetContinuousStates,
+    /// `fmi2GetEventIndicators`, `fmi2GetContinuousStates`.
+    GetStates,
+    GetDerivatives,
+    GetNominalsOfContinuousStates,
 }
 
 impl Call {
     /// The states in which the call is legal (the table of standard section 4.2.4).
+    /// A Co-Simulation instance never enters Event or Continuous-Time Mode, a Model
+    /// Exchange instance never a step state: the two tables share one set of bits.
     pub const fn allowed(self) -> u16 {
-        let after_instantiate = INST | INIT | COMPLETE | FAILED | CANCELED | TERM | ERROR;
+        let after_instantiate =
+            INST | INIT | COMPLETE | FAILED | CANCELED | TERM | ERROR | EVENT | CONT;
+        let readable = INIT | EVENT | CONT | TERM | ERROR;
         match self {
             Call::SetDebugLogging | Call::Reset | Call::FmuState => after_instantiate,
             Call::FreeInstance => after_instantiate | FATAL,
             Call::SetupExperiment | Call::EnterInitializationMode => INST,
             Call::ExitInitializationMode => INIT,
-            Call::Terminate => COMPLETE | FAILED | CANCELED,
+            Call::Terminate => COMPLETE | FAILED | CANCELED | EVENT | CONT,
             Call::Get | Call::GetDirectionalDerivative => {
-                INIT | COMPLETE | FAILED | CANCELED | TERM | ERROR
+                INIT | COMPLETE | FAILED | CANCELED | TERM | ERROR | EVENT | CONT
             }
-            Call::Set | Call::SetRealInputDerivatives => INST | INIT | COMPLETE,
+            Call::Set => INST | INIT | COMPLETE | EVENT,
+            Call::SetReal => INST | INIT | COMPLETE | EVENT | CONT,
+            Call::SetRealInputDerivatives => INST | INIT | COMPLETE,
+            Call::EnterEventMode => EVENT | CONT,
+            Call::NewDiscreteStates | Call::EnterContinuousTimeMode => EVENT,
+            Call::CompletedIntegratorStep | Call::SetContinuousStates => CONT,
+            Call::SetTime => EVENT | CONT,
+            Call::GetStates | Call::GetDerivatives => readable,
+            Call::GetNominalsOfContinuousStates => INST | readable,
             Call::GetRealOutputDerivatives => COMPLETE | FAILED | CANCELED | TERM | ERROR,
             Call::DoStep => COMPLETE,
             Call::CancelStep => 0,
@@ -114,7 +149,11 @@ impl Call {
     }
 }
 
-/// Every state, for exhaustive tests.
+/// The states of a Model Exchange instance (beside those it shares with Co-Simulation:
+/// instantiated, initializationMode, terminated, error, fatal), for exhaustive tests.
+pub const ME_STATES: [State; 2] = [State::EventMode, State::ContinuousTimeMode];
+
+/// Every Co-Simulation state, for exhaustive tests.
 pub const ALL_STATES: [State; 8] = [
     State::Instantiated,
     State::InitializationMode,

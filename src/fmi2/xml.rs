@@ -47,7 +47,8 @@ fn variable(out: &mut String, v: &Variable) {
     );
     // FMI 2.0 section 2.2.7: a parameter is `initial="exact"`; an input takes no `initial`
     // attribute but needs a start value; an output is `calculated` and has none.
-    let with_start = v.causality != Causality::Output;
+    // A state derivative is a local that is calculated: no start either.
+    let with_start = !matches!(v.causality, Causality::Output | Causality::Local);
     if v.causality == Causality::Parameter {
         out.push_str(" initial=\"exact\"");
     }
@@ -70,7 +71,11 @@ fn variable(out: &mut String, v: &Variable) {
                 .max
                 .map(|m| format!(" max=\"{}\"", real(m)))
                 .unwrap_or_default();
-            format!("<Real{unit}{min}{max}{}/>", start(real(*x)))
+            let der = v
+                .derivative
+                .map(|x| format!(" derivative=\"{}\"", x + 1))
+                .unwrap_or_default();
+            format!("<Real{der}{unit}{min}{max}{}/>", start(real(*x)))
         }
         Value::Integer(i) => {
             let min = v
@@ -118,6 +123,15 @@ pub fn model_description(info: &ModelInfo) -> String {
         COPYRIGHT,
         LICENSE
     );
+    if info.model_exchange {
+        // No state events, so no event indicators; the anchor of the held current moves at
+        // each completed integrator step (docs/model-exchange.md).
+        let _ = writeln!(
+            out,
+            "  <ModelExchange modelIdentifier=\"{}\" needsExecutionTool=\"false\" completedIntegratorStepNotNeeded=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"false\"/>",
+            info.identifier
+        );
+    }
     let _ = writeln!(
         out,
         "  <CoSimulation modelIdentifier=\"{}\" needsExecutionTool=\"false\" canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"false\" maxOutputDerivativeOrder=\"0\" canRunAsynchronuously=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"false\"/>",
@@ -176,8 +190,24 @@ pub fn model_description(info: &ModelInfo) -> String {
             dependencies(v)
         );
     }
-    out.push_str("    </Outputs>\n    <InitialUnknowns>\n");
-    for v in &outputs {
+    out.push_str("    </Outputs>\n");
+    let derivatives: Vec<&Variable> = crate::fmu::variables::derivatives(&info.variables).collect();
+    if !derivatives.is_empty() {
+        out.push_str("    <Derivatives>\n");
+        for v in &derivatives {
+            let _ = writeln!(
+                out,
+                "      <Unknown index=\"{}\"{}/>",
+                v.vr + 1,
+                dependencies(v)
+            );
+        }
+        out.push_str("    </Derivatives>\n");
+    }
+    // Outputs and state derivatives (appended to the table: the indices stay ascending),
+    // each a function of the parameters and the start values.
+    out.push_str("    <InitialUnknowns>\n");
+    for v in outputs.iter().chain(&derivatives) {
         let _ = writeln!(out, "      <Unknown index=\"{}\"/>", v.vr + 1);
     }
     out.push_str("    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n");

@@ -46,7 +46,7 @@ pub fn type_name(v: &Value) -> &'static str {
 }
 
 /// FMI 3.0's names for the instance.
-static DIALECT: Dialect = Dialect {
+pub(super) static DIALECT: Dialect = Dialect {
     magic: INSTANCE_MAGIC,
     state_name: super::states::name_of,
     type_name,
@@ -55,7 +55,7 @@ static DIALECT: Dialect = Dialect {
 
 /// The one guard of FMI 3.0: [`ffi::guarded`] with this standard's magic and state table,
 /// its status as `fmi3Status`.
-fn guarded(
+pub(super) fn guarded(
     c: Fmi3Instance,
     call: Call,
     function: &str,
@@ -72,7 +72,7 @@ fn guarded(
 }
 
 /// The host's `fmi3LogMessageCallback` as the instance's [`Logger`].
-fn logger(env: *mut c_void, log: LogMessageCallback) -> Option<Logger> {
+pub(super) fn logger(env: *mut c_void, log: LogMessageCallback) -> Option<Logger> {
     let log = log?;
     Some(Box::new(move |_name, level, category, message| {
         // SAFETY: the host gave this callback and environment for this instance.
@@ -82,7 +82,12 @@ fn logger(env: *mut c_void, log: LogMessageCallback) -> Option<Logger> {
 
 /// Logs an instantiation failure through the host's callback (there is no instance yet), if
 /// the host asked for logging (`loggingOn`).
-fn refuse(env: *mut c_void, log: LogMessageCallback, on: bool, message: &str) -> Fmi3Instance {
+pub(super) fn refuse(
+    env: *mut c_void,
+    log: LogMessageCallback,
+    on: bool,
+    message: &str,
+) -> Fmi3Instance {
     if let Some(logger) = logger(env, log).filter(|_| on) {
         let msg = CString::new(message.replace('\0', " ")).unwrap_or_default();
         logger(c"", Status::Error, c"logStatusError", &msg);
@@ -149,7 +154,7 @@ pub unsafe fn instantiate(
     made.unwrap_or(std::ptr::null_mut())
 }
 
-/// Model Exchange and Scheduled Execution are not provided: NULL, and the log says why.
+/// Scheduled Execution is not provided: NULL, and the log says why.
 ///
 /// # Safety
 /// `log` is NULL or the host's callback, to be called with `env`.
@@ -159,12 +164,11 @@ unsafe fn not_provided(
     log: LogMessageCallback,
     on: bool,
 ) -> Fmi3Instance {
-    let why = format!("{function}: these FMUs provide Co-Simulation only");
+    let why = format!("{function}: these FMUs provide Co-Simulation and Model Exchange only");
     catch_unwind(|| refuse(env, log, on, &why)).unwrap_or(std::ptr::null_mut())
 }
 
-/// `fmi3InstantiateModelExchange` and `fmi3InstantiateScheduledExecution`: the common
-/// arguments, then each one's own (unused).
+/// `fmi3InstantiateScheduledExecution`: the common arguments, then its own (unused).
 macro_rules! instantiate_not_provided {
     ($($name:ident($($arg:ident: $ty:ty),*);)*) => {$(
         /// Not provided: NULL, and the log says why (if logging is on).
@@ -191,7 +195,6 @@ macro_rules! instantiate_not_provided {
 }
 
 instantiate_not_provided! {
-    fmi3InstantiateModelExchange();
     fmi3InstantiateScheduledExecution(clock_update: *const c_void, lock: *const c_void,
         unlock: *const c_void);
 }
@@ -711,7 +714,6 @@ pub unsafe extern "C" fn fmi3DoStep(
 /// The functions of what the FMUs do not provide: each fails, with its reason, in the states
 /// its group is legal in (and as an illegal call in every other).
 macro_rules! not_provided {
-    (@why ME) => { "a Model Exchange function: these FMUs provide Co-Simulation only" };
     (@why $why:literal) => { $why };
     ($($name:ident($($arg:ident: $ty:ty),*) => $call:ident, $why:tt;)*) => {$(
         /// Not provided: an error with the reason, in the states its group is legal in.
@@ -731,11 +733,8 @@ macro_rules! not_provided {
 type Vrs = *const u32;
 
 not_provided! {
-    fmi3EnterEventMode() => EventMode, "no Event Mode";
     fmi3EnterStepMode() => EventMode, "no Event Mode: Step Mode follows Initialization Mode";
     fmi3EvaluateDiscreteStates() => EventMode, "no Event Mode";
-    fmi3UpdateDiscreteStates(a: *mut u8, b: *mut u8, d: *mut u8, e: *mut u8, f: *mut u8,
-        g: *mut f64) => EventMode, "no Event Mode";
     fmi3EnterConfigurationMode() => ConfigurationMode, "no structural parameters";
     fmi3ExitConfigurationMode() => ConfigurationMode, "no structural parameters";
     fmi3GetClock(vr: Vrs, n: usize, v: *mut u8) => Clocks, "no clocks";
@@ -764,16 +763,6 @@ not_provided! {
         "not provided (providesAdjointDerivatives=\"false\")";
     fmi3GetOutputDerivatives(vr: Vrs, n: usize, o: *const i32, v: *mut f64, nv: usize)
         => GetOutputDerivatives, "no output derivatives (maxOutputDerivativeOrder=\"0\")";
-    fmi3EnterContinuousTimeMode() => OtherInterfaces, ME;
-    fmi3CompletedIntegratorStep(p: Fmi3Boolean, e: *mut u8, t: *mut u8) => OtherInterfaces, ME;
-    fmi3SetTime(t: f64) => OtherInterfaces, ME;
-    fmi3SetContinuousStates(x: *const f64, n: usize) => OtherInterfaces, ME;
-    fmi3GetContinuousStateDerivatives(x: *mut f64, n: usize) => OtherInterfaces, ME;
-    fmi3GetEventIndicators(x: *mut f64, n: usize) => OtherInterfaces, ME;
-    fmi3GetContinuousStates(x: *mut f64, n: usize) => OtherInterfaces, ME;
-    fmi3GetNominalsOfContinuousStates(x: *mut f64, n: usize) => OtherInterfaces, ME;
-    fmi3GetNumberOfEventIndicators(n: *mut usize) => OtherInterfaces, ME;
-    fmi3GetNumberOfContinuousStates(n: *mut usize) => OtherInterfaces, ME;
     fmi3ActivateModelPartition(clock: u32, t: f64) => OtherInterfaces,
         "a Scheduled Execution function: these FMUs provide Co-Simulation only";
 }

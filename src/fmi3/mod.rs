@@ -12,6 +12,7 @@
 //! outputs and the functions of the modes the FMUs do not have (Event, Configuration, clocks),
 //! which are illegal in every state.
 pub mod exports;
+pub mod me;
 pub mod states;
 pub mod types;
 #[cfg(feature = "xml")]

@@ -25,6 +25,10 @@ pub enum State {
     Error,
     /// After `fmi3Fatal`: only free.
     Fatal,
+    /// Model Exchange: Event Mode.
+    EventMode,
+    /// Model Exchange: Continuous-Time Mode.
+    ContinuousTimeMode,
 }
 
 impl State {
@@ -38,6 +42,8 @@ impl State {
             Phase::Terminated => State::Terminated,
             Phase::Error => State::Error,
             Phase::Fatal => State::Fatal,
+            Phase::EventMode => State::EventMode,
+            Phase::ContinuousTimeMode => State::ContinuousTimeMode,
         }
     }
 
@@ -51,6 +57,8 @@ impl State {
             State::Terminated => "Terminated",
             State::Error => "Error",
             State::Fatal => "Fatal",
+            State::EventMode => "Event Mode",
+            State::ContinuousTimeMode => "Continuous-Time Mode",
         }
     }
 }
@@ -89,13 +97,50 @@ pub enum Call {
     ConfigurationMode,
     /// `fmi3Get/SetClock`, `fmi3Get/SetInterval*`, `fmi3Get/SetShift*`: no clocks.
     Clocks,
-    /// The functions of Model Exchange and Scheduled Execution (`fmi3SetTime`,
-    /// `fmi3ActivateModelPartition`, ...): a Co-Simulation instance takes none of them.
+    /// The functions of Scheduled Execution (`fmi3ActivateModelPartition`): no instance
+    /// takes them.
     OtherInterfaces,
+    // Model Exchange (standard section 3.2): a Co-Simulation instance never enters Event or
+    // Continuous-Time Mode, and the instance refuses the others on a Co-Simulation instance.
+    /// `fmi3EnterEventMode` (Model Exchange).
+    EnterEventMode,
+    /// `fmi3UpdateDiscreteStates` (Model Exchange).
+    UpdateDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
+    SetTime,
+    SetContinuousStates,
+    /// `fmi3GetContinuousStateDerivatives`, `fmi3GetEventIndicators`,
+    /// `fmi3GetContinuousStates`, `fmi3GetNominalsOfContinuousStates`.
+    GetStates,
+    /// `fmi3GetNumberOfContinuousStates`, `fmi3GetNumberOfEventIndicators`.
+    Counts,
 }
 
-/// The states in which an instance is alive: all but Fatal.
-const ALIVE: &[State] = ALL_STATES.split_last().unwrap().1;
+/// The states in which an instance is alive: all but Fatal (the Co-Simulation ones first).
+const ALIVE: &[State] = &[
+    State::Instantiated,
+    State::InitializationMode,
+    State::StepMode,
+    State::StepDiscarded,
+    State::Terminated,
+    State::Error,
+    State::EventMode,
+    State::ContinuousTimeMode,
+];
+
+/// Every state of either interface.
+const ANY: &[State] = &[
+    State::Instantiated,
+    State::InitializationMode,
+    State::StepMode,
+    State::StepDiscarded,
+    State::Terminated,
+    State::Error,
+    State::EventMode,
+    State::ContinuousTimeMode,
+    State::Fatal,
+];
 
 impl Call {
     /// The states in which the call is legal.
@@ -103,20 +148,47 @@ impl Call {
         use State::*;
         match self {
             Call::SetDebugLogging | Call::Reset | Call::FmuState => ALIVE,
-            Call::FreeInstance => &ALL_STATES,
+            Call::FreeInstance => ANY,
             Call::EnterInitializationMode => &[Instantiated],
             Call::ExitInitializationMode => &[InitializationMode],
-            Call::Terminate => &[StepMode, StepDiscarded],
+            Call::Terminate => &[StepMode, StepDiscarded, EventMode, ContinuousTimeMode],
             Call::Get => &[
                 InitializationMode,
                 StepMode,
                 StepDiscarded,
                 Terminated,
                 Error,
+                EventMode,
+                ContinuousTimeMode,
             ],
-            Call::Set => &[Instantiated, InitializationMode, StepMode],
+            Call::Set => &[
+                Instantiated,
+                InitializationMode,
+                StepMode,
+                EventMode,
+                ContinuousTimeMode,
+            ],
             Call::VariableDependencies => &ALIVE[..5],
-            Call::Derivatives => &[InitializationMode, StepMode, StepDiscarded, Terminated],
+            Call::Derivatives => &[
+                InitializationMode,
+                StepMode,
+                StepDiscarded,
+                Terminated,
+                EventMode,
+                ContinuousTimeMode,
+            ],
+            Call::EnterEventMode | Call::CompletedIntegratorStep | Call::SetContinuousStates => {
+                &[ContinuousTimeMode]
+            }
+            Call::UpdateDiscreteStates | Call::EnterContinuousTimeMode => &[EventMode],
+            Call::SetTime => &[EventMode, ContinuousTimeMode],
+            Call::GetStates => &[
+                InitializationMode,
+                EventMode,
+                ContinuousTimeMode,
+                Terminated,
+            ],
+            Call::Counts => ALIVE,
             Call::GetOutputDerivatives => &[StepMode, StepDiscarded, Terminated],
             Call::DoStep => &[StepMode],
             Call::EventMode | Call::ConfigurationMode | Call::Clocks | Call::OtherInterfaces => &[],
@@ -129,7 +201,10 @@ impl Call {
     }
 }
 
-/// Every state, for exhaustive tests.
+/// The states of Model Exchange alone, for exhaustive tests.
+pub const ME_STATES: [State; 2] = [State::EventMode, State::ContinuousTimeMode];
+
+/// Every Co-Simulation state, for exhaustive tests.
 pub const ALL_STATES: [State; 7] = [
     State::Instantiated,
     State::InitializationMode,

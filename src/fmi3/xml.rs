@@ -12,9 +12,9 @@ use crate::fmu::variables::{Block, Causality as C, UNITS, Value, Variability as 
 use crate::fmu::{LOG_CATEGORIES, ModelInfo};
 use fmi_schema::fmi3::{
     BaseUnit, Category, Causality, DefaultExperiment, DependenciesKind, Dimension, Float64Type,
-    Fmi3CoSimulation, Fmi3ModelDescription, Fmi3Unit, Fmi3Unknown, FmiBoolean, FmiFloat64,
-    FmiInt32, FmiString, Initial, LogCategories, ModelStructure, ModelVariables, StringStart,
-    TypeDefinition, TypeDefinitions, UnitDefinitions, Variability, Variable as Var,
+    Fmi3CoSimulation, Fmi3ModelDescription, Fmi3ModelExchange, Fmi3Unit, Fmi3Unknown, FmiBoolean,
+    FmiFloat64, FmiInt32, FmiString, Initial, LogCategories, ModelStructure, ModelVariables,
+    StringStart, TypeDefinition, TypeDefinitions, UnitDefinitions, Variability, Variable as Var,
     VariableDependency,
 };
 use fmi_schema::traits::FmiModelDescription;
@@ -49,7 +49,8 @@ fn variable(info: &ModelInfo, b: &Block) -> Var {
     let v: &Variable = &vars[0];
     // FMI 3.0 section 2.4.7.4: a parameter is `exact`; an input has a start and no `initial`;
     // an output is `calculated` and has no start.
-    let with_start = v.causality != C::Output;
+    // A state derivative is a local that is calculated: no start either.
+    let with_start = !matches!(v.causality, C::Output | C::Local);
     // The attributes every type has, then the type's own.
     macro_rules! var {
         ($kind:ident, $t:ident { $($field:ident: $value:expr),* $(,)? }) => {
@@ -71,6 +72,8 @@ fn variable(info: &ModelInfo, b: &Block) -> Var {
             Float64,
             FmiFloat64 {
                 declared_type: v.unit.map(type_name),
+                // The state's value reference: a scalar state is a block of its own.
+                derivative: v.derivative,
                 start: starts(vars, with_start, Value::as_real).map(AttrList),
                 min: v.min,
                 max: v.max,
@@ -210,7 +213,20 @@ pub fn description(info: &ModelInfo) -> Fmi3ModelDescription {
         .iter()
         .map(|b| VariableDependency::Output(output(info, b)))
         .collect();
-    unknowns.extend(outputs.iter().map(|b| {
+    // The state derivatives (scalars: their units differ), in the order of the states, with
+    // their states and inputs (and the time, where a time event's kink enters) as `Output`s
+    // list theirs.
+    let derivatives: Vec<&Block> = info
+        .blocks
+        .iter()
+        .filter(|b| info.variables[b.first as usize].derivative.is_some())
+        .collect();
+    unknowns.extend(
+        derivatives
+            .iter()
+            .map(|b| VariableDependency::ContinuousStateDerivative(output(info, b))),
+    );
+    unknowns.extend(outputs.iter().chain(&derivatives).map(|b| {
         VariableDependency::InitialUnknown(Fmi3Unknown {
             value_reference: b.first,
             ..Default::default()
@@ -228,6 +244,20 @@ pub fn description(info: &ModelInfo) -> Fmi3ModelDescription {
         license: Some(crate::fmu::LICENSE.into()),
         generation_tool: Some("odin-fmu fmu-build".into()),
         variable_naming_convention: Some("structured".into()),
+        model_exchange: info.model_exchange.then(|| Fmi3ModelExchange {
+            model_identifier: info.identifier.into(),
+            needs_execution_tool: Some(false),
+            can_be_instantiated_only_once_per_process: Some(false),
+            can_get_and_set_fmu_state: Some(true),
+            can_serialize_fmu_state: Some(true),
+            provides_directional_derivatives: Some(false),
+            provides_adjoint_derivatives: Some(false),
+            provides_per_element_dependencies: Some(false),
+            // The anchor of the held current moves at each completed step.
+            needs_completed_integrator_step: Some(true),
+            provides_evaluate_discrete_states: Some(false),
+            ..Default::default()
+        }),
         co_simulation: Some(Fmi3CoSimulation {
             model_identifier: info.identifier.into(),
             needs_execution_tool: Some(false),

@@ -47,6 +47,33 @@ pub trait Model: Send {
     fn restore(&mut self, bytes: &[u8], t: f64) -> Result<(), String>;
     /// A deep copy (in-memory FMU state).
     fn boxed_clone(&self) -> Box<dyn Model>;
+
+    // Model Exchange ([`me`]): the defaults are those of a model without continuous states
+    // or time events, so a Co-Simulation-only model fills none of these.
+
+    /// The instance runs as Model Exchange: called once, before [`Model::initialize`].
+    fn enter_model_exchange(&mut self) {}
+    /// The continuous states (as many as the table has state derivatives).
+    fn continuous_states(&self, _x: &mut [f64]) {}
+    /// Sets the continuous states; the model has been initialized.
+    fn set_continuous_states(&mut self, _x: &[f64]) {}
+    /// Sets the time (Model Exchange's `SetTime`); the model has been initialized.
+    fn set_time(&mut self, _t: f64) {}
+    /// The state derivatives at the current time, states and inputs in `v`.
+    fn derivatives(&mut self, _v: &Store, _dx: &mut [f64]) -> Result<(), String> {
+        Ok(())
+    }
+    /// The nominal values of the continuous states.
+    fn nominals(&self, nominal: &mut [f64]) {
+        nominal.fill(1.0);
+    }
+    /// The importer's integrator completed a step at the current states.
+    fn completed_integrator_step(&mut self) {}
+    /// Event Mode at the current time: the discrete states are updated; returns the next
+    /// time event, if any. A failure leaves the model unchanged.
+    fn update_discrete(&mut self) -> Result<Option<f64>, String> {
+        Ok(None)
+    }
 }
 
 /// Static facts about a model (what both standards' model descriptions say of it).
@@ -69,6 +96,9 @@ pub struct ModelInfo {
     pub default_experiment: (f64, f64, f64),
     /// An HTML fragment with the model's equations, for `documentation/index.html`.
     pub equations: &'static str,
+    /// Whether the model also provides Model Exchange (its continuous states are the
+    /// variables its state derivatives name).
+    pub model_exchange: bool,
 }
 
 impl ModelInfo {
@@ -92,7 +122,21 @@ impl ModelInfo {
             new,
             default_experiment,
             equations,
+            model_exchange: false,
         }
+    }
+
+    /// The same model with Model Exchange as well as Co-Simulation if `on`.
+    pub fn with_model_exchange_if(self, on: bool) -> Self {
+        Self {
+            model_exchange: on,
+            ..self
+        }
+    }
+
+    /// The number of continuous states (of state derivatives in the table).
+    pub fn continuous_states(&self) -> usize {
+        variables::derivatives(&self.variables).count()
     }
 
     /// The value reference of the variable `name` (hosts in tests, benches and tools).
@@ -118,7 +162,8 @@ macro_rules! model_info {
         table: $table:path,
         new: $new:expr,
         default_experiment: $experiment:expr,
-        equations: $equations:expr $(,)?
+        equations: $equations:expr
+        $(, model_exchange: $me:literal)? $(,)?
     ) => {
         /// The layout of the table (built once).
         pub fn layout() -> Layout {
@@ -136,6 +181,7 @@ macro_rules! model_info {
                 $experiment,
                 $equations,
             )
+            $(.with_model_exchange_if($me))?
         }
     };
 }

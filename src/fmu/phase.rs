@@ -24,11 +24,15 @@ pub enum Phase {
     Error,
     /// After a fatal error: only free.
     Fatal,
+    /// Model Exchange: Event Mode (after initialization, and entered from Continuous-Time Mode).
+    EventMode,
+    /// Model Exchange: Continuous-Time Mode (the importer integrates).
+    ContinuousTimeMode,
 }
 
 impl Phase {
     /// Every phase, in the order of the state format.
-    pub const ALL: [Phase; 8] = [
+    pub const ALL: [Phase; 10] = [
         Phase::Instantiated,
         Phase::Initialization,
         Phase::Stepping,
@@ -37,6 +41,8 @@ impl Phase {
         Phase::Terminated,
         Phase::Error,
         Phase::Fatal,
+        Phase::EventMode,
+        Phase::ContinuousTimeMode,
     ];
 }
 

@@ -73,6 +73,7 @@ crate::model_info! {
     new: || Box::new(OdinGuidance { helix: None, layout: layout() }),
     default_experiment: (0.0, 100.0, 0.01),
     equations: include_str!("equations.html"),
+    model_exchange: true,
 }
 
 /// The guidance FMU's model: the helix, once initialized. No state of its own.

@@ -16,6 +16,9 @@ pub struct Layout {
     pub nu_meas: u32,
     pub u_s: u32,
     pub params: u32,
+    /// `der(eta[1])` .. `der(nu[6])`: the state derivatives, in the order of the continuous
+    /// states `[eta; nu]` of Model Exchange.
+    pub der: u32,
 }
 
 /// Every number of `docs/model.md` but the vehicle's, with its source. The vehicle's
@@ -112,7 +115,32 @@ fn table() -> (Vec<Variable>, Layout) {
     t.range("noise_reading", 1.0, 3.0);
     t.range("noise_channels", 0.0, 4095.0);
     t.range("noise_filter", 1.0, 2.0);
+    // Appended: the value references above stay.
+    let states: Vec<u32> = (eta..eta + 6).chain(nu..nu + 6).collect();
+    let der = t.derivatives(
+        &states,
+        |i| DER_UNITS[i],
+        |i| {
+            let (angles, rates) = (eta + 3..eta + 6, nu..nu + 6);
+            match i {
+                // R_zyx(phi, theta, psi) times the linear velocity.
+                0..3 => angles.chain(nu..nu + 3).collect(),
+                // T_zyx(phi, theta) times the angular velocity.
+                3..6 => [eta + 3, eta + 4]
+                    .into_iter()
+                    .chain(nu + 3..nu + 6)
+                    .collect(),
+                // The restoring forces (phi, theta), the current's rotation (all three angles),
+                // every velocity, and the thrust.
+                _ => angles.chain(rates).chain(u..u + 8).collect(),
+            }
+        },
+    );
     let mut vars = t.finish();
+    // The fault's k_f(t) makes der(nu) a function of the time itself.
+    for v in &mut vars[(der + 6) as usize..(der + 12) as usize] {
+        v.time_dependent = true;
+    }
     // Angles and angular rates: the blocks above carry the unit of their first three entries.
     for base in [eta, eta_meas] {
         for i in 3..6 {
@@ -134,17 +162,41 @@ fn table() -> (Vec<Variable>, Layout) {
             nu_meas,
             u_s,
             params,
+            der,
         },
     )
 }
+
+/// The names of the state derivatives, for messages.
+const DER_NAMES: [&str; 12] = [
+    "der(eta[1])",
+    "der(eta[2])",
+    "der(eta[3])",
+    "der(eta[4])",
+    "der(eta[5])",
+    "der(eta[6])",
+    "der(nu[1])",
+    "der(nu[2])",
+    "der(nu[3])",
+    "der(nu[4])",
+    "der(nu[5])",
+    "der(nu[6])",
+];
+
+/// The units of `der(eta[1])` .. `der(nu[6])`.
+const DER_UNITS: [&str; 12] = [
+    "m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s", "m/s2", "m/s2", "m/s2", "rad/s2", "rad/s2",
+    "rad/s2",
+];
 
 crate::model_info! {
     identifier: "OdinAuv",
     description: "ODIN AUV, 6 DOF (Fossen), eight thrusters with dead zone, saturation and a T2 fault, ocean current and measurement noise",
     table: table,
-    new: || Box::new(OdinAuv { sim: None, layout: layout() }),
+    new: || Box::new(OdinAuv { sim: None, layout: layout(), model_exchange: false }),
     default_experiment: (0.0, 100.0, 0.01),
     equations: include_str!("equations.html"),
+    model_exchange: true,
 }
 
 /// The plant FMU's model: a [`Plant`] once initialized.
@@ -152,7 +204,13 @@ crate::model_info! {
 pub struct OdinAuv {
     sim: Option<Plant>,
     layout: Layout,
+    /// Runs as Model Exchange ([`crate::plant::me`]): the processes advance at events only,
+    /// and an FMU state also keeps the anchor.
+    model_exchange: bool,
 }
+
+/// What a Model Exchange FMU state keeps of the plant: its state and the anchor's angles.
+type MeState = (PlantState, [f64; 3]);
 
 impl OdinAuv {
     fn sim(&mut self) -> Result<&mut Plant, String> {
@@ -174,6 +232,10 @@ impl Model for OdinAuv {
         p.check_span("a start time", t0.abs(), false)?;
         let mut sim = Plant::new(&p);
         sim.set_time(t0);
+        if self.model_exchange {
+            // The samples that hold at the start time, as the first CS step draws them.
+            sim.update_discrete()?;
+        }
         self.sim = Some(sim);
         Ok(())
     }
@@ -181,9 +243,28 @@ impl Model for OdinAuv {
     fn calculate(&mut self, v: &mut Store, _t: f64) -> HookResult {
         let l = self.layout;
         let u = Vector8::from(v.reals::<8>(l.u));
+        let me = self.model_exchange;
         let sim = self.sim()?;
-        let (eta_m, nu_m) = sim.measured();
+        let (eta_m, nu_m) = if me {
+            sim.measured_held()
+        } else {
+            // CS holds the body-frame current from the step's start: the derivative reported
+            // is f at the current state.
+            sim.completed_integrator_step();
+            sim.measured()
+        };
         let (eta, nu, u_s) = (sim.eta(), sim.nu(), sim.u_s(&u));
+        let der = sim.derivatives(&u);
+        if let Some(i) = der.iter().position(|d| !d.is_finite()) {
+            // Nothing is written: the outputs keep their last values.
+            return Err(format!(
+                "{} = {:e} at t = {:e} s: the state is out of the model's range",
+                DER_NAMES[i],
+                der[i],
+                sim.time()
+            ));
+        }
+        v.set_reals(l.der, &der);
         v.set_reals(l.eta, eta.as_slice());
         v.set_reals(l.nu, nu.as_slice());
         v.set_reals(l.eta_meas, eta_m.as_slice());
@@ -210,18 +291,68 @@ impl Model for OdinAuv {
     }
 
     fn save(&self) -> Vec<u8> {
-        self.sim
-            .as_ref()
-            .map(|s| encode(s.state()))
-            .unwrap_or_default()
+        match &self.sim {
+            Some(s) if self.model_exchange => encode(&(s.state(), s.anchor_angles())),
+            Some(s) => encode(s.state()),
+            None => Vec::new(),
+        }
     }
 
     fn restore(&mut self, bytes: &[u8], t: f64) -> Result<(), String> {
-        let s: PlantState = decode(bytes)?;
+        let (s, anchor) = if self.model_exchange {
+            let (s, anchor): MeState = decode(bytes)?;
+            (s, Some(anchor))
+        } else {
+            (decode(bytes)?, None)
+        };
+        if let Some(a) = anchor.iter().flatten().find(|a| !a.is_finite()) {
+            return Err(format!("the anchor's angle {a:e} rad is not finite"));
+        }
         let sim = self.sim()?;
         sim.check_state(&s, t)?;
         sim.set_state(s);
+        if let Some(a) = anchor {
+            sim.set_anchor(a);
+        }
         Ok(())
+    }
+
+    fn enter_model_exchange(&mut self) {
+        self.model_exchange = true;
+    }
+
+    fn continuous_states(&self, x: &mut [f64]) {
+        if let Some(s) = &self.sim {
+            x.copy_from_slice(s.x());
+        }
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) {
+        if let (Some(s), Ok(x)) = (&mut self.sim, x.try_into()) {
+            s.set_x(x);
+        }
+    }
+
+    fn set_time(&mut self, t: f64) {
+        if let Some(s) = &mut self.sim {
+            s.set_time(t);
+        }
+    }
+
+    fn derivatives(&mut self, v: &Store, dx: &mut [f64]) -> Result<(), String> {
+        let u = Vector8::from(v.reals::<8>(self.layout.u));
+        dx.copy_from_slice(&self.sim()?.derivatives(&u));
+        Ok(())
+    }
+
+    fn completed_integrator_step(&mut self) {
+        if let Some(s) = &mut self.sim {
+            s.completed_integrator_step();
+        }
+    }
+
+    fn update_discrete(&mut self) -> Result<Option<f64>, String> {
+        self.sim()?.update_discrete()
     }
 
     fn boxed_clone(&self) -> Box<dyn Model> {

@@ -75,6 +75,7 @@ pub enum LogRules {
 pub type Logger = Box<dyn Fn(&CStr, Status, &CStr, &CStr)>;
 
 mod clock;
+mod me;
 mod snapshot;
 use clock::Clock;
 pub use snapshot::Snapshot;
@@ -110,6 +111,8 @@ pub struct Instance {
     model: Box<dyn Model>,
     strings: Vec<CString>,
     snapshots: HashSet<usize>,
+    /// A Model Exchange instance ([`me`]), else Co-Simulation.
+    model_exchange: bool,
 }
 
 impl Instance {
@@ -134,6 +137,7 @@ impl Instance {
             model: (info.new)(),
             strings: Vec::new(),
             snapshots: HashSet::new(),
+            model_exchange: false,
         };
         inst.reset_logging();
         inst
@@ -330,7 +334,11 @@ impl Instance {
     pub fn exit_initialization_mode(&mut self) -> CallResult {
         self.ensure_initialized()?;
         let status = self.refresh_outputs()?;
-        self.core.state = Phase::Stepping;
+        self.core.state = if self.model_exchange {
+            Phase::EventMode
+        } else {
+            Phase::Stepping
+        };
         Ok(status)
     }
 
@@ -344,6 +352,9 @@ impl Instance {
     pub fn reset(&mut self) -> CallResult {
         self.core = Self::fresh_core(self.info);
         self.model = (self.info.new)();
+        if self.model_exchange {
+            self.model.enter_model_exchange();
+        }
         self.strings.clear();
         if self.errors_always() {
             self.reset_logging();
@@ -425,6 +436,8 @@ impl Instance {
     fn settable(&self, v: &Variable, vr: u32, state: Phase) -> Result<(), Failure> {
         let settable = match (v.causality, v.variability) {
             (Causality::Input, _) => true,
+            // Continuous-Time Mode takes the continuous inputs alone.
+            _ if state == Phase::ContinuousTimeMode => false,
             (Causality::Parameter, Variability::Tunable) => true,
             (Causality::Parameter, Variability::Fixed) => {
                 matches!(state, Phase::Instantiated | Phase::Initialization)

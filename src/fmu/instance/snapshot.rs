@@ -208,14 +208,7 @@ impl Instance {
     /// (inputs and parameters as a setter would have taken them). The error names the field.
     fn check_core(&self, c: &Core) -> Result<(), String> {
         let phase = (self.dialect.state_name)(c.state);
-        if !matches!(
-            c.state,
-            Phase::Instantiated
-                | Phase::Initialization
-                | Phase::Stepping
-                | Phase::Terminated
-                | Phase::Error
-        ) {
+        if !self.restorable(c.state) {
             return Err(format!("its phase {phase} cannot be restored"));
         }
         let time = |name: &str, t: f64| {

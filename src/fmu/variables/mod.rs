@@ -58,6 +58,8 @@ pub struct Variable {
     /// controller's funnel and reference, the guidance's trajectory): FMI 3.0, which declares
     /// `time`, lists it among the output's dependencies.
     pub time_dependent: bool,
+    /// A state derivative `der(x)`: the value reference of its state `x` (Model Exchange).
+    pub derivative: Option<u32>,
 }
 
 /// The SI units used, with their `BaseUnit` exponents (kg, m, s, rad) and factor.
@@ -84,6 +86,11 @@ pub const UNITS: &[(&str, [i32; 4], f64)] = &[
     ("deg2/s2", [0, 0, -2, 2], 3.046_174_197_867_086e-4),
 ];
 
+/// The state derivatives of a table, in the order of the continuous states.
+pub fn derivatives(vars: &[Variable]) -> impl Iterator<Item = &Variable> {
+    vars.iter().filter(|v| v.derivative.is_some())
+}
+
 /// Finds a variable by name (tests, tools).
 pub fn find<'a>(vars: &'a [Variable], name: &str) -> Option<&'a Variable> {
     vars.iter().find(|v| v.name == name)
@@ -108,6 +115,10 @@ pub fn guid(identifier: &str, vars: &[Variable]) -> String {
             v.max,
             v.time_dependent
         ));
+        // Only a state derivative says more (the tables without one keep their GUIDs).
+        if let Some(x) = v.derivative {
+            text.push_str(&format!(":der:{x}"));
+        }
     }
     let h = |seed: u64| {
         text.bytes()

@@ -36,8 +36,38 @@ impl VarTable {
             max: None,
             dependencies: None,
             time_dependent: false,
+            derivative: None,
         });
         vr
+    }
+
+    /// The derivatives `der(x)` of the states `x` at `states` (Real variables declared
+    /// before), one local each, in that order: the order of the continuous states of Model
+    /// Exchange. `unit(i)` is the unit of the `i`-th derivative, `deps(i)` the states and
+    /// inputs it depends on directly. Returns the first value reference.
+    pub fn derivatives(
+        &mut self,
+        states: &[u32],
+        unit: impl Fn(usize) -> &'static str,
+        deps: impl Fn(usize) -> Vec<u32>,
+    ) -> u32 {
+        let first = self.vars.len() as u32;
+        for (i, &x) in states.iter().enumerate() {
+            let name = format!("der({})", self.vars[x as usize].name);
+            let description = format!("Time derivative of {}", self.vars[x as usize].name);
+            let vr = self.push(
+                name,
+                Causality::Local,
+                Variability::Continuous,
+                Value::Real(0.0),
+                Some(unit(i)),
+                &description,
+            );
+            let v = &mut self.vars[vr as usize];
+            v.derivative = Some(x);
+            v.dependencies = Some(deps(i));
+        }
+        first
     }
 
     /// A Real input block `name[1..n]`, start 0; returns the first value reference.
