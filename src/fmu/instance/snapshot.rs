@@ -162,6 +162,9 @@ impl Instance {
         let refused = |why: String| Failure::error(format!("the FMU state is refused: {why}"));
         self.check_core(&s.core).map_err(refused)?;
         let mut model = (self.info.new)();
+        if self.model_exchange {
+            model.enter_model_exchange();
+        }
         if s.core.params_dirty {
             if !s.model.is_empty() {
                 return Err(refused(
