@@ -70,7 +70,11 @@ def test_units_arrays_and_structure(dist3):
     assert float(md.defaultExperiment.stopTime) == 100.0 and float(md.defaultExperiment.stepSize) == 0.01
     outputs = {x.variable.name for x in md.outputs}
     assert outputs == {x.name for x in md.modelVariables if x.causality == "output"}
-    assert {x.variable.name for x in md.initialUnknowns} == outputs
+    # Model Exchange: the state derivatives, in the order of the states eta, nu.
+    derivatives = [x.variable.name for x in md.derivatives]
+    assert derivatives == [f"der({b}[{i}])" for b in ("eta", "nu") for i in range(1, 7)]
+    assert [x.variable.derivative.name for x in md.derivatives] == [d[4:-1] for d in derivatives]
+    assert {x.variable.name for x in md.initialUnknowns} == outputs | set(derivatives)
 
 
 @pytest.mark.parametrize("model", FMUS)

@@ -23,6 +23,10 @@ FMI2_FUNCTIONS = sorted(
     fmi2GetDirectionalDerivative fmi2SetRealInputDerivatives fmi2GetRealOutputDerivatives
     fmi2DoStep fmi2CancelStep fmi2GetStatus fmi2GetRealStatus fmi2GetIntegerStatus
     fmi2GetBooleanStatus fmi2GetStringStatus""".split()
+    # Model Exchange (the plant and the guidance; one library, so every FMU exports them).
+    + """fmi2EnterEventMode fmi2NewDiscreteStates fmi2EnterContinuousTimeMode
+    fmi2CompletedIntegratorStep fmi2SetTime fmi2SetContinuousStates fmi2GetDerivatives
+    fmi2GetEventIndicators fmi2GetContinuousStates fmi2GetNominalsOfContinuousStates""".split()
 )
 # One library serves both standards (src/lib.rs): the FMI 3.0 functions are every function that
 # fmpy's copy of the standard's fmi3Functions.h declares.
@@ -55,7 +59,7 @@ def test_model_description_passes_the_fmi2_xsd(dist, model):
 
 
 @pytest.mark.parametrize("model", FMUS)
-def test_exactly_the_34_fmi2_and_the_fmi3_functions_are_exported(dist, model, tmp_path):
+def test_exactly_the_44_fmi2_and_the_75_fmi3_functions_are_exported(dist, model, tmp_path):
     with zipfile.ZipFile(dist / f"{model}.fmu") as z:
         so = tmp_path / f"{model}.so"
         so.write_bytes(z.read(f"binaries/linux64/{model}.so"))

@@ -85,8 +85,9 @@ def test_every_variable_is_a_legal_fmi2_combination(dist, model):
 
 
 # The guidance FMU has no inputs: its outputs are functions of time alone.
+# The plant's state derivatives der(eta[i]), der(nu[i]) are continuous locals (Model Exchange).
 CAUSALITIES = {
-    "OdinAuv": {"parameter", "input", "output"},
+    "OdinAuv": {"parameter", "input", "output", "local"},
     "RegionTrackingController": {"parameter", "input", "output"},
     "OdinGuidance": {"parameter", "output"},
 }
