@@ -7,6 +7,7 @@
 mod common;
 use common::*;
 use odin_fmu::fmi2::exports::*;
+use odin_fmu::fmi2::me::*;
 use odin_fmu::rng::Rng;
 use std::ffi::{c_char, c_int, c_void};
 
@@ -28,7 +29,7 @@ const NASTY: [f64; 12] = [
 struct Fuzz {
     rng: Rng,
     /// Count of (call kind, status), to show what the campaign reached.
-    seen: [[usize; 5]; 22],
+    seen: [[usize; 5]; KINDS],
 }
 
 impl Fuzz {
@@ -59,24 +60,45 @@ impl Fuzz {
     }
 }
 
-/// One random sequence on a fresh instance; returns the number of calls made.
-fn sequence(fz: &mut Fuzz, model: &str) -> usize {
-    let h = Host::new(model);
+/// The kinds of call: 22 that both interfaces have, then the 10 of Model Exchange.
+const KINDS: usize = 32;
+
+/// One random sequence on a fresh instance (for Model Exchange if `me`); returns the number
+/// of calls made. A Co-Simulation sequence draws among the first 22 kinds only, as it did
+/// before Model Exchange.
+fn sequence(fz: &mut Fuzz, model: &str, me: bool) -> usize {
+    let h = if me {
+        Host::new_me(model)
+    } else {
+        Host::new(model)
+    };
+    let nx = h.info.continuous_states();
     let n_vars = h.info.variables.len();
     let mut states: Vec<*mut c_void> = Vec::new();
     let mut saved: Vec<Vec<c_char>> = Vec::new();
     let mut t = 0.0;
     // Most sequences start from a properly initialized instance, so that stepping, state
     // snapshots and outputs are exercised, not only the calling-sequence guard.
-    if fz.chance(0.7) {
+    let init = |fz: &mut Fuzz| {
         h.setup();
         h.enter();
         h.exit();
+        // Most ME sequences go on to Continuous-Time Mode, where the integration calls live.
+        if me && fz.chance(0.8) {
+            let mut info = EventInfo::default();
+            unsafe {
+                fmi2NewDiscreteStates(h.c, &mut info);
+                fmi2EnterContinuousTimeMode(h.c);
+            }
+        }
+    };
+    if fz.chance(0.7) {
+        init(fz);
     }
     let calls = 5 + (fz.rng.next_u64() % 25) as usize;
     for _ in 0..calls {
         let before = h.log.lock().unwrap().len();
-        let which = fz.rng.next_u64() % 22;
+        let which = fz.rng.next_u64() % if me { KINDS as u64 } else { 22 };
         let status: c_int = unsafe {
             match which {
                 0 => fmi2SetupExperiment(
@@ -235,10 +257,68 @@ fn sequence(fz: &mut Fuzz, model: &str) -> usize {
                         cats.as_ptr(),
                     )
                 }
-                _ => {
+                21 => {
                     let mut x = 0.0;
                     fmi2GetRealStatus(h.c, fz.pick(&[0, 2, 3, 99]), &mut x)
                 }
+                22 => fmi2EnterEventMode(h.c),
+                23 => {
+                    let mut info = EventInfo::default();
+                    let p = if fz.chance(0.1) {
+                        std::ptr::null_mut()
+                    } else {
+                        &mut info as *mut EventInfo
+                    };
+                    fmi2NewDiscreteStates(h.c, p)
+                }
+                24 => fmi2EnterContinuousTimeMode(h.c),
+                25 => {
+                    let (mut e, mut stop) = (0, 0);
+                    let p = if fz.chance(0.1) {
+                        std::ptr::null_mut()
+                    } else {
+                        &mut e as *mut c_int
+                    };
+                    fmi2CompletedIntegratorStep(h.c, 1, p, &mut stop)
+                }
+                26 => {
+                    // Mostly a plausible next time; sometimes a nasty one.
+                    let at = if fz.chance(0.8) {
+                        t + fz.pick(&[0.0, 0.0005, 0.001, 0.01, 0.3])
+                    } else {
+                        fz.real()
+                    };
+                    let s = fmi2SetTime(h.c, at);
+                    if s <= WARNING {
+                        t = at;
+                    }
+                    s
+                }
+                27..=31 => {
+                    let n = if fz.chance(0.85) {
+                        nx
+                    } else {
+                        fz.pick(&[0, 1, 11, 13, 1000])
+                    };
+                    let mut x: Vec<f64> = if which == 27 {
+                        (0..n).map(|_| 0.1 * fz.real()).collect()
+                    } else {
+                        vec![0.0; n]
+                    };
+                    let p = if fz.chance(0.1) {
+                        std::ptr::null_mut()
+                    } else {
+                        x.as_mut_ptr()
+                    };
+                    match which {
+                        27 => fmi2SetContinuousStates(h.c, p, n),
+                        28 => fmi2GetDerivatives(h.c, p, n),
+                        29 => fmi2GetEventIndicators(h.c, p, n.min(1)),
+                        30 => fmi2GetContinuousStates(h.c, p, n),
+                        _ => fmi2GetNominalsOfContinuousStates(h.c, p, n),
+                    }
+                }
+                _ => unreachable!(),
             }
         };
         assert!(
@@ -260,9 +340,7 @@ fn sequence(fz: &mut Fuzz, model: &str) -> usize {
             unsafe { fmi2Reset(h.c) };
             t = 0.0;
             if fz.chance(0.8) {
-                h.setup();
-                h.enter();
-                h.exit();
+                init(fz);
             }
         }
     }
@@ -272,25 +350,31 @@ fn sequence(fz: &mut Fuzz, model: &str) -> usize {
     calls
 }
 
-fn campaign(model: &str, stream: u64) {
+fn campaign(model: &str, stream: u64, me: bool) {
     let n: usize = std::env::var("HOSTILE_SEQUENCES")
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(10_000);
     let mut fz = Fuzz {
         rng: Rng::new(20261213, stream),
-        seen: [[0; 5]; 22],
+        seen: [[0; 5]; KINDS],
     };
-    let calls: usize = (0..n).map(|_| sequence(&mut fz, model)).sum();
+    let calls: usize = (0..n).map(|_| sequence(&mut fz, model, me)).sum();
     eprintln!(
         "{model}: {n} sequences, {calls} calls, no crash; (call kind: [ok, warning, discard, error, fatal])"
     );
     for (k, s) in fz.seen.iter().enumerate() {
         eprintln!("  {k:2}: {s:?}");
     }
-    let steps_ok: usize = fz.seen[3..6].iter().map(|s| s[0] + s[1]).sum();
+    // Stepping: fmi2DoStep in Co-Simulation (three kinds of 22), fmi2GetDerivatives in Model
+    // Exchange (one of 32).
+    let (steps_ok, least) = if me {
+        (fz.seen[28][0] + fz.seen[28][1], n / 4)
+    } else {
+        (fz.seen[3..6].iter().map(|s| s[0] + s[1]).sum(), n / 2)
+    };
     assert!(
-        n < 100 || steps_ok > n / 2,
+        n < 100 || steps_ok > least,
         "the campaign must reach stepping: {steps_ok} successful steps"
     );
     assert!(
@@ -301,15 +385,25 @@ fn campaign(model: &str, stream: u64) {
 
 #[test]
 fn hostile_host_plant() {
-    campaign("OdinAuv", 1);
+    campaign("OdinAuv", 1, false);
+}
+
+#[test]
+fn hostile_host_plant_model_exchange() {
+    campaign("OdinAuv", 4, true);
+}
+
+#[test]
+fn hostile_host_guidance_model_exchange() {
+    campaign("OdinGuidance", 5, true);
 }
 
 #[test]
 fn hostile_host_controller() {
-    campaign("RegionTrackingController", 2);
+    campaign("RegionTrackingController", 2, false);
 }
 
 #[test]
 fn hostile_host_guidance() {
-    campaign("OdinGuidance", 3);
+    campaign("OdinGuidance", 3, false);
 }

@@ -17,28 +17,7 @@ type X = nalgebra::SVector<f64, 12>;
 
 /// An FMI 2.0 instance of `identifier` for Model Exchange (fmuType 0).
 fn me_host(identifier: &str) -> Host {
-    let info = model(identifier).unwrap();
-    let log: Box<Log> = Box::new(std::sync::Mutex::new(Vec::new()));
-    let functions = Box::new(callbacks(&log));
-    let guid = CString::new(info.guid).unwrap();
-    let c = unsafe {
-        fmi2Instantiate(
-            c"me".as_ptr(),
-            0,
-            guid.as_ptr(),
-            c"".as_ptr(),
-            &*functions,
-            0,
-            0,
-        )
-    };
-    assert!(!c.is_null(), "instantiate {identifier} for Model Exchange");
-    Host {
-        c,
-        info,
-        log,
-        functions,
-    }
+    Host::new_me(identifier)
 }
 
 /// What an ME importer calls, in either standard.

@@ -71,6 +71,15 @@ unsafe impl Send for Host {}
 
 impl Host {
     pub fn new(identifier: &str) -> Self {
+        Self::of_type(identifier, 1)
+    }
+
+    /// An instance for Model Exchange (fmuType 0).
+    pub fn new_me(identifier: &str) -> Self {
+        Self::of_type(identifier, 0)
+    }
+
+    fn of_type(identifier: &str, fmu_type: c_int) -> Self {
         let info = model(identifier).expect("model");
         let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
         let functions = Box::new(callbacks(&log));
@@ -79,7 +88,7 @@ impl Host {
         let c = unsafe {
             fmi2Instantiate(
                 name.as_ptr(),
-                1,
+                fmu_type,
                 guid.as_ptr(),
                 c"file:///tmp".as_ptr(),
                 &*functions,
