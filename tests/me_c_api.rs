@@ -660,3 +660,122 @@ fn the_fmi3_controller_has_no_model_exchange() {
     };
     assert!(c.is_null());
 }
+
+/// Random FMI 3.0 Model Exchange call sequences with hostile arguments on the plant and the
+/// guidance (`HOSTILE_SEQUENCES` per FMU, default 10,000): no crash, every status valid, every
+/// error explained in the log.
+#[test]
+fn hostile_host_fmi3_model_exchange() {
+    use odin_fmu::fmi3::exports::*;
+    use odin_fmu::fmi3::me::*;
+    use odin_fmu::rng::Rng;
+    use std::ptr::null_mut;
+    let n: usize = std::env::var("HOSTILE_SEQUENCES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(10_000);
+    let mut rng = Rng::new(27, 6);
+    let nasty = [
+        f64::NAN,
+        f64::INFINITY,
+        -1e308,
+        0.0,
+        -0.0,
+        1e-300,
+        0.01,
+        1.0,
+        150.0,
+    ];
+    let mut derivatives_ok = 0;
+    for id in ["OdinAuv", "OdinGuidance"] {
+        let nx = model(id).unwrap().continuous_states();
+        for _ in 0..n {
+            let f = Fmi3::new(id);
+            if rng.uniform() < 0.7 {
+                f.init();
+                if rng.uniform() < 0.8 {
+                    f.event();
+                }
+            }
+            let mut t = 0.0;
+            for _ in 0..(5 + rng.next_u64() % 25) {
+                let before = f.log.lock().unwrap().len();
+                let x = if rng.uniform() < 0.5 {
+                    nasty[(rng.next_u64() % 9) as usize]
+                } else {
+                    rng.normal()
+                };
+                let len = if rng.uniform() < 0.85 {
+                    nx
+                } else {
+                    [0, 1, 11, 13][(rng.next_u64() % 4) as usize]
+                };
+                let mut buf = vec![0.1 * x; len];
+                let p = if rng.uniform() < 0.1 {
+                    null_mut()
+                } else {
+                    buf.as_mut_ptr()
+                };
+                let (mut a, mut b, mut c, mut d, mut e, mut next) = (0u8, 0u8, 0u8, 0u8, 0u8, 0.0);
+                let kind = rng.next_u64() % 14;
+                let status = unsafe {
+                    match kind {
+                        0 => fmi3EnterEventMode(f.c),
+                        1 => fmi3UpdateDiscreteStates(
+                            f.c, &mut a, &mut b, &mut c, &mut d, &mut e, &mut next,
+                        ),
+                        2 => fmi3UpdateDiscreteStates(
+                            f.c,
+                            &mut a,
+                            null_mut(),
+                            &mut c,
+                            &mut d,
+                            &mut e,
+                            &mut next,
+                        ),
+                        3 => fmi3EnterContinuousTimeMode(f.c),
+                        4 => fmi3CompletedIntegratorStep(f.c, 1, &mut a, &mut b),
+                        5 => {
+                            let at = if rng.uniform() < 0.8 { t + 0.001 } else { x };
+                            let s = fmi3SetTime(f.c, at);
+                            if s == OK {
+                                t = at;
+                            }
+                            s
+                        }
+                        6 => fmi3SetContinuousStates(f.c, p, len),
+                        7 => {
+                            let s = fmi3GetContinuousStateDerivatives(f.c, p, len);
+                            derivatives_ok += (s == OK) as usize;
+                            s
+                        }
+                        8 => fmi3GetContinuousStates(f.c, p, len),
+                        9 => fmi3GetNominalsOfContinuousStates(f.c, p, len),
+                        10 => fmi3GetEventIndicators(f.c, p, len.min(1)),
+                        11 => {
+                            let mut k = 0usize;
+                            fmi3GetNumberOfContinuousStates(f.c, &mut k)
+                        }
+                        12 => fmi3Reset(f.c),
+                        _ => fmi3Terminate(f.c),
+                    }
+                };
+                assert!((0..=4).contains(&status), "status {status} of call {kind}");
+                if status >= ERROR {
+                    assert!(
+                        f.log.lock().unwrap().len() > before,
+                        "call {kind}: an error says why"
+                    );
+                }
+                if kind == 12 {
+                    f.in_event_mode.set(false);
+                }
+            }
+        }
+    }
+    // One kind in 14, legal after a proper start only: about a tenth of the sequences.
+    assert!(
+        n < 100 || derivatives_ok > n / 10,
+        "{derivatives_ok} derivatives"
+    );
+}
