@@ -1,7 +1,8 @@
 //! odin-fmu: the ODIN AUV, its region-tracking controller (doi 10.3390/jmse11112119) and a
 //! guidance block publishing the paper's reference trajectory, as FMI 2.0 and FMI 3.0
-//! Co-Simulation FMUs. This file is the composition root: the one place that names the models
-//! and the standards together, and registers the models with both ([`export_models!`]).
+//! Co-Simulation FMUs (the plant and the guidance also Model Exchange, `docs/model-exchange.md`).
+//! This file is the composition root: the one place that names the models and the standards
+//! together, and registers the models with both ([`export_models!`]).
 //!
 //! **One cdylib serves all three FMUs and both standards**: `fmi2Instantiate` and
 //! `fmi3InstantiateCoSimulation` pick the model by the GUID (instantiation token) the host

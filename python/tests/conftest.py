@@ -54,6 +54,8 @@ RULES = [
     ("python/tests/package/test_resume.py", "killed_then_resumed", ["slow"]),
     ("python/tests/package/test_gain_study.py", "test_tiny_grid", ["slow"]),
     ("python/tests/package/test_sweep.py", "worker_killed", ["slow"]),
+    # the six 100 s closed loops of the Model Exchange tests (one module fixture, 23 s)
+    ("python/tests/fmu/test_model_exchange.py", "loop", ["slow"]),
 ]
 
 

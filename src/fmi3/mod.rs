@@ -1,7 +1,8 @@
-//! FMI 3.0 Co-Simulation over the core ([`crate::fmu`]), a sibling of FMI 2.0 (`fmi2`), which
-//! it does not name: the `fmi3*` exports ([`exports`]), the FMI 3.0 state table over the core's
-//! phases ([`states`]), the C types and the status mapping ([`types`]) and, with the feature
-//! `xml`, the model description written through rust-fmi's `fmi-schema` ([`xml`]).
+//! FMI 3.0 Co-Simulation and Model Exchange over the core ([`crate::fmu`]), a sibling of FMI
+//! 2.0 (`fmi2`), which it does not name: the `fmi3*` exports ([`exports`], Model Exchange's in
+//! [`me`]), the FMI 3.0 state table over the core's phases ([`states`]), the C types and the
+//! status mapping ([`types`]) and, with the feature `xml`, the model description written
+//! through rust-fmi's `fmi-schema` ([`xml`]).
 //!
 //! What comes from the core and is not written again here: the variable table and store, the
 //! parameter validation (the models' `initialize`), the instance with its argument checks,

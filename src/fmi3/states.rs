@@ -1,11 +1,14 @@
 //! The calling-sequence table of FMI 3.0 Co-Simulation without Event Mode (standard section
-//! 4.3, `hasEventMode="false"`: Step Mode follows Initialization Mode directly) and its one
-//! guard's view of the instance's phase.
+//! 4.3, `hasEventMode="false"`: Step Mode follows Initialization Mode directly) and of Model
+//! Exchange (section 3.2: Event and Continuous-Time Mode), and its one guard's view of the
+//! instance's phase.
 //!
-//! The core keeps an instance's [`Phase`]; FMI 3.0 names the phases as [`State`]s. Configuration, Reconfiguration, Event, Clock
-//! Activation and Intermediate Update Mode are never entered: the FMUs have no structural
-//! parameters, no clocks, no events and no intermediate updates, so every function that
-//! belongs to them is illegal in every state.
+//! The core keeps an instance's [`Phase`]; FMI 3.0 names the phases as [`State`]s. A
+//! Co-Simulation instance never enters Event Mode (its Event Mode functions are illegal in
+//! every state it reaches), a Model Exchange instance never Step Mode. Configuration,
+//! Reconfiguration, Clock Activation and Intermediate Update Mode are never entered: the FMUs
+//! have no structural parameters, no clocks and no intermediate updates, so every function
+//! that belongs to them is illegal in every state.
 use crate::fmu::Phase;
 
 /// The FMI 3.0 Co-Simulation states an instance can be in.
