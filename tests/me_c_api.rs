@@ -5,9 +5,9 @@
 //! bad arguments (NULL, a wrong `nx`, a non-finite state) and FMU states.
 mod common;
 use common::*;
-use odin_fmu::fmi::exports::*;
-use odin_fmu::fmi::me::*;
-use odin_fmu::fmi::states::{Call, ME_STATES, State};
+use odin_fmu::fmi2::exports::*;
+use odin_fmu::fmi2::me::*;
+use odin_fmu::fmi2::states::{Call, ME_STATES, State};
 use odin_fmu::fmi2Instantiate;
 use odin_fmu::integrator::{Stages, inner_steps, rk4_step_stages};
 use odin_fmu::model;

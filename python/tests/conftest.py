@@ -28,7 +28,7 @@ os.environ["ODIN_NO_BUILD"] = "1"
 
 # The markers are declared in pyproject.toml ([tool.pytest.ini_options] markers). Those in
 # TOOLCHAIN need something `scripts/setup --all` installs, and carry `toolchain` as well.
-TOOLCHAIN = ("cross", "wine", "qemu", "valgrind", "xmllint", "libclang", "libtbb", "chromium")
+TOOLCHAIN = ("cross", "wine", "qemu", "valgrind", "xmllint", "libclang", "libtbb", "chromium", "fmisim")
 
 # (file glob relative to the checkout, substring of the test name or None for all, markers).
 # "slow" is from `--durations` of a full run on the 2-core machine.
@@ -47,6 +47,7 @@ RULES = [
     ("python/tests/package/test_importers_agree.py", None, ["libclang"]),
     ("python/tests/package/test_outside_importers.py", "ecos", ["libtbb"]),
     ("python/tests/package/test_report.py", "chromium", ["chromium"]),
+    ("python/tests/fmu/test_fmi_sim.py", None, ["fmisim"]),
     ("python/tests/scripts/test_setup.py", "_all", ["toolchain"]),
     # 15 s or more in the full run (pytest --durations, 2 cores shared with other work)
     ("python/tests/package/test_identify.py", "killed_study_resumes", ["slow"]),
