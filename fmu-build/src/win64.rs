@@ -3,10 +3,10 @@
 //! `binaries/win64/<id>.dll`.
 //!
 //! Why not `cargo zigbuild` as for linux64: zig 0.17.1's linker (measured) ignores the `.def`
-//! file rustc writes, so the DLL exported about 2,100 symbols instead of the 34 `fmi2*`
+//! file rustc writes, so the DLL exported about 2,100 symbols instead of the `fmi2*` and `fmi3*`
 //! functions, stamped the link time into the PE header, and linked the UCRT instead of
 //! `msvcrt.dll`, which Rust's `-gnu` target expects. With mingw's ld and `--no-insert-timestamp`
-//! (build.rs) the DLL exports exactly the 34 functions and is byte-identical from build to build.
+//! (build.rs) the DLL exports exactly those functions and is byte-identical from build to build.
 //!
 //! When the Rust target or the mingw linker is missing, fmu-build packages without it and names
 //! it in its one line of left-out platforms (the win64 tests then fail, naming what is missing).

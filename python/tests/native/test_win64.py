@@ -1,5 +1,5 @@
 """The win64 binary of each .fmu (binaries/win64/<id>.dll, built by fmu-build for
-x86_64-pc-windows-gnu with Debian's mingw-w64): exactly the 34 fmi2* exports, only system DLLs
+x86_64-pc-windows-gnu with Debian's mingw-w64): exactly the 44 fmi2* exports, only system DLLs
 imported, no link time in the header, and the 100 s closed loop run by a mingw build of host.c
 under wine giving linux64's trajectory.
 
@@ -131,9 +131,9 @@ def test_win64_dll_exports_the_fmi2_and_fmi3_functions_and_imports_only_system_d
         ).stdout.splitlines()
         if line.strip()
     )
-    assert len(exports) == 34 + 75, exports[:40]
+    assert len(exports) == 44 + 75, exports[:40]  # fmi2: 34 and the 10 of Model Exchange
     assert all(e.startswith(("fmi2", "fmi3")) for e in exports), exports[:40]
-    assert exports == linux, "the same 34 + 75 functions as linux64"
+    assert exports == linux, "the same 44 + 75 functions as linux64"
     imports = {
         line.split("DLL Name:")[1].strip().lower() for line in dump.splitlines() if "DLL Name:" in line
     }
