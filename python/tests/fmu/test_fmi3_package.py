@@ -50,7 +50,9 @@ def test_archive_has_the_three_platforms_and_shares_fmi2s_binaries(dist, dist3, 
         ]
         # The page describes the FMI 3.0 variables: arrays whole, `time`, the token.
         doc = z3.read("documentation/index.html").decode()
-        assert "FMI 3.0 Co-Simulation, instantiation token" in doc and "FMI 2.0" not in doc
+        me = model != "RegionTrackingController"  # the plant and the guidance also Model Exchange
+        interfaces = "Model Exchange and Co-Simulation" if me else "Co-Simulation"
+        assert f"FMI 3.0 {interfaces}, instantiation token" in doc and "FMI 2.0" not in doc
         assert "<td><code>time</code></td><td>1000000</td><td>independent</td>" in doc
         if model != "OdinGuidance":
             assert "<td><code>u[8]</code></td>" in doc and "<code>u[2]</code>" not in doc
