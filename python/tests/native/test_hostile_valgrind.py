@@ -11,15 +11,20 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[3]
-# scripts/test builds the two release test binaries before pytest (pytest never calls cargo) and
-# writes their paths here: {"hostile": "/.../hostile-<hash>", "fmi3_c_api": ...}.
+# scripts/test builds the three release test binaries before pytest (pytest never calls cargo) and
+# writes their paths here: {"hostile": "/.../hostile-<hash>", "fmi3_c_api": ..., "me_c_api": ...}.
 BINARIES = ROOT / "target" / "test-artifacts" / "valgrind-binaries.json"
-BUILD = "cargo test --locked --release --no-run --test hostile --test fmi3_c_api"
+BUILD = "cargo test --locked --release --no-run --test hostile --test fmi3_c_api --test me_c_api"
 
 
-# (test binary, test filter, sequences per FMU): FMI 2.0's campaign, then FMI 3.0's
-# (tests/fmi3_c_api.rs, hostile_host), 10,000 sequences per FMU each.
-CAMPAIGNS = [("hostile", None, 10000), ("fmi3_c_api", "hostile_host", 10000)]
+# (test binary, test filter, sequences per FMU): FMI 2.0's campaigns (Co-Simulation and Model
+# Exchange), then FMI 3.0's (tests/fmi3_c_api.rs, hostile_host) and FMI 3.0 Model Exchange's
+# (tests/me_c_api.rs), 10,000 sequences per FMU each.
+CAMPAIGNS = [
+    ("hostile", None, 10000),
+    ("fmi3_c_api", "hostile_host", 10000),
+    ("me_c_api", "hostile_host_fmi3_model_exchange", 10000),
+]
 
 
 def release_test_binary(name):
