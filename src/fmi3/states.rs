@@ -1,11 +1,14 @@
 //! The calling-sequence table of FMI 3.0 Co-Simulation without Event Mode (standard section
-//! 4.3, `hasEventMode="false"`: Step Mode follows Initialization Mode directly) and its one
-//! guard's view of the instance's phase.
+//! 4.3, `hasEventMode="false"`: Step Mode follows Initialization Mode directly) and of Model
+//! Exchange (section 3.2: Event and Continuous-Time Mode), and its one guard's view of the
+//! instance's phase.
 //!
-//! The core keeps an instance's [`Phase`]; FMI 3.0 names the phases as [`State`]s. Configuration, Reconfiguration, Event, Clock
-//! Activation and Intermediate Update Mode are never entered: the FMUs have no structural
-//! parameters, no clocks, no events and no intermediate updates, so every function that
-//! belongs to them is illegal in every state.
+//! The core keeps an instance's [`Phase`]; FMI 3.0 names the phases as [`State`]s. A
+//! Co-Simulation instance never enters Event Mode (its Event Mode functions are illegal in
+//! every state it reaches), a Model Exchange instance never Step Mode. Configuration,
+//! Reconfiguration, Clock Activation and Intermediate Update Mode are never entered: the FMUs
+//! have no structural parameters, no clocks and no intermediate updates, so every function
+//! that belongs to them is illegal in every state.
 use crate::fmu::Phase;
 
 /// The FMI 3.0 Co-Simulation states an instance can be in.
@@ -25,6 +28,10 @@ pub enum State {
     Error,
     /// After `fmi3Fatal`: only free.
     Fatal,
+    /// Model Exchange: Event Mode.
+    EventMode,
+    /// Model Exchange: Continuous-Time Mode.
+    ContinuousTimeMode,
 }
 
 impl State {
@@ -38,6 +45,8 @@ impl State {
             Phase::Terminated => State::Terminated,
             Phase::Error => State::Error,
             Phase::Fatal => State::Fatal,
+            Phase::EventMode => State::EventMode,
+            Phase::ContinuousTimeMode => State::ContinuousTimeMode,
         }
     }
 
@@ -51,6 +60,8 @@ impl State {
             State::Terminated => "Terminated",
             State::Error => "Error",
             State::Fatal => "Fatal",
+            State::EventMode => "Event Mode",
+            State::ContinuousTimeMode => "Continuous-Time Mode",
         }
     }
 }
@@ -89,13 +100,50 @@ pub enum Call {
     ConfigurationMode,
     /// `fmi3Get/SetClock`, `fmi3Get/SetInterval*`, `fmi3Get/SetShift*`: no clocks.
     Clocks,
-    /// The functions of Model Exchange and Scheduled Execution (`fmi3SetTime`,
-    /// `fmi3ActivateModelPartition`, ...): a Co-Simulation instance takes none of them.
+    /// The functions of Scheduled Execution (`fmi3ActivateModelPartition`): no instance
+    /// takes them.
     OtherInterfaces,
+    // Model Exchange (standard section 3.2): a Co-Simulation instance never enters Event or
+    // Continuous-Time Mode, and the instance refuses the others on a Co-Simulation instance.
+    /// `fmi3EnterEventMode` (Model Exchange).
+    EnterEventMode,
+    /// `fmi3UpdateDiscreteStates` (Model Exchange).
+    UpdateDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
+    SetTime,
+    SetContinuousStates,
+    /// `fmi3GetContinuousStateDerivatives`, `fmi3GetEventIndicators`,
+    /// `fmi3GetContinuousStates`, `fmi3GetNominalsOfContinuousStates`.
+    GetStates,
+    /// `fmi3GetNumberOfContinuousStates`, `fmi3GetNumberOfEventIndicators`.
+    Counts,
 }
 
-/// The states in which an instance is alive: all but Fatal.
-const ALIVE: &[State] = ALL_STATES.split_last().unwrap().1;
+/// The states in which an instance is alive: all but Fatal (the Co-Simulation ones first).
+const ALIVE: &[State] = &[
+    State::Instantiated,
+    State::InitializationMode,
+    State::StepMode,
+    State::StepDiscarded,
+    State::Terminated,
+    State::Error,
+    State::EventMode,
+    State::ContinuousTimeMode,
+];
+
+/// Every state of either interface.
+const ANY: &[State] = &[
+    State::Instantiated,
+    State::InitializationMode,
+    State::StepMode,
+    State::StepDiscarded,
+    State::Terminated,
+    State::Error,
+    State::EventMode,
+    State::ContinuousTimeMode,
+    State::Fatal,
+];
 
 impl Call {
     /// The states in which the call is legal.
@@ -103,20 +151,47 @@ impl Call {
         use State::*;
         match self {
             Call::SetDebugLogging | Call::Reset | Call::FmuState => ALIVE,
-            Call::FreeInstance => &ALL_STATES,
+            Call::FreeInstance => ANY,
             Call::EnterInitializationMode => &[Instantiated],
             Call::ExitInitializationMode => &[InitializationMode],
-            Call::Terminate => &[StepMode, StepDiscarded],
+            Call::Terminate => &[StepMode, StepDiscarded, EventMode, ContinuousTimeMode],
             Call::Get => &[
                 InitializationMode,
                 StepMode,
                 StepDiscarded,
                 Terminated,
                 Error,
+                EventMode,
+                ContinuousTimeMode,
             ],
-            Call::Set => &[Instantiated, InitializationMode, StepMode],
+            Call::Set => &[
+                Instantiated,
+                InitializationMode,
+                StepMode,
+                EventMode,
+                ContinuousTimeMode,
+            ],
             Call::VariableDependencies => &ALIVE[..5],
-            Call::Derivatives => &[InitializationMode, StepMode, StepDiscarded, Terminated],
+            Call::Derivatives => &[
+                InitializationMode,
+                StepMode,
+                StepDiscarded,
+                Terminated,
+                EventMode,
+                ContinuousTimeMode,
+            ],
+            Call::EnterEventMode | Call::CompletedIntegratorStep | Call::SetContinuousStates => {
+                &[ContinuousTimeMode]
+            }
+            Call::UpdateDiscreteStates | Call::EnterContinuousTimeMode => &[EventMode],
+            Call::SetTime => &[EventMode, ContinuousTimeMode],
+            Call::GetStates => &[
+                InitializationMode,
+                EventMode,
+                ContinuousTimeMode,
+                Terminated,
+            ],
+            Call::Counts => ALIVE,
             Call::GetOutputDerivatives => &[StepMode, StepDiscarded, Terminated],
             Call::DoStep => &[StepMode],
             Call::EventMode | Call::ConfigurationMode | Call::Clocks | Call::OtherInterfaces => &[],
@@ -129,7 +204,10 @@ impl Call {
     }
 }
 
-/// Every state, for exhaustive tests.
+/// The states of Model Exchange alone, for exhaustive tests.
+pub const ME_STATES: [State; 2] = [State::EventMode, State::ContinuousTimeMode];
+
+/// Every Co-Simulation state, for exhaustive tests.
 pub const ALL_STATES: [State; 7] = [
     State::Instantiated,
     State::InitializationMode,

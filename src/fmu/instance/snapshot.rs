@@ -162,6 +162,9 @@ impl Instance {
         let refused = |why: String| Failure::error(format!("the FMU state is refused: {why}"));
         self.check_core(&s.core).map_err(refused)?;
         let mut model = (self.info.new)();
+        if self.model_exchange {
+            model.enter_model_exchange();
+        }
         if s.core.params_dirty {
             if !s.model.is_empty() {
                 return Err(refused(
@@ -208,14 +211,7 @@ impl Instance {
     /// (inputs and parameters as a setter would have taken them). The error names the field.
     fn check_core(&self, c: &Core) -> Result<(), String> {
         let phase = (self.dialect.state_name)(c.state);
-        if !matches!(
-            c.state,
-            Phase::Instantiated
-                | Phase::Initialization
-                | Phase::Stepping
-                | Phase::Terminated
-                | Phase::Error
-        ) {
+        if !self.restorable(c.state) {
             return Err(format!("its phase {phase} cannot be restored"));
         }
         let time = |name: &str, t: f64| {
