@@ -87,7 +87,7 @@ def test_fmutool_check_finds_nothing_in_the_fmi3_fmus(dist, model):
 
 # FMI Library's parser is only checked on FMI 2.0: the one libcosimpy 0.0.6 bundles has no FMI 3.0
 # support (no fmi3_* symbol), and libcosim crashes on an FMI 3.0 FMU. FMI Library 3.0.4's FMI 3.0
-# parser was run on the FMI 3.0 FMUs by hand (README, "By hand: fmusim and FMI Library's FMI 3.0
+# parser was run on the FMI 3.0 FMUs by hand (docs/importers.md, "By hand: fmusim and FMI Library's FMI 3.0
 # parser"): it needs the library's sources, which CI cannot fetch.
 @pytest.mark.parametrize("model", FMUS)
 def test_fmi_library_parses_without_a_warning(dist, model):
