@@ -13,7 +13,7 @@ use super::exports::guarded;
 use super::states::Call;
 use super::types::*;
 use crate::fmu::Failure;
-use crate::fmu::ffi::{put, slice, slice_mut};
+use crate::fmu::ffi::{self, put, slice, slice_mut};
 
 /// `fmi2EventInfo`.
 #[repr(C)]
@@ -94,20 +94,15 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
         Call::CompletedIntegratorStep,
         "fmi2CompletedIntegratorStep",
         |i| {
-            for (p, name) in [
-                (enter_event_mode, "enterEventMode"),
-                (terminate_simulation, "terminateSimulation"),
-            ] {
-                if p.is_null() {
-                    return Err(Failure::error(format!("{name} is NULL; nothing was done")));
-                }
+            // SAFETY: the flags as this function's contract gives them.
+            unsafe {
+                ffi::completed_integrator_step(
+                    i,
+                    enter_event_mode,
+                    terminate_simulation,
+                    FMI2_FALSE,
+                )
             }
-            let status = i.completed_integrator_step()?;
-            // SAFETY: both flags are not NULL, so writable (this function's contract).
-            unsafe { put(enter_event_mode, FMI2_FALSE, "enterEventMode") }?;
-            // SAFETY: as above.
-            unsafe { put(terminate_simulation, FMI2_FALSE, "terminateSimulation") }?;
-            Ok(status)
         },
     )
 }

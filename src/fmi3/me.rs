@@ -160,20 +160,15 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
         Call::CompletedIntegratorStep,
         "fmi3CompletedIntegratorStep",
         |i| {
-            for (p, name) in [
-                (enter_event_mode, "enterEventMode"),
-                (terminate_simulation, "terminateSimulation"),
-            ] {
-                if p.is_null() {
-                    return Err(Failure::error(format!("{name} is NULL; nothing was done")));
-                }
+            // SAFETY: the flags as this function's contract gives them.
+            unsafe {
+                ffi::completed_integrator_step(
+                    i,
+                    enter_event_mode,
+                    terminate_simulation,
+                    FMI3_FALSE,
+                )
             }
-            let status = i.completed_integrator_step()?;
-            // SAFETY: not NULL (refused above), so writable (this function's contract).
-            unsafe { put(enter_event_mode, FMI3_FALSE, "enterEventMode") }?;
-            // SAFETY: not NULL (refused above), so writable (this function's contract).
-            unsafe { put(terminate_simulation, FMI3_FALSE, "terminateSimulation") }?;
-            Ok(status)
         },
     )
 }

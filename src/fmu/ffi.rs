@@ -213,6 +213,34 @@ pub unsafe fn put<T>(p: *mut T, value: T, what: &str) -> Result<(), Failure> {
     Ok(())
 }
 
+/// `fmi2CompletedIntegratorStep` / `fmi3CompletedIntegratorStep` inside the guard: both flags
+/// refused when NULL before anything is done, then the step, then both flags set to `no` (a
+/// step never asks for Event Mode, the time events do, nor for the end).
+///
+/// # Safety
+/// `enter_event_mode` and `terminate_simulation` are NULL or writable.
+pub unsafe fn completed_integrator_step<B: Copy>(
+    i: &mut Instance,
+    enter_event_mode: *mut B,
+    terminate_simulation: *mut B,
+    no: B,
+) -> CallResult {
+    for (p, name) in [
+        (enter_event_mode, "enterEventMode"),
+        (terminate_simulation, "terminateSimulation"),
+    ] {
+        if p.is_null() {
+            return Err(Failure::error(format!("{name} is NULL; nothing was done")));
+        }
+    }
+    let status = i.completed_integrator_step()?;
+    // SAFETY: not NULL (refused above), so writable (this function's contract).
+    unsafe { put(enter_event_mode, no, "enterEventMode") }?;
+    // SAFETY: as above.
+    unsafe { put(terminate_simulation, no, "terminateSimulation") }?;
+    Ok(status)
+}
+
 /// `fmi2SetDebugLogging` / `fmi3SetDebugLogging`: `n` category names at `categories`.
 ///
 /// # Safety
