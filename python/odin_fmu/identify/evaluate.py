@@ -53,9 +53,14 @@ class Evaluator:
             shutil.rmtree(self._tmp, ignore_errors=True)
             self._tmp = None
 
+    def params(self, point: dict) -> tuple[dict, dict]:
+        """(plant, controller) parameters of one point: the fixed factors and the point's."""
+        params = space.to_params({**self.fixed, **point})
+        return params["plant"], params["ctrl"]
+
     def runs(self, point: dict, label: int) -> list[dict]:
         """The sweep runs of one point (every method x seed), tagged with `point_index`."""
-        params = space.to_params({**self.fixed, **point})
+        plant, ctrl = self.params(point)
         return [
             dict(
                 case=self.case,
@@ -63,18 +68,18 @@ class Evaluator:
                 seed=s,
                 stop=self.stop,
                 point_index=label,
-                plant_params=params["plant"],
-                ctrl_params=params["ctrl"],
+                plant_params=plant,
+                ctrl_params=ctrl,
             )
             for m in self.methods
             for s in self.seeds
         ]
 
-    def evaluate(self, points: list[dict]) -> list[dict]:
-        """Objective dicts of `points`, in order."""
+    def rows_by_point(self, points: list[dict]) -> list[list[dict]]:
+        """The sweep's rows of every point (methods x seeds), one list per point, in order."""
         runs = [r for i, p in enumerate(points) for r in self.runs(p, i)]
         if not runs:
-            return []
+            return [[] for _ in points]
         rows = sweep.sweep(
             runs,
             self.client if self.client is not None else "inline",
@@ -85,7 +90,17 @@ class Evaluator:
             snapshot=False,
         )
         self.runs_done += len(rows)
-        grouped: list[dict[int, list]] = [{m: [] for m in self.methods} for _ in points]
+        grouped: list[list[dict]] = [[] for _ in points]
         for r in rows:
-            grouped[int(r["point_index"])][int(r["method"])].append(r)
+            grouped[int(r["point_index"])].append(r)
+        return grouped
+
+    def evaluate(self, points: list[dict]) -> list[dict]:
+        """Objective dicts of `points`, in order."""
+        if not points:
+            return []
+        grouped = [
+            {m: [r for r in rows if int(r["method"]) == m] for m in self.methods}
+            for rows in self.rows_by_point(points)
+        ]
         return [objective.evaluate(g, self.reconstruction_weight, self.case) for g in grouped]

@@ -21,7 +21,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from .. import claims, sweep
+from .. import claims
 from . import evaluate, objective, settings, space, study
 
 
@@ -33,42 +33,16 @@ class JointEvaluator(evaluate.Evaluator):
         super().__init__(reconstruction_weight=1.0, **kw)
         self.base_plant, self.base_ctrl = dict(base_plant), dict(base_ctrl)
 
-    def runs(self, point: dict, label: int) -> list[dict]:
-        params = space.to_params({**self.fixed, **point})
-        plant = {**self.base_plant, **params["plant"]}
-        ctrl = {**self.base_ctrl, **params["ctrl"]}
+    def params(self, point: dict) -> tuple[dict, dict]:
+        plant, ctrl = super().params(point)
+        plant, ctrl = {**self.base_plant, **plant}, {**self.base_ctrl, **ctrl}
         bad = settings.preset_violations(plant, ctrl)
         if bad:
             raise ValueError("; ".join(bad))
-        return [
-            dict(
-                case=self.case,
-                method=m,
-                seed=s,
-                stop=self.stop,
-                point_index=label,
-                plant_params=plant,
-                ctrl_params=ctrl,
-            )
-            for m in self.methods
-            for s in self.seeds
-        ]
+        return plant, ctrl
 
     def evaluate(self, points: list[dict]) -> list[dict]:
-        runs = [r for i, p in enumerate(points) for r in self.runs(p, i)]
-        rows = sweep.sweep(
-            runs,
-            self.client if self.client is not None else "inline",
-            plant_fmu=self.plant_fmu,
-            ctrl_fmu=self.ctrl_fmu,
-            progress=False,
-            frame=False,
-            snapshot=False,
-        )
-        self.runs_done += len(rows)
-        grouped: list[list] = [[] for _ in points]
-        for r in rows:
-            grouped[int(r["point_index"])].append(r)
+        grouped = self.rows_by_point(points)
         return [score(g, self.case) for g in grouped]
 
 
