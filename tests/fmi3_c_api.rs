@@ -3,6 +3,7 @@
 //! round-tripping bit for bit, arrays, a hostile host of random call sequences (NaN, NULL,
 //! garbage states, random value references; `HOSTILE_SEQUENCES` per FMU, default 10,000),
 //! threads, and an FMI 2.0 instance refused by the FMI 3.0 functions.
+mod common;
 use odin_fmu::fmi3::exports::*;
 use odin_fmu::fmi3::states::{ALL_STATES, Call, State};
 use odin_fmu::fmu::variables::find;
@@ -393,22 +394,9 @@ fn eight_threads_equal_eight_sequential_runs() {
 /// error explained in the log.
 #[test]
 fn hostile_host() {
-    let n: usize = std::env::var("HOSTILE_SEQUENCES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(10_000);
+    let n = common::hostile_sequences();
     let mut rng = Rng::new(3, 3);
-    let nasty = [
-        f64::NAN,
-        f64::INFINITY,
-        -1e308,
-        0.0,
-        -0.0,
-        1e-300,
-        0.01,
-        1.0,
-        150.0,
-    ];
+    let nasty = common::NASTY;
     for id in ["OdinAuv", "RegionTrackingController"] {
         let n_vars = model(id).unwrap().variables.len() as u64;
         for _ in 0..n {

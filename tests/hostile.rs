@@ -351,10 +351,7 @@ fn sequence(fz: &mut Fuzz, model: &str, me: bool) -> usize {
 }
 
 fn campaign(model: &str, stream: u64, me: bool) {
-    let n: usize = std::env::var("HOSTILE_SEQUENCES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(10_000);
+    let n = hostile_sequences();
     let mut fz = Fuzz {
         rng: Rng::new(20261213, stream),
         seen: [[0; 5]; KINDS],

@@ -670,22 +670,9 @@ fn hostile_host_fmi3_model_exchange() {
     use odin_fmu::fmi3::me::*;
     use odin_fmu::rng::Rng;
     use std::ptr::null_mut;
-    let n: usize = std::env::var("HOSTILE_SEQUENCES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(10_000);
+    let n = hostile_sequences();
     let mut rng = Rng::new(27, 6);
-    let nasty = [
-        f64::NAN,
-        f64::INFINITY,
-        -1e308,
-        0.0,
-        -0.0,
-        1e-300,
-        0.01,
-        1.0,
-        150.0,
-    ];
+    let nasty = NASTY;
     let mut derivatives_ok = 0;
     for id in ["OdinAuv", "OdinGuidance"] {
         let nx = model(id).unwrap().continuous_states();

@@ -20,6 +20,28 @@ pub const DISCARD: c_int = 2;
 pub const ERROR: c_int = 3;
 pub const FATAL: c_int = 4;
 
+/// How many random call sequences a hostile campaign runs per FMU: `HOSTILE_SEQUENCES`, else
+/// 10,000.
+pub fn hostile_sequences() -> usize {
+    std::env::var("HOSTILE_SEQUENCES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(10_000)
+}
+
+/// The reals a hostile campaign passes: not finite, huge, both zeros, tiny, and plausible.
+pub const NASTY: [f64; 9] = [
+    f64::NAN,
+    f64::INFINITY,
+    -1e308,
+    0.0,
+    -0.0,
+    1e-300,
+    0.01,
+    1.0,
+    150.0,
+];
+
 /// The messages an instance logged: (status, category, message).
 pub type Log = Mutex<Vec<(c_int, String, String)>>;
 
