@@ -478,3 +478,61 @@ fn hostile_host() {
         }
     }
 }
+
+/// Each FMI 3.0 instantiate function refuses what its interface cannot serve, with NULL and
+/// the reason logged under its own name: Co-Simulation with `eventModeUsed`, or with a NULL
+/// `requiredIntermediateVariables` of nonzero length; Model Exchange of the controller.
+#[test]
+fn instantiate_refusals_name_the_function_and_the_reason() {
+    let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
+    let env = &*log as *const Log as *mut c_void;
+    let token = |id| CString::new(model(id).unwrap().guid).unwrap();
+    let plant = token("OdinAuv");
+    let cs = |event_mode_used, n_required| unsafe {
+        fmi3InstantiateCoSimulation(
+            c"x".as_ptr(),
+            plant.as_ptr(),
+            null(),
+            0,
+            1,
+            event_mode_used,
+            0,
+            null(),
+            n_required,
+            env,
+            Some(log_message),
+            null(),
+        )
+    };
+    assert!(cs(1, 0).is_null());
+    assert!(cs(0, 3).is_null());
+    let ctrl = token("RegionTrackingController");
+    let me = unsafe {
+        odin_fmu::fmi3InstantiateModelExchange(
+            c"x".as_ptr(),
+            ctrl.as_ptr(),
+            null(),
+            0,
+            1,
+            env,
+            Some(log_message),
+        )
+    };
+    assert!(me.is_null());
+    let got: Vec<String> = log.lock().unwrap().iter().map(|(_, m)| m.clone()).collect();
+    assert_eq!(got.len(), 3, "{got:?}");
+    assert!(
+        got[0].starts_with("fmi3InstantiateCoSimulation: OdinAuv has no Event Mode")
+            && got[0].ends_with("eventModeUsed must be false"),
+        "{got:?}"
+    );
+    assert!(
+        got[1].starts_with("fmi3InstantiateCoSimulation: ")
+            && got[1].contains("requiredIntermediateVariables"),
+        "{got:?}"
+    );
+    assert_eq!(
+        got[2],
+        "fmi3InstantiateModelExchange: RegionTrackingController provides Co-Simulation only"
+    );
+}
