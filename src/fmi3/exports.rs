@@ -29,7 +29,7 @@ use crate::fmu::ffi::{self, put, slice, slice_mut, text};
 use crate::fmu::variables::Value;
 use crate::fmu::{CallResult, Dialect, Failure, Instance, LogRules, Logger, ModelInfo, Status};
 use std::ffi::{CString, c_char, c_void};
-use std::panic::catch_unwind;
+use std::panic::{AssertUnwindSafe, catch_unwind};
 
 /// The magic of a live FMI 3.0 instance ("ODINFMU3"): an FMI 2.0 instance passed to an `fmi3*`
 /// function (or the reverse) is refused.
@@ -116,21 +116,9 @@ pub unsafe fn instantiate(
     log: LogMessageCallback,
     _intermediate_update: *const c_void,
 ) -> Fmi3Instance {
-    let made = catch_unwind(|| {
-        let on = logging_on != FMI3_FALSE;
-        let fail =
-            |msg: String| refuse(env, log, on, &format!("fmi3InstantiateCoSimulation: {msg}"));
-        // SAFETY: `instance_name` NULL or NUL-terminated (the contract of `instantiate`).
-        let named = unsafe { ffi::instance_name(instance_name) };
-        let name = named.clone().unwrap_or_default();
-        // SAFETY: `token` NULL or NUL-terminated (the contract of `instantiate`).
-        let info = match ffi::identify(models, named, unsafe { text(token) }, "instantiationToken")
-        {
-            Ok(info) => info,
-            Err(why) => return fail(why),
-        };
+    let accept = |info: &ModelInfo| {
         if event_mode_used != FMI3_FALSE {
-            return fail(format!(
+            return Err(format!(
                 "{} has no Event Mode (hasEventMode=\"false\"): eventModeUsed must be false",
                 info.identifier
             ));
@@ -138,19 +126,75 @@ pub unsafe fn instantiate(
         // No intermediate update is ever made, so the requested variables are only checked.
         // SAFETY: `required_intermediate` NULL or `n_required_intermediate` readable value
         // references (the contract of `instantiate`).
-        if let Err(f) = unsafe {
+        unsafe {
             slice(
                 required_intermediate,
                 n_required_intermediate,
                 "requiredIntermediateVariables",
             )
-        } {
-            return fail(f.message);
         }
-        // The models need no resources: `resourcePath` is not read.
-        let inst = Instance::new(info, &DIALECT, &name, logger(env, log), logging_on != 0);
+        .map(|_| ())
+        .map_err(|f| f.message)
+    };
+    // SAFETY: the contract of `instantiate`, passed on.
+    unsafe {
+        instantiate_as(
+            "fmi3InstantiateCoSimulation",
+            models,
+            instance_name,
+            token,
+            logging_on,
+            env,
+            log,
+            accept,
+            |_| {},
+        )
+    }
+}
+
+/// What `fmi3InstantiateCoSimulation` and `fmi3InstantiateModelExchange` share: the model with
+/// the host's `instantiationToken`, refused (logged under `function`'s name, NULL returned) when
+/// the name or token is bad or `accept` says why this interface cannot serve it; else a new
+/// instance, which `enter` sets up for its interface. The models need no resources, so
+/// `resourcePath` is not read.
+///
+/// # Safety
+/// `instance_name` and `token` NULL or NUL-terminated; `log` NULL or the host's callback, to
+/// be called with `env`.
+#[allow(
+    clippy::too_many_arguments,
+    reason = "the arguments both FMI 3.0 instantiate functions share, and the two hooks"
+)]
+pub(crate) unsafe fn instantiate_as(
+    function: &str,
+    models: &'static [ModelInfo],
+    instance_name: Fmi3String,
+    token: Fmi3String,
+    logging_on: Fmi3Boolean,
+    env: *mut c_void,
+    log: LogMessageCallback,
+    accept: impl FnOnce(&ModelInfo) -> Result<(), String>,
+    enter: impl FnOnce(&mut Instance),
+) -> Fmi3Instance {
+    let made = catch_unwind(AssertUnwindSafe(|| {
+        let on = logging_on != FMI3_FALSE;
+        let fail = |msg: String| refuse(env, log, on, &format!("{function}: {msg}"));
+        // SAFETY: NULL or NUL-terminated (this function's contract).
+        let named = unsafe { ffi::instance_name(instance_name) };
+        let name = named.clone().unwrap_or_default();
+        // SAFETY: NULL or NUL-terminated (this function's contract).
+        let info = match ffi::identify(models, named, unsafe { text(token) }, "instantiationToken")
+        {
+            Ok(info) => info,
+            Err(why) => return fail(why),
+        };
+        if let Err(why) = accept(info) {
+            return fail(why);
+        }
+        let mut inst = Instance::new(info, &DIALECT, &name, logger(env, log), on);
+        enter(&mut inst);
         Box::into_raw(Box::new(inst)) as Fmi3Instance
-    });
+    }));
     made.unwrap_or(std::ptr::null_mut())
 }
 

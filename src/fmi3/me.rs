@@ -10,12 +10,11 @@
 //! lengths are refused with `fmi3Error` and a logged reason.
 #![allow(non_snake_case, reason = "the C names of the FMI 3.0 standard")]
 
-use super::exports::{DIALECT, guarded, logger, refuse};
+use super::exports::{guarded, instantiate_as};
 use super::states::Call;
 use super::types::*;
-use crate::fmu::ffi::{self, put, slice, slice_mut, text};
+use crate::fmu::ffi::{self, put, slice, slice_mut};
 use crate::fmu::{CallResult, Failure, Instance, ModelInfo, Status};
-use std::panic::catch_unwind;
 
 /// `fmi3True`.
 const FMI3_TRUE: Fmi3Boolean = 1;
@@ -40,33 +39,23 @@ pub unsafe fn instantiate(
     env: *mut std::ffi::c_void,
     log: LogMessageCallback,
 ) -> Fmi3Instance {
-    let made = catch_unwind(|| {
-        let on = logging_on != FMI3_FALSE;
-        let fail = |msg: String| {
-            refuse(
-                env,
-                log,
-                on,
-                &format!("fmi3InstantiateModelExchange: {msg}"),
-            )
-        };
-        // SAFETY: NULL or NUL-terminated (this function's contract).
-        let named = unsafe { ffi::instance_name(instance_name) };
-        let name = named.clone().unwrap_or_default();
-        // SAFETY: NULL or NUL-terminated (this function's contract).
-        let info = match ffi::identify(models, named, unsafe { text(token) }, "instantiationToken")
-        {
-            Ok(info) => info,
-            Err(why) => return fail(why),
-        };
-        if !info.model_exchange {
-            return fail(format!("{} provides Co-Simulation only", info.identifier));
-        }
-        let mut inst = Instance::new(info, &DIALECT, &name, logger(env, log), on);
-        inst.enter_model_exchange();
-        Box::into_raw(Box::new(inst)) as Fmi3Instance
-    });
-    made.unwrap_or(std::ptr::null_mut())
+    // SAFETY: the contract of `instantiate`, passed on.
+    unsafe {
+        instantiate_as(
+            "fmi3InstantiateModelExchange",
+            models,
+            instance_name,
+            token,
+            logging_on,
+            env,
+            log,
+            |info| match info.model_exchange {
+                true => Ok(()),
+                false => Err(format!("{} provides Co-Simulation only", info.identifier)),
+            },
+            Instance::enter_model_exchange,
+        )
+    }
 }
 
 /// `fmi3EnterEventMode` (from Continuous-Time Mode).
